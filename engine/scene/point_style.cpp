@@ -1,0 +1,56 @@
+// graspscope: engine/scene/point_style.cpp
+#include "engine/scene/point_style.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "engine/core/error.h"
+
+namespace graspscope {
+
+ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle& picture,
+                                     const std::string& source) {
+  ResolvedPointStyle out;
+  out.style = picture.points;
+  const PointStyle& style = picture.points;
+  if (style.source == ColorSource::Rgb && !cloud.hasColors()) {
+    std::string names;
+    for (const auto& n : cloud.fieldNames())
+      names += (names.empty() ? "" : ", ") + n;
+    throw Error(source, "has no colours to draw with --color rgb; colour by a field instead (" +
+                            (names.empty() ? std::string("none available") : names) + ")");
+  }
+  if (style.source != ColorSource::Field) return out;
+
+  out.field = cloud.field(style.field);
+  if (!out.field) {
+    std::string names;
+    for (const auto& n : cloud.fieldNames())
+      names += (names.empty() ? "" : ", ") + n;
+    throw Error(source, "has no field '" + style.field + "' (available: rgb" +
+                            (names.empty() ? "" : ", " + names) + ")");
+  }
+  if (out.field->categorical) out.style.colormap = ColormapId::Categorical;
+  out.range = style.range ? *style.range : finiteRange(out.field->values);
+  if (out.range.max < out.range.min) std::swap(out.range.min, out.range.max);
+
+  if (picture.legend) {
+    LegendSpec legend{style.field, out.style.colormap, out.range, {}};
+    if (out.field->categorical) {
+      std::set<int> ids;
+      for (float v : out.field->values)
+        if (std::isfinite(v)) ids.insert(static_cast<int>(std::lround(v)));
+      legend.categories.assign(ids.begin(), ids.end());
+    } else {
+      for (float v : out.field->values) {
+        legend.clippedLow |= v < out.range.min;
+        legend.clippedHigh |= v > out.range.max;
+      }
+    }
+    out.legend = legend;
+  }
+  return out;
+}
+
+}  // namespace graspscope

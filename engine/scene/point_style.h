@@ -1,0 +1,59 @@
+// graspscope: engine/scene/point_style.h
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/cloud/point_cloud.h"
+#include "engine/color/colormap.h"
+
+namespace graspscope {
+
+/// Where point colours come from.
+enum class ColorSource { Rgb, Field, Uniform };
+
+/// How a cloud is drawn. Plain data: the window edits it, the CLI fills it from flags, and the
+/// renderer turns it into uniforms (never into re-uploaded geometry).
+struct PointStyle {
+  ColorSource source = ColorSource::Rgb;
+  std::string field;  ///< With ColorSource::Field.
+  ColormapId colormap = ColormapId::Viridis;
+  std::optional<ValueRange> range;  ///< Fixed range; automatic (data min–max) when empty.
+  float pointSize = 2.f;            ///< Sprite diameter in pixels.
+  Rgb8 uniformColor{200, 200, 200};
+};
+
+/// What a picture shows besides the geometry.
+struct PictureStyle {
+  PointStyle points;
+  bool legend = true;  ///< Colour bar whenever points are coloured by a field.
+  Eigen::Vector3f background{0.11f, 0.11f, 0.13f};
+};
+
+/// The colour bar of a picture: field name, the colormap and its range, or the categories
+/// present for categorical fields.
+struct LegendSpec {
+  std::string title;
+  ColormapId colormap = ColormapId::Viridis;
+  ValueRange range;
+  std::vector<int> categories;  ///< Sorted ids present (categorical fields only).
+  bool clippedLow = false;      ///< Some values lie below range.min (drawn as an arrow end).
+  bool clippedHigh = false;     ///< Some values lie above range.max.
+};
+
+/// A style checked against a cloud: the field exists, the range is known.
+struct ResolvedPointStyle {
+  PointStyle style;
+  const ScalarField* field = nullptr;  ///< Non-null with ColorSource::Field.
+  ValueRange range;
+  std::optional<LegendSpec> legend;  ///< Set when a legend applies (and is wanted).
+};
+
+/// Checks `style` against `cloud` and fills in the automatic parts. Throws graspscope::Error
+/// (naming `source`) for an unknown field or RGB colouring of a cloud without colours.
+ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle& style,
+                                     const std::string& source);
+
+}  // namespace graspscope
