@@ -1,0 +1,34 @@
+# io: every file format, converting to engine types.
+add_library(graspscope_io STATIC
+  atomic_file.cpp
+  png_io.cpp
+  npy.cpp
+  mat_file.cpp
+  frame_loader.cpp
+  cloud_files.cpp
+  cloud_headers.cpp
+  npy_cloud.cpp
+  input.cpp
+  view_spec_json.cpp
+  plugin_loader.cpp
+)
+target_link_libraries(graspscope_io
+  PUBLIC graspscope_engine
+  PRIVATE PNG::PNG PkgConfig::MATIO nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_compile_definitions(graspscope_io PRIVATE
+  GRASPSCOPE_BUILD_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+graspscope_warnings(graspscope_io)
+
+# Reader plugins: Open3D (PLY) and PCL (PCD) types stay inside these modules, which load only
+# when such a file is read (linking both into the CLI cost ~140 ms per process start).
+function(graspscope_reader_plugin name source)
+  add_library(${name} MODULE ${source} atomic_file.cpp)
+  set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_libraries(${name} PRIVATE graspscope_engine ${ARGN})
+  graspscope_warnings(${name})
+endfunction()
+graspscope_reader_plugin(graspscope_ply plugins/ply_plugin.cpp Open3D::Open3D)
+graspscope_reader_plugin(graspscope_pcd plugins/pcd_plugin.cpp ${PCL_LIBRARIES})
+target_include_directories(graspscope_pcd SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(graspscope_pcd PRIVATE ${PCL_DEFINITIONS})
+add_dependencies(graspscope_io graspscope_ply graspscope_pcd)

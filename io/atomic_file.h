@@ -1,0 +1,26 @@
+// graspscope: io/atomic_file.h
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace graspscope::io {
+
+/// Writes `bytes` to `path` so that a crash or kill at any moment leaves either the old file or
+/// the complete new one: a temporary file beside it, fsync, rename, fsync of the folder.
+/// Creates missing parent folders. Throws graspscope::Error naming the path.
+void writeFileAtomic(const std::string& path, std::string_view bytes);
+inline void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  writeFileAtomic(path,
+                  std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+/// Reads a whole file; throws graspscope::Error ("no such file", "is a folder", ...).
+std::vector<std::uint8_t> readFileBytes(const std::string& path);
+
+/// Throws graspscope::Error unless `path` names an existing regular file.
+void requireFile(const std::string& path);
+
+}  // namespace graspscope::io

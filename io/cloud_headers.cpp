@@ -1,0 +1,164 @@
+// graspscope: io/cloud_headers.cpp
+#include "io/cloud_headers.h"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "io/atomic_file.h"
+
+namespace graspscope::io {
+namespace {
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream ss(line);
+  std::vector<std::string> out;
+  for (std::string w; ss >> w;)
+    out.push_back(w);
+  return out;
+}
+
+bool parseCount(const std::string& s, std::size_t& out) {
+  if (s.empty() || !std::all_of(s.begin(), s.end(), ::isdigit)) return false;
+  out = std::stoull(s);
+  return true;
+}
+
+std::size_t plyTypeSize(const std::string& t) {
+  static const std::map<std::string, std::size_t> sizes = {
+      {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+      {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  auto it = sizes.find(t);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+}  // namespace
+
+void validatePcdFile(const std::string& path) {
+  const auto bytes = readFileBytes(path);
+  std::map<std::string, std::vector<std::string>> header;
+  std::size_t pos = 0, dataStart = 0;
+  std::string dataKind;
+  while (pos < bytes.size()) {
+    const auto* nl =
+        static_cast<const std::uint8_t*>(std::memchr(bytes.data() + pos, '\n', bytes.size() - pos));
+    const std::size_t end = nl ? static_cast<std::size_t>(nl - bytes.data()) : bytes.size();
+    const std::string line(bytes.begin() + static_cast<long>(pos),
+                           bytes.begin() + static_cast<long>(end));
+    pos = end + 1;
+    if (line.empty() || line[0] == '#') continue;
+    auto w = words(line);
+    if (w.empty()) continue;
+    const std::string key = w[0];
+    w.erase(w.begin());
+    if (key == "DATA") {
+      dataKind = w.empty() ? "" : w[0];
+      dataStart = pos;
+      break;
+    }
+    static const char* known[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE",      "TYPE",
+                                  "COUNT",   "WIDTH",  "HEIGHT",  "VIEWPOINT", "POINTS"};
+    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) ==
+        std::end(known))
+      throw Error(path, "is not a PCD file (unexpected header line '" + line.substr(0, 40) + "')");
+    header[key == "COLUMNS" ? "FIELDS" : key] = w;
+  }
+  if (dataKind.empty()) throw Error(path, "is not a PCD file (no DATA line)");
+  if (dataKind != "ascii" && dataKind != "binary" && dataKind != "binary_compressed")
+    throw Error(path,
+                "PCD DATA must be ascii, binary or binary_compressed, not '" + dataKind + "'");
+  for (const char* k : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS"})
+    if (header[k].empty()) throw Error(path, std::string("PCD header has no ") + k);
+  const std::size_t nFields = header["FIELDS"].size();
+  if (header["COUNT"].empty()) header["COUNT"].assign(nFields, "1");
+  if (header["SIZE"].size() != nFields || header["TYPE"].size() != nFields ||
+      header["COUNT"].size() != nFields)
+    throw Error(path, "PCD header lists " + std::to_string(nFields) +
+                          " FIELDS but SIZE/TYPE/COUNT disagree");
+  std::size_t step = 0;
+  for (std::size_t i = 0; i < nFields; ++i) {
+    std::size_t size = 0, count = 0;
+    const std::string& type = header["TYPE"][i];
+    if (!parseCount(header["SIZE"][i], size) || !parseCount(header["COUNT"][i], count) ||
+        (type != "F" && type != "I" && type != "U") ||
+        (size != 1 && size != 2 && size != 4 && size != 8))
+      throw Error(path, "PCD field '" + header["FIELDS"][i] + "' has a bad SIZE/TYPE/COUNT");
+    step += size * count;
+  }
+  std::size_t width = 0, height = 0, points = 0;
+  if (!parseCount(header["WIDTH"][0], width) || !parseCount(header["HEIGHT"][0], height) ||
+      !parseCount(header["POINTS"][0], points) || width * height != points)
+    throw Error(path, "PCD WIDTH x HEIGHT does not equal POINTS");
+  const std::size_t remaining = bytes.size() - std::min(dataStart, bytes.size());
+  if (dataKind == "binary" && remaining < points * step) {
+    throw Error(path, "PCD data is truncated: " + std::to_string(points) + " points need " +
+                          std::to_string(points * step) + " bytes, the file holds " +
+                          std::to_string(remaining));
+  }
+  if (dataKind == "binary_compressed") {
+    if (remaining < 8) throw Error(path, "PCD compressed data is truncated");
+    std::uint32_t compressed = 0, uncompressed = 0;
+    std::memcpy(&compressed, bytes.data() + dataStart, 4);
+    std::memcpy(&uncompressed, bytes.data() + dataStart + 4, 4);
+    if (compressed > remaining - 8) throw Error(path, "PCD compressed data is truncated");
+    if (uncompressed != points * step)
+      throw Error(path, "PCD compressed data does not match POINTS");
+  }
+}
+
+void validatePlyFile(const std::string& path) {
+  const auto bytes = readFileBytes(path);
+  const std::string head(
+      bytes.begin(), bytes.begin() + static_cast<long>(std::min<std::size_t>(bytes.size(), 65536)));
+  const auto endHeader = head.find("end_header");
+  if (head.rfind("ply", 0) != 0 || endHeader == std::string::npos)
+    throw Error(path, "is not a PLY file");
+  const std::size_t dataStart = head.find('\n', endHeader) + 1;
+  std::istringstream lines(head.substr(0, endHeader));
+  std::string line, format, current;
+  std::size_t vertices = 0, vertexStep = 0, elementsBeforeVertex = 0;
+  bool hasX = false, hasY = false, hasZ = false, vertexHasList = false, seenVertex = false;
+  while (std::getline(lines, line)) {
+    const auto w = words(line);
+    if (w.empty()) continue;
+    if (w[0] == "format" && w.size() >= 2) format = w[1];
+    if (w[0] == "element" && w.size() >= 3) {
+      current = w[1];
+      std::size_t n = 0;
+      if (!parseCount(w[2], n)) throw Error(path, "PLY element '" + current + "' has a bad count");
+      if (current == "vertex") {
+        vertices = n;
+        seenVertex = true;
+      } else if (!seenVertex) {
+        ++elementsBeforeVertex;
+      }
+    }
+    if (w[0] == "property" && w.size() >= 3 && current == "vertex") {
+      const bool list = w[1] == "list";
+      vertexHasList |= list;
+      if (!list) vertexStep += plyTypeSize(w[1]);
+      hasX |= w.back() == "x";
+      hasY |= w.back() == "y";
+      hasZ |= w.back() == "z";
+    }
+  }
+  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+    throw Error(path, "PLY format must be ascii, binary_little_endian or binary_big_endian");
+  if (!seenVertex) throw Error(path, "PLY file has no vertex element");
+  if (!hasX || !hasY || !hasZ) throw Error(path, "PLY vertices have no x, y, z properties");
+  // Binary vertex data of fixed-size properties that comes first in the file: check its length.
+  if (format != "ascii" && !vertexHasList && elementsBeforeVertex == 0) {
+    const std::size_t remaining = bytes.size() - std::min(dataStart, bytes.size());
+    if (remaining < vertices * vertexStep) {
+      throw Error(path, "PLY vertex data is truncated: " + std::to_string(vertices) +
+                            " vertices need " + std::to_string(vertices * vertexStep) +
+                            " bytes, the file holds " + std::to_string(remaining));
+    }
+  }
+}
+
+}  // namespace graspscope::io

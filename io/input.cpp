@@ -1,0 +1,77 @@
+// graspscope: io/input.cpp
+#include "io/input.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "engine/scene/procedural_scene.h"
+#include "io/cloud_files.h"
+#include "io/frame_loader.h"
+#include "io/npy.h"
+
+namespace graspscope::io {
+namespace fs = std::filesystem;
+
+namespace {
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return ext;
+}
+}  // namespace
+
+void attachFieldFromNpy(PointCloud& cloud, const std::string& name, const std::string& path) {
+  const NpyArray a = readNpy(path);
+  const bool column = a.shape.size() == 1 || (a.shape.size() == 2 && a.shape[1] == 1);
+  if (!column) throw Error(path, "field array is " + a.describe() + "; expected (N,) or (N, 1)");
+  if (a.shape[0] != cloud.size()) {
+    throw Error(path, "field array has " + std::to_string(a.shape[0]) +
+                          " values but the cloud has " + std::to_string(cloud.size()) + " points");
+  }
+  cloud.setField({name, a.toFloat(), false});
+}
+
+LoadedInput loadInput(const std::string& path, const InputOptions& options) {
+  LoadedInput in;
+  in.source = path;
+  if (path == kBuiltinTableTop) {
+    in.cloud = makeTableTopScene();
+  } else if (fs::is_directory(path)) {
+    FrameFiles files = frameFolderFiles(path, options.useWorkspaceMask);
+    files.label = options.labelPath;
+    RgbdFrame frame = loadFrame(files);
+    BackProjection bp = backProject(frame);
+    in.cloud = std::move(bp.cloud);
+    in.pixelIndex = std::move(bp.pixelIndex);
+    in.frame = std::move(frame);
+  } else {
+    if (!fs::exists(path)) throw Error(path, "no such file or folder");
+    const std::string ext = lowerExtension(path);
+    if (ext == ".ply") {
+      in.cloud = readPly(path);
+    } else if (ext == ".pcd") {
+      in.cloud = readPcd(path);
+    } else if (ext == ".npy") {
+      in.cloud = readNpyCloud(path);
+    } else {
+      throw Error(path, "unknown input type '" + ext +
+                            "': expected a frame folder, a .ply, .pcd or .npy cloud, or " +
+                            kBuiltinTableTop);
+    }
+    if (!options.labelPath.empty())
+      throw Error(options.labelPath, "--label applies to frame folders only");
+    if (options.dropNonFinite) {
+      dropNonFinite(in.cloud);
+    } else {
+      requireFinite(in.cloud, path);
+    }
+    if (in.cloud.empty()) throw Error(path, "has no finite points");
+    if (!in.cloud.field("height")) addHeightField(in.cloud);
+  }
+  for (const auto& [name, file] : options.fields)
+    attachFieldFromNpy(in.cloud, name, file);
+  return in;
+}
+
+}  // namespace graspscope::io

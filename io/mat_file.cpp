@@ -1,0 +1,211 @@
+// graspscope: io/mat_file.cpp
+#include "io/mat_file.h"
+
+#include <matio.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "io/atomic_file.h"
+
+namespace graspscope::io {
+namespace {
+
+template <class T>
+void copyAs(const matvar_t* var, std::size_t n, std::vector<double>& out) {
+  const T* p = static_cast<const T*>(var->data);
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = static_cast<double>(p[i]);
+}
+
+MatClass classOf(matio_classes c) {
+  switch (c) {
+    case MAT_C_DOUBLE:
+      return MatClass::Double;
+    case MAT_C_SINGLE:
+      return MatClass::Single;
+    case MAT_C_INT32:
+      return MatClass::Int32;
+    case MAT_C_INT64:
+      return MatClass::Int64;
+    case MAT_C_UINT8:
+      return MatClass::UInt8;
+    case MAT_C_UINT16:
+      return MatClass::UInt16;
+    default:
+      return MatClass::Other;
+  }
+}
+
+const char* className(MatClass c) {
+  switch (c) {
+    case MatClass::Double:
+      return "double";
+    case MatClass::Single:
+      return "single";
+    case MatClass::Int32:
+      return "int32";
+    case MatClass::Int64:
+      return "int64";
+    case MatClass::UInt8:
+      return "uint8";
+    case MatClass::UInt16:
+      return "uint16";
+    default:
+      return "other";
+  }
+}
+
+}  // namespace
+
+std::string MatArray::describe() const {
+  std::string s;
+  for (std::size_t i = 0; i < dims.size(); ++i)
+    s += (i ? "x" : "") + std::to_string(dims[i]);
+  return s + " " + className(storedAs);
+}
+
+struct MatFile::Impl {
+  mat_t* mat = nullptr;
+};
+
+MatFile::MatFile(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
+  requireFile(path);
+  impl_->mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
+  if (!impl_->mat) throw Error(path, "is not a readable MATLAB .mat file");
+}
+
+MatFile::~MatFile() {
+  if (impl_->mat) Mat_Close(impl_->mat);
+}
+
+bool MatFile::has(const std::string& name) const {
+  matvar_t* info = Mat_VarReadInfo(impl_->mat, name.c_str());
+  const bool found = info != nullptr;
+  if (info) Mat_VarFree(info);
+  return found;
+}
+
+MatArray MatFile::get(const std::string& name) const {
+  matvar_t* var = Mat_VarRead(impl_->mat, name.c_str());
+  if (!var) throw Error(path_, "has no variable '" + name + "'");
+  MatArray a;
+  a.storedAs = classOf(var->class_type);
+  for (int i = 0; i < var->rank; ++i)
+    a.dims.push_back(var->dims[i]);
+  std::size_t n = 1;
+  for (auto d : a.dims)
+    n *= d;
+  const bool numeric = var->data != nullptr && !var->isComplex;
+  switch (numeric ? var->class_type : MAT_C_EMPTY) {
+    case MAT_C_DOUBLE:
+      copyAs<double>(var, n, a.values);
+      break;
+    case MAT_C_SINGLE:
+      copyAs<float>(var, n, a.values);
+      break;
+    case MAT_C_INT8:
+      copyAs<std::int8_t>(var, n, a.values);
+      break;
+    case MAT_C_UINT8:
+      copyAs<std::uint8_t>(var, n, a.values);
+      break;
+    case MAT_C_INT16:
+      copyAs<std::int16_t>(var, n, a.values);
+      break;
+    case MAT_C_UINT16:
+      copyAs<std::uint16_t>(var, n, a.values);
+      break;
+    case MAT_C_INT32:
+      copyAs<std::int32_t>(var, n, a.values);
+      break;
+    case MAT_C_UINT32:
+      copyAs<std::uint32_t>(var, n, a.values);
+      break;
+    case MAT_C_INT64:
+      copyAs<std::int64_t>(var, n, a.values);
+      break;
+    case MAT_C_UINT64:
+      copyAs<std::uint64_t>(var, n, a.values);
+      break;
+    default:
+      Mat_VarFree(var);
+      throw Error(path_, "variable '" + name + "' is not a real numeric array");
+  }
+  Mat_VarFree(var);
+  return a;
+}
+
+void writeMat(const std::string& path, const std::vector<MatVariable>& variables) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  std::error_code ec;
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
+  mat_t* mat = Mat_CreateVer(tmp.c_str(), nullptr, MAT_FT_MAT5);
+  if (!mat) throw Error(path, "cannot create MAT file");
+  for (const auto& v : variables) {
+    std::vector<size_t> dims(v.array.dims.begin(), v.array.dims.end());
+    std::vector<std::uint8_t> buffer;
+    matio_classes cls = MAT_C_DOUBLE;
+    matio_types type = MAT_T_DOUBLE;
+    const std::size_t n = v.array.values.size();
+    auto fill = [&](auto tag) {
+      using T = decltype(tag);
+      buffer.resize(n * sizeof(T));
+      for (std::size_t i = 0; i < n; ++i) {
+        const T x = static_cast<T>(v.array.values[i]);
+        std::memcpy(&buffer[i * sizeof(T)], &x, sizeof(T));
+      }
+    };
+    switch (v.array.storedAs) {
+      case MatClass::Single:
+        cls = MAT_C_SINGLE;
+        type = MAT_T_SINGLE;
+        fill(float{});
+        break;
+      case MatClass::Int32:
+        cls = MAT_C_INT32;
+        type = MAT_T_INT32;
+        fill(std::int32_t{});
+        break;
+      case MatClass::Int64:
+        cls = MAT_C_INT64;
+        type = MAT_T_INT64;
+        fill(std::int64_t{});
+        break;
+      case MatClass::UInt8:
+        cls = MAT_C_UINT8;
+        type = MAT_T_UINT8;
+        fill(std::uint8_t{});
+        break;
+      case MatClass::UInt16:
+        cls = MAT_C_UINT16;
+        type = MAT_T_UINT16;
+        fill(std::uint16_t{});
+        break;
+      default:
+        fill(double{});
+        break;
+    }
+    matvar_t* var = Mat_VarCreate(v.name.c_str(), cls, type, static_cast<int>(dims.size()),
+                                  dims.data(), buffer.data(), 0);
+    const bool ok = var && Mat_VarWrite(mat, var, MAT_COMPRESSION_NONE) == 0;
+    if (var) Mat_VarFree(var);
+    if (!ok) {
+      Mat_Close(mat);
+      std::remove(tmp.c_str());
+      throw Error(path, "cannot write variable '" + v.name + "'");
+    }
+  }
+  Mat_Close(mat);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw Error(path, "cannot replace file");
+  }
+}
+
+}  // namespace graspscope::io

@@ -1,0 +1,108 @@
+// graspscope: io/view_spec_json.cpp
+#include "io/view_spec_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/error.h"
+#include "io/atomic_file.h"
+
+namespace graspscope::io {
+using nlohmann::json;
+
+namespace {
+
+json vec(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+
+Eigen::Vector3d readVec(const json& j, const char* key, const Eigen::Vector3d& fallback,
+                        const std::string& source) {
+  if (!j.contains(key)) return fallback;
+  const json& a = j.at(key);
+  if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() || !a[2].is_number())
+    throw Error(source, std::string("view spec '") + key + "' must be an array of 3 numbers");
+  return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+}
+
+double readNumber(const json& j, const char* key, double fallback, const std::string& source) {
+  if (!j.contains(key)) return fallback;
+  if (!j.at(key).is_number())
+    throw Error(source, std::string("view spec '") + key + "' must be a number");
+  return j.at(key).get<double>();
+}
+
+}  // namespace
+
+std::string viewSpecToJson(const ViewSpec& v) {
+  json j;
+  j["version"] = 1;
+  j["eye"] = vec(v.eye);
+  j["target"] = vec(v.target);
+  j["up"] = vec(v.up);
+  j["fov_y_deg"] = v.fovYDeg;
+  j["width"] = v.width;
+  j["height"] = v.height;
+  j["near"] = v.zNear;
+  j["far"] = v.zFar;
+  if (v.intrinsics) {
+    j["intrinsics"] = {{"fx", v.intrinsics->fx},
+                       {"fy", v.intrinsics->fy},
+                       {"cx", v.intrinsics->cx},
+                       {"cy", v.intrinsics->cy}};
+  }
+  return j.dump(2) + "\n";
+}
+
+ViewSpec viewSpecFromJson(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(source, std::string("is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw Error(source, "view spec must be a JSON object");
+  if (j.contains("version") && j["version"] != 1)
+    throw Error(source, "unsupported view spec version " + j["version"].dump());
+  ViewSpec v;
+  v.eye = readVec(j, "eye", v.eye, source);
+  v.target = readVec(j, "target", v.target, source);
+  v.up = readVec(j, "up", v.up, source);
+  v.fovYDeg = readNumber(j, "fov_y_deg", v.fovYDeg, source);
+  if (!j.contains("width") || !j.contains("height"))
+    throw Error(source, "view spec needs 'width' and 'height'");
+  v.width = static_cast<int>(readNumber(j, "width", v.width, source));
+  v.height = static_cast<int>(readNumber(j, "height", v.height, source));
+  v.zNear = readNumber(j, "near", v.zNear, source);
+  v.zFar = readNumber(j, "far", v.zFar, source);
+  if (j.contains("intrinsics")) {
+    const json& k = j["intrinsics"];
+    PinholeIntrinsics in;
+    in.fx = readNumber(k, "fx", 0, source);
+    in.fy = readNumber(k, "fy", 0, source);
+    in.cx = readNumber(k, "cx", 0, source);
+    in.cy = readNumber(k, "cy", 0, source);
+    in.width = v.width;
+    in.height = v.height;
+    if (!(in.fx > 0 && in.fy > 0))
+      throw Error(source, "view spec intrinsics need positive fx and fy");
+    v.intrinsics = in;
+  }
+  if (v.width <= 0 || v.height <= 0 || v.width > 16384 || v.height > 16384)
+    throw Error(source, "view spec width/height must be between 1 and 16384");
+  if (!(v.zNear > 0 && v.zFar > v.zNear)) throw Error(source, "view spec needs 0 < near < far");
+  if ((v.target - v.eye).norm() < 1e-12) throw Error(source, "view spec eye and target coincide");
+  if (!(v.fovYDeg > 0 && v.fovYDeg < 180))
+    throw Error(source, "view spec fov_y_deg must be in (0, 180)");
+  return v;
+}
+
+ViewSpec readViewSpec(const std::string& path) {
+  const auto bytes = readFileBytes(path);
+  return viewSpecFromJson(std::string(bytes.begin(), bytes.end()), path);
+}
+
+void writeViewSpec(const std::string& path, const ViewSpec& view) {
+  writeFileAtomic(path, viewSpecToJson(view));
+}
+
+}  // namespace graspscope::io

@@ -1,0 +1,22 @@
+// graspscope: io/view_spec_json.h
+#pragma once
+
+#include <string>
+
+#include "engine/camera/view_spec.h"
+
+namespace graspscope::io {
+
+/// A view spec as JSON text:
+/// {"version": 1, "eye": [x,y,z], "target": [x,y,z], "up": [x,y,z], "fov_y_deg": f,
+///  "width": W, "height": H, "near": n, "far": f,
+///  "intrinsics": {"fx": .., "fy": .., "cx": .., "cy": ..}}   (intrinsics optional)
+std::string viewSpecToJson(const ViewSpec& view);
+/// Parses JSON text; `source` names it in errors. Missing keys keep ViewSpec's defaults
+/// except width and height, which are required.
+ViewSpec viewSpecFromJson(const std::string& text, const std::string& source);
+
+ViewSpec readViewSpec(const std::string& path);
+void writeViewSpec(const std::string& path, const ViewSpec& view);
+
+}  // namespace graspscope::io
