@@ -1,0 +1,65 @@
+// graspscope: viewer/render/backend.h
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "engine/color/colormap.h"
+#include "engine/image/image.h"
+
+namespace graspscope::render {
+
+/// A GPU buffer owned by a backend; 0 means "none".
+using BufferHandle = std::uint32_t;
+
+/// How a point draw colours its points.
+enum class PointColorMode { Rgb = 0, Scalar = 1, Uniform = 2, Categorical = 3 };
+
+/// One draw of a point set from buffers already on the GPU.
+struct PointDraw {
+  BufferHandle positions = 0;  ///< 3 floats per point.
+  BufferHandle colors = 0;     ///< 3 unsigned bytes per point (Rgb mode).
+  BufferHandle scalars = 0;    ///< 1 float per point (Scalar and Categorical modes).
+  std::size_t count = 0;
+  PointColorMode mode = PointColorMode::Uniform;
+  ColormapId colormap = ColormapId::Viridis;
+  ValueRange range;
+  float pointSize = 2.f;
+  bool round = true;
+  Eigen::Vector3f uniformColor{0.8f, 0.8f, 0.8f};
+};
+
+/// What a backend has done: lets tests prove that a colour change uploads no geometry.
+struct BackendCounters {
+  std::size_t buffersCreated = 0;
+  std::size_t bytesUploaded = 0;
+  std::size_t pointDraws = 0;
+  std::size_t frames = 0;
+};
+
+/// The drawing primitives the Renderer needs, with an OpenGL implementation and a mock that
+/// only records (so renderer logic is testable on machines without any GL).
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual BufferHandle createBuffer(const void* data, std::size_t bytes) = 0;
+  virtual void destroyBuffer(BufferHandle buffer) = 0;
+  /// Binds an offscreen target of this size and clears it.
+  virtual void beginFrame(int width, int height, const Eigen::Vector3f& background) = 0;
+  virtual void drawPoints(const PointDraw& draw, const Eigen::Matrix4f& viewProjection) = 0;
+  /// Waits until the GPU has finished the frame (for honest timings).
+  virtual void finish() = 0;
+  /// The current target's pixels, rows top to bottom.
+  virtual ImageRgba8 readPixels() = 0;
+  virtual std::string name() const = 0;
+  virtual BackendCounters counters() const = 0;
+};
+
+/// The OpenGL 3.3 backend; needs a current context and compiles every shader program.
+std::unique_ptr<Backend> createGlBackend();
+/// A backend that records calls and returns blank images.
+std::unique_ptr<Backend> createMockBackend();
+
+}  // namespace graspscope::render

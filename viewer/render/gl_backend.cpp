@@ -1,0 +1,193 @@
+// graspscope: viewer/render/gl_backend.cpp
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <array>
+#include <cstring>
+#include <map>
+#include <memory>
+
+#include "engine/core/error.h"
+#include "viewer/render/backend.h"
+#include "viewer/render/shader_program.h"
+
+namespace graspscope::render {
+namespace {
+
+class GlBackend final : public Backend {
+ public:
+  GlBackend() {
+    points_ = std::make_unique<ShaderProgram>("points.vert.glsl", "points.frag.glsl");
+    glGenVertexArrays(1, &vao_);
+  }
+
+  ~GlBackend() override {
+    for (auto& [id, tex] : colormapTextures_)
+      glDeleteTextures(1, &tex);
+    for (auto b : buffers_)
+      glDeleteBuffers(1, &b);
+    if (vao_) glDeleteVertexArrays(1, &vao_);
+    releaseTarget();
+  }
+
+  BufferHandle createBuffer(const void* data, std::size_t bytes) override {
+    GLuint buffer = 0;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    buffers_.push_back(buffer);
+    ++counters_.buffersCreated;
+    counters_.bytesUploaded += bytes;
+    return buffer;
+  }
+
+  void destroyBuffer(BufferHandle buffer) override {
+    if (!buffer) return;
+    const GLuint b = buffer;
+    glDeleteBuffers(1, &b);
+    std::erase(buffers_, buffer);
+  }
+
+  void beginFrame(int width, int height, const Eigen::Vector3f& bg) override {
+    ensureTarget(width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width, height);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_MULTISAMPLE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClearColor(bg.x(), bg.y(), bg.z(), 1.f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ++counters_.frames;
+  }
+
+  void drawPoints(const PointDraw& d, const Eigen::Matrix4f& viewProjection) override {
+    if (d.count == 0 || !d.positions) return;
+    glUseProgram(points_->id());
+    glBindVertexArray(vao_);
+    bindAttribute(0, d.positions, 3, GL_FLOAT, GL_FALSE);
+    if (d.colors) {
+      bindAttribute(1, d.colors, 3, GL_UNSIGNED_BYTE, GL_TRUE);
+    } else {
+      glDisableVertexAttribArray(1);
+      glVertexAttrib3f(1, 0.8f, 0.8f, 0.8f);
+    }
+    if (d.scalars) {
+      bindAttribute(2, d.scalars, 1, GL_FLOAT, GL_FALSE);
+    } else {
+      glDisableVertexAttribArray(2);
+      glVertexAttrib1f(2, 0.f);
+    }
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glUniformMatrix4fv(points_->uniform("u_view_proj"), 1, GL_FALSE, viewProjection.data());
+    glUniform1f(points_->uniform("u_point_size"), d.pointSize);
+    glUniform1i(points_->uniform("u_color_mode"), static_cast<int>(d.mode));
+    glUniform2f(points_->uniform("u_range"), d.range.min, d.range.max);
+    glUniform3f(points_->uniform("u_uniform_color"), d.uniformColor.x(), d.uniformColor.y(),
+                d.uniformColor.z());
+    glUniform3f(points_->uniform("u_nan_color"), 0.5f, 0.5f, 0.5f);
+    glUniform1i(points_->uniform("u_round"), d.round ? 1 : 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, colormapTexture(d.colormap));
+    glUniform1i(points_->uniform("u_colormap"), 0);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(d.count));
+    glBindVertexArray(0);
+    ++counters_.pointDraws;
+  }
+
+  void finish() override { glFinish(); }
+
+  ImageRgba8 readPixels() override {
+    ImageRgba8 image(width_, height_);
+    std::vector<std::uint8_t> raw(image.pixels.size());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+    const std::size_t row = static_cast<std::size_t>(width_) * 4;
+    for (int y = 0; y < height_; ++y)  // OpenGL's rows run bottom to top
+      std::memcpy(&image.pixels[y * row], &raw[(height_ - 1 - y) * row], row);
+    return image;
+  }
+
+  std::string name() const override { return "opengl"; }
+  BackendCounters counters() const override { return counters_; }
+
+ private:
+  void bindAttribute(GLuint index, BufferHandle buffer, GLint size, GLenum type, GLboolean norm) {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, size, type, norm, 0, nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+  }
+
+  GLuint colormapTexture(ColormapId id) {
+    auto it = colormapTextures_.find(id);
+    if (it != colormapTextures_.end()) return it->second;
+    const auto& table = colormap(id).table();
+    std::vector<float> texels(Colormap::kSize * 4);
+    for (int i = 0; i < Colormap::kSize; ++i) {
+      for (int c = 0; c < 3; ++c)
+        texels[4 * i + c] = table[i][c];
+      texels[4 * i + 3] = 1.f;
+    }
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, Colormap::kSize, 1, 0, GL_RGBA, GL_FLOAT,
+                 texels.data());
+    const GLint filter = colormap(id).categorical() ? GL_NEAREST : GL_LINEAR;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    colormapTextures_[id] = tex;
+    return tex;
+  }
+
+  void ensureTarget(int width, int height) {
+    if (fbo_ && width == width_ && height == height_) return;
+    releaseTarget();
+    width_ = width;
+    height_ = height;
+    glGenFramebuffers(1, &fbo_);
+    glGenRenderbuffers(1, &color_);
+    glGenRenderbuffers(1, &depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error("cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
+                  " framebuffer (too large for this GL driver?)");
+  }
+
+  void releaseTarget() {
+    if (fbo_) glDeleteFramebuffers(1, &fbo_);
+    if (color_) glDeleteRenderbuffers(1, &color_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    fbo_ = color_ = depth_ = 0;
+  }
+
+  std::unique_ptr<ShaderProgram> points_;
+  GLuint vao_ = 0, fbo_ = 0, color_ = 0, depth_ = 0;
+  int width_ = 0, height_ = 0;
+  std::vector<BufferHandle> buffers_;
+  std::map<ColormapId, GLuint> colormapTextures_;
+  BackendCounters counters_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> createGlBackend() {
+  return std::make_unique<GlBackend>();
+}
+
+}  // namespace graspscope::render

@@ -1,0 +1,47 @@
+// graspscope: viewer/render/renderer.h
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "engine/camera/view_spec.h"
+#include "engine/cloud/point_cloud.h"
+#include "engine/scene/point_style.h"
+#include "viewer/render/backend.h"
+
+namespace graspscope::render {
+
+/// Draws a scene through a Backend. Knows nothing of windows or UI: the window and the
+/// headless PNG path call the same draw(), which is why a PNG equals what a person sees.
+/// Geometry is uploaded once per setCloud(); each field's values once on first use; styles,
+/// colormaps, ranges and cameras only change uniforms.
+class Renderer {
+ public:
+  explicit Renderer(Backend& backend) : backend_(backend) {}
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Uploads positions and colours of `cloud` and forgets cached fields. The cloud must
+  /// outlive the draws (fields are uploaded lazily from it).
+  void setCloud(const PointCloud& cloud);
+  /// Drops the cached GPU copy of one field after its values changed.
+  void invalidateField(const std::string& name);
+
+  /// Clears a width×height target to the background and draws the cloud as styled.
+  void draw(const ResolvedPointStyle& style, const ViewSpec& view,
+            const Eigen::Vector3f& background);
+
+  Backend& backend() { return backend_; }
+
+ private:
+  BufferHandle fieldBuffer(const ScalarField& field);
+  void release();
+
+  Backend& backend_;
+  const PointCloud* cloud_ = nullptr;
+  BufferHandle positions_ = 0, colors_ = 0;
+  std::map<std::string, BufferHandle> fields_;
+};
+
+}  // namespace graspscope::render
