@@ -1,0 +1,13 @@
+# app: the one thin CLI, build/bin/graspscope.
+add_library(graspscope_cli STATIC
+  cli_support.cpp
+  render_verb.cpp
+  info_verb.cpp
+  huge_pages.cpp
+)
+target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_viewer CLI11::CLI11)
+graspscope_warnings(graspscope_cli)
+
+add_executable(graspscope main.cpp)
+target_link_libraries(graspscope PRIVATE graspscope_cli)
+graspscope_warnings(graspscope)

@@ -1,0 +1,89 @@
+// graspscope: app/cli_support.cpp
+#include "app/cli_support.h"
+
+#include <cstdlib>
+
+#include "engine/core/error.h"
+
+namespace graspscope::app {
+namespace {
+
+bool parseFloat(const std::string& s, float& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtof(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+}  // namespace
+
+ValueRange parseRange(const std::string& text, const std::string& option) {
+  const auto colon = text.find(':');
+  ValueRange r;
+  if (colon == std::string::npos || !parseFloat(text.substr(0, colon), r.min) ||
+      !parseFloat(text.substr(colon + 1), r.max) || !(r.min < r.max)) {
+    throw Error(option + " expects MIN:MAX with MIN < MAX, got '" + text + "'");
+  }
+  return r;
+}
+
+Eigen::Vector3f parseColor(const std::string& text, const std::string& option) {
+  if (text == "white") return {1, 1, 1};
+  if (text == "black") return {0, 0, 0};
+  if (text.size() == 7 && text[0] == '#') {
+    const unsigned long v = std::strtoul(text.c_str() + 1, nullptr, 16);
+    return Eigen::Vector3f(float((v >> 16) & 255), float((v >> 8) & 255), float(v & 255)) / 255.f;
+  }
+  Eigen::Vector3f c;
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const auto comma = text.find(',', start);
+    const std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    float v = 0;
+    if (!parseFloat(part, v) || v < 0 || v > 255 || (i < 2 && comma == std::string::npos))
+      throw Error(option + " expects R,G,B (0-255), white, black or #rrggbb; got '" + text + "'");
+    c[i] = v / 255.f;
+    start = comma + 1;
+  }
+  return c;
+}
+
+ColormapId parseColormap(const std::string& name) {
+  if (auto id = colormapFromName(name)) return *id;
+  std::string names;
+  for (auto n : colormapNames())
+    names += (names.empty() ? "" : ", ") + std::string(n);
+  throw Error("unknown colormap '" + name + "' (choices: " + names + ")");
+}
+
+void InputFlags::add(CLI::App& verb) {
+  verb.add_option(
+          "INPUT", input,
+          "Frame folder (color.png, depth.png, meta.mat[, workspace_mask.png]), a .ply/.pcd/.npy "
+          "cloud, or builtin:tabletop")
+      ->required();
+  verb.add_option("--label", label,
+                  "Label image of a frame folder (0 = background, v = model id + 1)");
+  verb.add_flag("--no-mask", noMask, "Ignore the frame folder's workspace_mask.png");
+  verb.add_flag("--drop-nan", dropNan,
+                "Remove NaN/inf points of a cloud file instead of refusing it");
+  verb.add_option("--field", fields,
+                  "Attach a per-point field NAME=FILE.npy ((N,) or (N,1), one value per point)");
+}
+
+io::InputOptions InputFlags::options() const {
+  io::InputOptions o;
+  o.labelPath = label;
+  o.useWorkspaceMask = !noMask;
+  o.dropNonFinite = dropNan;
+  for (const auto& f : fields) {
+    const auto eq = f.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == f.size())
+      throw Error("--field expects NAME=FILE.npy, got '" + f + "'");
+    o.fields.emplace_back(f.substr(0, eq), f.substr(eq + 1));
+  }
+  return o;
+}
+
+}  // namespace graspscope::app

@@ -1,0 +1,32 @@
+// graspscope: app/cli_support.h — small parsers shared by the verbs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "engine/cloud/point_cloud.h"
+#include "engine/color/colormap.h"
+#include "io/input.h"
+
+namespace graspscope::app {
+
+/// "0:1" → {0, 1}; throws graspscope::Error for anything else.
+ValueRange parseRange(const std::string& text, const std::string& option);
+/// "R,G,B" (0–255), "white", "black" or "#rrggbb" → linear [0, 1] colour.
+Eigen::Vector3f parseColor(const std::string& text, const std::string& option);
+/// The colormap called `name`; throws graspscope::Error listing the choices.
+ColormapId parseColormap(const std::string& name);
+
+/// The options every verb that loads an INPUT shares: --label, --no-mask, --drop-nan, --field.
+struct InputFlags {
+  std::string input;
+  std::string label;
+  bool noMask = false;
+  bool dropNan = false;
+  std::vector<std::string> fields;  ///< NAME=FILE.npy
+
+  void add(CLI::App& verb);
+  io::InputOptions options() const;
+};
+
+}  // namespace graspscope::app

@@ -1,0 +1,11 @@
+// graspscope: app/verbs.h — each verb registers its subcommand and runs from its callback.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace graspscope::app {
+
+void addRenderVerb(CLI::App& root);
+void addInfoVerb(CLI::App& root);
+
+}  // namespace graspscope::app
