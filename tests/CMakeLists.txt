@@ -1,0 +1,47 @@
+# tests: GoogleTest via CTest in three tiers (labels engine, render, app).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(graspscope_test_support STATIC
+  support/test_paths.cpp
+  support/image_compare.cpp
+  support/cli_runner.cpp
+  support/frame_fixtures.cpp
+)
+target_include_directories(graspscope_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(graspscope_test_support PUBLIC graspscope_io GTest::gtest)
+target_compile_definitions(graspscope_test_support PUBLIC
+  GRASPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}"
+  GRASPSCOPE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  GRASPSCOPE_CLI_BINARY="$<TARGET_FILE:graspscope>")
+
+# engine tier: algorithms, io and renderer logic on the mock backend; no GL context at all.
+add_executable(graspscope_engine_tests
+  engine/colormap_test.cpp
+  engine/view_spec_test.cpp
+  engine/back_projection_test.cpp
+  engine/point_cloud_test.cpp
+  engine/renderer_mock_test.cpp
+  engine/npy_test.cpp
+  engine/frame_io_test.cpp
+  engine/cloud_files_test.cpp
+  engine/view_spec_json_test.cpp
+)
+target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render GTest::gtest_main)
+gtest_discover_tests(graspscope_engine_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
+
+# render tier: EGL (Mesa llvmpipe in CI), golden PNGs through the one tolerance helper.
+add_executable(graspscope_render_tests
+  render/shader_compile_test.cpp
+  render/golden_render_test.cpp
+  render/sensor_parity_test.cpp
+)
+target_link_libraries(graspscope_render_tests PRIVATE graspscope_test_support graspscope_viewer GTest::gtest_main)
+gtest_discover_tests(graspscope_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# app tier: build/bin/graspscope end to end on real files.
+add_executable(graspscope_app_tests app/cli_test.cpp)
+target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support GTest::gtest_main)
+add_dependencies(graspscope_app_tests graspscope)
+gtest_discover_tests(graspscope_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)

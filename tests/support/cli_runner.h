@@ -1,0 +1,18 @@
+// graspscope: tests/support/cli_runner.h
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace graspscope::test {
+
+/// What a CLI run printed and how it ended.
+struct CliResult {
+  int exitCode = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs build/bin/graspscope with `args` (each shell-quoted) and captures its output.
+CliResult runCli(const std::vector<std::string>& args);
+
+}  // namespace graspscope::test
