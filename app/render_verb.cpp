@@ -57,7 +57,7 @@ ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in, bool& sen
     view = sensorView(in.frame->intrinsics);
     sensor = true;
   } else if (kind == "orbit") {
-    view = orbitView(in.cloud.robustBounds(), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
+    view = orbitView(in.cloud.frameAlignedBounds(), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
                      o.width ? o.width : 1280, o.height ? o.height : 720);
   } else {
     view = io::readViewSpec(kind);
@@ -134,7 +134,7 @@ void addRenderVerb(CLI::App& root) {
       "sensor (the frame's own camera: pixel-aligned with color.png), orbit, or a view "
       "JSON file (default: sensor for frames, orbit for clouds)");
   verb->add_option("--point-size", o->pointSize,
-                   "Point sprite diameter in pixels (default: 1 in sensor view, 2 otherwise)");
+                   "Point sprite diameter in pixels (default: 1 per depth pixel in sensor view, else from the point density)");
   verb->add_option("--width", o->width, "Image width (default: the frame's, or 1280)");
   verb->add_option("--height", o->height, "Image height (default: the frame's, or 720)");
   verb->add_option("--azimuth", o->azimuth,

@@ -29,7 +29,7 @@ ViewSpec sensorView(const PinholeIntrinsics& intrinsics) {
   return v;
 }
 
-ViewSpec orbitView(const Aabb& bounds, const CloudFrame& frame, const OrbitParams& orbit, int width,
+ViewSpec orbitView(const OrientedBox& box, const CloudFrame& frame, const OrbitParams& orbit, int width,
                    int height) {
   ViewSpec v;
   v.width = width;
@@ -40,17 +40,56 @@ ViewSpec orbitView(const Aabb& bounds, const CloudFrame& frame, const OrbitParam
   const Eigen::Vector3d side = up.cross(front);
   const double az = orbit.azimuthDeg * M_PI / 180.0, el = orbit.elevationDeg * M_PI / 180.0;
   const Eigen::Vector3d dir =
-      (std::cos(el) * (std::cos(az) * front + std::sin(az) * side) + std::sin(el) * up)
-          .normalized();
-  const Eigen::Vector3d center = bounds.center().cast<double>();
-  const double radius = std::max(0.5 * bounds.extent().cast<double>().norm(), 1e-3);
-  const double halfFov = 0.5 * v.fovYDeg * M_PI / 180.0 *
-                         std::min(1.0, static_cast<double>(width) / std::max(height, 1));
-  const double distance = orbit.distanceScale * radius / std::tan(halfFov);
-  v.target = center;
-  v.eye = center + distance * dir;
+      (std::cos(el) * (std::cos(az) * front + std::sin(az) * side) + std::sin(el) * up).normalized();
+  Eigen::Vector3d center = box.center.cast<double>();
   v.up = up;
-  fitDepthRange(v, bounds);
+  const double radius = std::max(static_cast<double>(box.radius()), 1e-3);
+  // Perspective makes a box's near corners spread further than its far ones, so a view aimed
+  // at the box centre leaves one margin wide open. Alternate: find the smallest distance at
+  // which all corners fit inside 4 % margins (bisection), then pan so that the projected
+  // corners are centred; three rounds converge to well under a pixel.
+  const auto placeAt = [&](double distance) {
+    v.target = center;
+    v.eye = center + distance * dir;
+  };
+  const auto projectedBounds = [&](Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
+    lo = Eigen::Vector2d::Constant(1e30);
+    hi = Eigen::Vector2d::Constant(-1e30);
+    for (const auto& c : box.corners()) {
+      const auto px = projectToPixel(v, c.cast<double>());
+      if (!px) return false;
+      lo = lo.cwiseMin(*px);
+      hi = hi.cwiseMax(*px);
+    }
+    return true;
+  };
+  const auto fits = [&](double distance) {
+    placeAt(distance);
+    for (const auto& c : box.corners())
+      if ((worldToCamera(v) * c.cast<double>().homogeneous()).z() <= 1e-6) return false;
+    Eigen::Vector2d lo, hi;
+    return projectedBounds(lo, hi) && lo.x() >= 0.04 * width && hi.x() <= 0.96 * width &&
+           lo.y() >= 0.04 * height && hi.y() <= 0.96 * height;
+  };
+  double distance = 3 * radius;
+  for (int round = 0; round < 3; ++round) {
+    double lo = 0.2 * radius, hi = 50.0 * radius;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (fits(mid) ? hi : lo) = mid;
+    }
+    distance = hi;
+    placeAt(distance);
+    Eigen::Vector2d pLo, pHi;
+    if (!projectedBounds(pLo, pHi)) break;
+    const PinholeIntrinsics k = effectiveIntrinsics(v);
+    const Eigen::Vector2d offset = 0.5 * (pLo + pHi) - Eigen::Vector2d(k.cx, k.cy);
+    const Eigen::Matrix4d m = worldToCamera(v);
+    const Eigen::Vector3d camX = m.block<1, 3>(0, 0).transpose(), camY = m.block<1, 3>(1, 0).transpose();
+    center += camX * (offset.x() * distance / k.fx) + camY * (offset.y() * distance / k.fy);
+  }
+  placeAt(orbit.distanceScale * distance);
+  fitDepthRange(v, box);
   return v;
 }
 
@@ -119,14 +158,11 @@ ViewSpec resizeView(const ViewSpec& view, int width, int height) {
   return v;
 }
 
-void fitDepthRange(ViewSpec& view, const Aabb& bounds) {
+void fitDepthRange(ViewSpec& view, const OrientedBox& box) {
   const Eigen::Matrix4d m = worldToCamera(view);
   double zmin = 1e30, zmax = -1e30;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d corner((i & 1 ? bounds.max : bounds.min).x(),
-                                 (i & 2 ? bounds.max : bounds.min).y(),
-                                 (i & 4 ? bounds.max : bounds.min).z());
-    const double z = (m * corner.homogeneous()).z();
+  for (const auto& c : box.corners()) {
+    const double z = (m * c.cast<double>().homogeneous()).z();
     zmin = std::min(zmin, z);
     zmax = std::max(zmax, z);
   }

@@ -6,6 +6,7 @@
 
 #include "engine/camera/pinhole.h"
 #include "engine/cloud/point_cloud.h"
+#include "engine/geometry/oriented_box.h"
 
 namespace graspscope {
 
@@ -36,8 +37,10 @@ struct OrbitParams {
 /// render overlays the colour image pixel for pixel.
 ViewSpec sensorView(const PinholeIntrinsics& intrinsics);
 
-/// A perspective view that frames `bounds`, placed by `orbit` around `frame`'s up axis.
-ViewSpec orbitView(const Aabb& bounds, const CloudFrame& frame, const OrbitParams& orbit, int width,
+/// A perspective view looking at `box` from the direction `orbit` gives around `frame`'s up
+/// axis, at the distance where every corner of the box just fits the image (4 % margins),
+/// times orbit.distanceScale.
+ViewSpec orbitView(const OrientedBox& box, const CloudFrame& frame, const OrbitParams& orbit, int width,
                    int height);
 
 /// The intrinsics a view projects with (its own, or derived from fovYDeg and the image size).
@@ -60,7 +63,7 @@ std::optional<Eigen::Vector2d> projectToPixel(const ViewSpec& view, const Eigen:
 /// a field-of-view camera keeps its vertical field of view.
 ViewSpec resizeView(const ViewSpec& view, int width, int height);
 
-/// Near and far planes that enclose `bounds` seen from `view` (with margins).
-void fitDepthRange(ViewSpec& view, const Aabb& bounds);
+/// Near and far planes that enclose `box` seen from `view` (with margins).
+void fitDepthRange(ViewSpec& view, const OrientedBox& box);
 
 }  // namespace graspscope

@@ -1,6 +1,8 @@
 // graspscope: engine/cloud/point_cloud.cpp
 #include "engine/cloud/point_cloud.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -62,6 +64,23 @@ Aabb PointCloud::robustBounds(float lo, float hi) const {
     box.min[a] = at(lo);
     box.max[a] = at(hi);
   }
+  return box;
+}
+
+OrientedBox PointCloud::frameAlignedBounds(float lo, float hi) const {
+  OrientedBox box;
+  if (positions.empty()) return box;
+  const Eigen::Vector3f up = frame.up.normalized();
+  const Eigen::Vector3f front = (frame.front - frame.front.dot(up) * up).normalized();
+  box.axes.col(0) = up.cross(front);
+  box.axes.col(1) = front;
+  box.axes.col(2) = up;
+  PointCloud local;
+  local.positions.reserve(positions.size());
+  for (const auto& p : positions) local.positions.push_back(box.axes.transpose() * p);
+  const Aabb b = local.robustBounds(lo, hi);
+  box.center = box.axes * b.center();
+  box.halfExtent = 0.5f * b.extent();
   return box;
 }
 

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/geometry/oriented_box.h"
 #include "engine/geometry/plane_fit.h"
 
 namespace graspscope {
@@ -67,6 +68,10 @@ class PointCloud {
   Aabb bounds() const;
   /// Bounds of the [lo, hi] quantiles per axis: frames far-away outliers out of a view.
   Aabb robustBounds(float lo = 0.01f, float hi = 0.99f) const;
+
+  /// Bounds of the [lo, hi] quantiles along the frame's own axes (side, front, up): a box that
+  /// sits flat on the table and ignores far-away outliers, for framing views.
+  OrientedBox frameAlignedBounds(float lo = 0.01f, float hi = 0.99f) const;
 
   /// Keeps the points whose flag is true, in order, with their colours and fields.
   PointCloud select(const std::vector<bool>& keep) const;

@@ -9,6 +9,12 @@
 
 namespace graspscope {
 
+float autoPointSize(std::size_t n, int width, int height) {
+  if (n == 0) return 2.f;
+  const double area = static_cast<double>(width) * static_cast<double>(height);
+  return static_cast<float>(std::clamp(std::ceil(std::sqrt(area / static_cast<double>(n))), 2.0, 6.0));
+}
+
 ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle& picture,
                                      const std::string& source) {
   ResolvedPointStyle out;

@@ -51,6 +51,10 @@ struct ResolvedPointStyle {
   std::optional<LegendSpec> legend;  ///< Set when a legend applies (and is wanted).
 };
 
+/// A sprite size (pixels) that closes the gaps between n points spread over a
+/// width×height picture: 2 for a full sensor frame, 3–4 for a sparse scene, at most 6.
+float autoPointSize(std::size_t n, int width, int height);
+
 /// Checks `style` against `cloud` and fills in the automatic parts. Throws graspscope::Error
 /// (naming `source`) for an unknown field or RGB colouring of a cloud without colours.
 ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle& style,

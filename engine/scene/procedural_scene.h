@@ -7,7 +7,7 @@ namespace graspscope {
 
 /// Options for the built-in table-top scene.
 struct TableTopOptions {
-  float spacing = 0.004f;  ///< Sampling step on every surface, metres.
+  float spacing = 0.003f;  ///< Sampling step on every surface, metres.
 };
 
 /// A deterministic table-top cloud built without any file: a 0.8 × 0.6 m table (z = 0, z up)

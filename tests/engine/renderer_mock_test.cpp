@@ -18,7 +18,7 @@ TEST(RendererOnMock, ChangingColoursOrCamerasNeverReuploadsGeometry) {
   EXPECT_EQ(afterLoad.bytesUploaded, scene.size() * (12 + 3));
 
   PictureStyle p;
-  ViewSpec view = orbitView(scene.bounds(), scene.frame, {}, 320, 240);
+  ViewSpec view = orbitView(scene.frameAlignedBounds(), scene.frame, {}, 320, 240);
   renderer.draw(resolvePointStyle(scene, p, "s"), view, p.background);
   p.points.source = ColorSource::Field;
   p.points.field = "height";

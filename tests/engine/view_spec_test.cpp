@@ -62,21 +62,27 @@ TEST(ViewSpec, ResizeScalesIntrinsicsAboutPixelCentres) {
 }
 
 TEST(OrbitView, FramesTheBoundsInsideTheImage) {
-  Aabb box{{-0.4f, -0.3f, 0.f}, {0.4f, 0.3f, 0.2f}};
+  const OrientedBox box = OrientedBox::fromMinMax({-0.4f, -0.3f, 0.f}, {0.4f, 0.3f, 0.2f});
   const ViewSpec v = orbitView(box, CloudFrame{}, {}, 640, 480);
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d c((i & 1 ? box.max : box.min).x(), (i & 2 ? box.max : box.min).y(),
-                            (i & 4 ? box.max : box.min).z());
+  double minX = 1e9, maxX = -1e9, minY = 1e9, maxY = -1e9;
+  for (const auto& corner : box.corners()) {
+    const Eigen::Vector3d c = corner.cast<double>();
     const auto px = projectToPixel(v, c);
     ASSERT_TRUE(px);
-    EXPECT_GT(px->x(), 0);
-    EXPECT_LT(px->x(), 640);
-    EXPECT_GT(px->y(), 0);
-    EXPECT_LT(px->y(), 480);
+    minX = std::min(minX, px->x());
+    maxX = std::max(maxX, px->x());
+    minY = std::min(minY, px->y());
+    maxY = std::max(maxY, px->y());
     const double z = (worldToCamera(v) * c.homogeneous()).z();
     EXPECT_GT(z, v.zNear);
     EXPECT_LT(z, v.zFar);
   }
+  // Inside the 4 % margins, and tight on at least one side.
+  EXPECT_GE(minX, 0.04 * 640 - 1e-3);
+  EXPECT_LE(maxX, 0.96 * 640 + 1e-3);
+  EXPECT_GE(minY, 0.04 * 480 - 1e-3);
+  EXPECT_LE(maxY, 0.96 * 480 + 1e-3);
+  EXPECT_TRUE(minX < 0.05 * 640 || maxX > 0.95 * 640 || minY < 0.05 * 480 || maxY > 0.95 * 480);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ TEST_P(GoldenRender, MatchesItsGolden) {
   picture.points = {g.source, g.field, g.colormap, g.range, g.pointSize, {200, 200, 200}};
   picture.legend = g.legend;
   const ResolvedPointStyle style = resolvePointStyle(scene, picture, "tabletop");
-  const ViewSpec view = orbitView(scene.bounds(), scene.frame, {30, 35, 1.0}, 320, 240);
+  const ViewSpec view = orbitView(scene.frameAlignedBounds(), scene.frame, {30, 35, 1.0}, 320, 240);
   EXPECT_TRUE(test::matchesGolden(renderer.render(style, picture, view), g.name));
 }
 
@@ -85,7 +85,7 @@ TEST(RenderFacts, LegendIsDrawnForFieldsOnly) {
   HeadlessRenderer renderer;
   renderer.setCloud(scene);
   PictureStyle picture;
-  const ViewSpec view = orbitView(scene.bounds(), scene.frame, {}, 320, 240);
+  const ViewSpec view = orbitView(scene.frameAlignedBounds(), scene.frame, {}, 320, 240);
   const ImageRgba8 rgb = renderer.render(resolvePointStyle(scene, picture, "s"), picture, view);
   picture.points.source = ColorSource::Field;
   picture.points.field = "height";
