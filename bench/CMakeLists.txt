@@ -1,6 +1,6 @@
 # bench: timing programs (not tests). Figures go to docs/benchmarks.md.
 add_executable(bench_render_stages render_stages.cpp)
-target_link_libraries(bench_render_stages PRIVATE graspscope_io graspscope_viewer)
+target_link_libraries(bench_render_stages PRIVATE graspscope_cli)
 target_include_directories(bench_render_stages PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_render_stages PRIVATE
   GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}"

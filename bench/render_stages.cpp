@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/huge_pages.h"
 #include "bench/bench_timer.h"
 #include "engine/frame/rgbd_frame.h"
 #include "engine/scene/point_style.h"
@@ -21,6 +22,8 @@ using bench::printRow;
 using bench::timeRepeated;
 
 int main(int argc, char** argv) {
+  // Same memory set-up as the CLI, so the in-process stages add up to the process time.
+  app::reexecWithHugePages(argc, argv);
   const std::string frameDir = argc > 1 ? argv[1] : GRASPSCOPE_SHARED_DIR "/data/graspnet-baseline";
   const std::string binary = argc > 2 ? argv[2] : GRASPSCOPE_BINARY;
   const int repeats = argc > 3 ? std::atoi(argv[3]) : 10;
@@ -28,7 +31,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "no frame folder at %s\n", frameDir.c_str());
     return 1;
   }
-  bench::printHeader("render stages, real frame 1280x720, " + std::to_string(repeats) + " runs");
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  bench::printHeader("render stages, real frame 1280x720, " + std::to_string(repeats) + " runs, GLIBC_TUNABLES=" +
+                     (tunables ? tunables : "(unset)"));
   const io::FrameFiles files = io::frameFolderFiles(frameDir);
   RgbdFrame frame;
   printRow("load (PNG decode + meta.mat)",
