@@ -20,12 +20,13 @@ set(GRASPSCOPE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with the shared data (real GraspNet frame, reference fixtures)")
 
 include(cmake/dependencies.cmake)
-include(cmake/embed_shaders.cmake)
+include(cmake/embed_files.cmake)
 include(cmake/warnings.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(io)
 add_subdirectory(shaders)
+add_subdirectory(assets)
 add_subdirectory(viewer)
 add_subdirectory(app)
 

@@ -8,7 +8,16 @@ add_library(graspscope_engine STATIC
   color/colormap.cpp
   scene/point_style.cpp
   scene/procedural_scene.cpp
+  geometry/voxel_grid.cpp
+  grasp/grasp.cpp
+  grasp/grasp_grid.cpp
+  grasp/gripper.cpp
+  grasp/grasp_nms.cpp
+  grasp/model_free_collision.cpp
 )
 target_include_directories(graspscope_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(graspscope_engine PUBLIC Eigen3::Eigen)
+target_link_libraries(graspscope_engine PUBLIC Eigen3::Eigen Threads::Threads)
+# Grasp NMS and collision tests must reproduce the reference's float64 results bit for bit:
+# never contract a*b+c into an FMA.
+target_compile_options(graspscope_engine PRIVATE -ffp-contract=off)
 graspscope_warnings(graspscope_engine)

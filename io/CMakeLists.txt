@@ -11,10 +11,12 @@ add_library(graspscope_io STATIC
   input.cpp
   view_spec_json.cpp
   plugin_loader.cpp
+  npz.cpp
+  grasp_files.cpp
 )
 target_link_libraries(graspscope_io
   PUBLIC graspscope_engine
-  PRIVATE PNG::PNG PkgConfig::MATIO nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE PNG::PNG PkgConfig::MATIO PkgConfig::LIBZIP nlohmann_json::nlohmann_json graspscope_assets ${CMAKE_DL_LIBS})
 target_compile_definitions(graspscope_io PRIVATE
   GRASPSCOPE_BUILD_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 graspscope_warnings(graspscope_io)

@@ -27,6 +27,10 @@ add_executable(graspscope_engine_tests
   engine/frame_io_test.cpp
   engine/cloud_files_test.cpp
   engine/view_spec_json_test.cpp
+  engine/grasp_grid_test.cpp
+  engine/grasp_nms_test.cpp
+  engine/collision_test.cpp
+  engine/grasp_io_test.cpp
 )
 target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render GTest::gtest_main)
 gtest_discover_tests(graspscope_engine_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)

@@ -12,6 +12,11 @@ std::filesystem::path sharedDir();
 std::filesystem::path realFrameDir();
 /// The real frame's label image (../shared/data/anygrasp_sdk/seg_mask.png).
 std::filesystem::path realLabelPath();
+/// ../shared/data/fixtures (outputs of the reference implementations).
+std::filesystem::path fixturesDir();
+/// True when the fixtures are present.
+bool haveFixtures();
+
 /// tests/golden in the source tree.
 std::filesystem::path goldenDir();
 /// A fresh, empty folder for one test under the build tree's test-output/.
@@ -30,4 +35,11 @@ bool haveRealFrame();
     if (!::graspscope::test::haveRealFrame())                                   \
       GTEST_SKIP() << "no real frame at " << ::graspscope::test::realFrameDir() \
                    << " (../shared is not beside the checkout)";                \
+  } while (0)
+
+/// Skips the current test when the reference fixtures are absent.
+#define GRASPSCOPE_REQUIRE_FIXTURES()                                                        \
+  do {                                                                                       \
+    if (!::graspscope::test::haveFixtures())                                                 \
+      GTEST_SKIP() << "no reference fixtures at " << ::graspscope::test::fixturesDir();      \
   } while (0)

@@ -33,7 +33,7 @@ unsigned compile(GLenum stage, std::string_view file) {
 }  // namespace
 
 std::string_view shaderSource(std::string_view file) {
-  for (const auto& s : shaders::kAllShaders)
+  for (const auto& s : shaders::kAllFiles)
     if (s.name == file) return s.source;
   throw Error("shaders/" + std::string(file), "is not embedded in this build");
 }

@@ -1,0 +1,115 @@
+// graspscope: io/npz.cpp
+#include "io/npz.h"
+
+#include <unistd.h>
+#include <zip.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "io/atomic_file.h"
+
+namespace graspscope::io {
+
+struct NpzReader::Impl {
+  zip_t* archive = nullptr;
+};
+
+NpzReader::NpzReader(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
+  requireFile(path);
+  int err = 0;
+  impl_->archive = zip_open(path.c_str(), ZIP_RDONLY, &err);
+  if (!impl_->archive) {
+    zip_error_t ze;
+    zip_error_init_with_code(&ze, err);
+    const std::string why = zip_error_strerror(&ze);
+    zip_error_fini(&ze);
+    throw Error(path, "is not a readable .npz (zip) archive: " + why);
+  }
+}
+
+NpzReader::~NpzReader() {
+  if (impl_->archive) zip_discard(impl_->archive);
+}
+
+std::vector<std::string> NpzReader::names() const {
+  std::vector<std::string> out;
+  const zip_int64_t n = zip_get_num_entries(impl_->archive, 0);
+  for (zip_int64_t i = 0; i < n; ++i) {
+    std::string name = zip_get_name(impl_->archive, static_cast<zip_uint64_t>(i), 0);
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0)
+      name.resize(name.size() - 4);
+    out.push_back(name);
+  }
+  return out;
+}
+
+bool NpzReader::has(const std::string& name) const {
+  return zip_name_locate(impl_->archive, (name + ".npy").c_str(), 0) >= 0;
+}
+
+NpyArray NpzReader::read(const std::string& name) const {
+  const std::string member = name + ".npy", source = path_ + "[" + name + "]";
+  zip_stat_t st;
+  zip_stat_init(&st);
+  if (zip_stat(impl_->archive, member.c_str(), 0, &st) != 0) {
+    std::string known;
+    for (const auto& n : names())
+      known += (known.empty() ? "" : ", ") + n;
+    throw Error(path_, "has no array '" + name +
+                           "' (it holds: " + (known.empty() ? "nothing" : known) + ")");
+  }
+  zip_file_t* file = zip_fopen(impl_->archive, member.c_str(), 0);
+  if (!file) throw Error(source, "cannot open member (unsupported compression or encryption)");
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(st.size));
+  zip_int64_t done = 0;
+  while (done < static_cast<zip_int64_t>(bytes.size())) {
+    const zip_int64_t n =
+        zip_fread(file, bytes.data() + done, bytes.size() - static_cast<std::size_t>(done));
+    if (n <= 0) break;
+    done += n;
+  }
+  zip_fclose(file);
+  if (done != static_cast<zip_int64_t>(bytes.size()))
+    throw Error(source, "member is truncated or corrupt");
+  return parseNpy(bytes.data(), bytes.size(), source);
+}
+
+void writeNpz(const std::string& path, const std::vector<NpzMember>& members, bool compress) {
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  int err = 0;
+  zip_t* archive = zip_open(tmp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
+  if (!archive) throw Error(path, "cannot create archive");
+  // libzip reads the sources when the archive is closed: keep every encoded member alive.
+  std::vector<std::vector<std::uint8_t>> encoded;
+  encoded.reserve(members.size());
+  for (const auto& m : members) {
+    encoded.push_back(encodeNpy(m.dtype, m.shape, m.data));
+    zip_source_t* src = zip_source_buffer(archive, encoded.back().data(), encoded.back().size(), 0);
+    const zip_int64_t index =
+        src ? zip_file_add(archive, (m.name + ".npy").c_str(), src, ZIP_FL_OVERWRITE) : -1;
+    if (index < 0) {
+      if (src) zip_source_free(src);
+      zip_discard(archive);
+      std::remove(tmp.c_str());
+      throw Error(path, "cannot add member '" + m.name + "'");
+    }
+    zip_set_file_compression(archive, static_cast<zip_uint64_t>(index),
+                             compress ? ZIP_CM_DEFLATE : ZIP_CM_STORE, compress ? 1 : 0);
+  }
+  if (zip_close(archive) != 0) {
+    zip_discard(archive);
+    std::remove(tmp.c_str());
+    throw Error(path, "cannot write archive");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw Error(path, "cannot replace file");
+  }
+}
+
+}  // namespace graspscope::io
