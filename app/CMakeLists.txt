@@ -4,8 +4,11 @@ add_library(graspscope_cli STATIC
   render_verb.cpp
   info_verb.cpp
   huge_pages.cpp
+  grasp_flags.cpp
+  grasp_verbs.cpp
+
 )
-target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_viewer CLI11::CLI11)
+target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
 graspscope_warnings(graspscope_cli)
 
 add_executable(graspscope main.cpp)

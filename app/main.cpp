@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   });
   app::addRenderVerb(root);
   app::addInfoVerb(root);
+  app::addGraspVerbs(root);
+
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,10 +4,12 @@
 #include <optional>
 
 #include "app/cli_support.h"
+#include "app/grasp_flags.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/stage_timer.h"
+#include "io/grasp_files.h"
 #include "io/input.h"
 #include "io/png_io.h"
 #include "io/view_spec_json.h"
@@ -18,6 +20,7 @@ namespace {
 
 struct RenderOptions {
   InputFlags input;
+  GraspFlags grasps;
   std::string color = "auto", colormap = "viridis", range, view, background, saveView, output;
   std::string glPlatform = "auto";
   float pointSize = 0.f;  // 0 = automatic
@@ -57,8 +60,9 @@ ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in, bool& sen
     view = sensorView(in.frame->intrinsics);
     sensor = true;
   } else if (kind == "orbit") {
-    view = orbitView(in.cloud.frameAlignedBounds(), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
-                     o.width ? o.width : 1280, o.height ? o.height : 720);
+    view =
+        orbitView(in.cloud.frameAlignedBounds(), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
+                  o.width ? o.width : 1280, o.height ? o.height : 720);
   } else {
     view = io::readViewSpec(kind);
   }
@@ -91,18 +95,37 @@ void runRender(const RenderOptions& o) {
   } else {
     // One pixel per depth pixel fills a sensor view exactly; scale it with the picture.
     const double scale = sensor ? double(view.width) / in.frame->width : 1.0;
-    picture.points.pointSize =
-        sensor ? static_cast<float>(std::max(1.0, std::ceil(scale - 1e-9))) : 2.f;
+    picture.points.pointSize = sensor ? static_cast<float>(std::max(1.0, std::ceil(scale - 1e-9)))
+                                      : autoPointSize(in.cloud.size(), view.width, view.height);
   }
   const ResolvedPointStyle resolved = resolvePointStyle(in.cloud, picture, in.source);
+
+  // Grasps: read, select (NMS → collision → top-K), style.
+  GraspGroup shown;
+  std::vector<bool> flagged;
+  std::optional<ResolvedGraspStyle> graspStyle;
+  const GripperSpec gripper = o.grasps.gripper();
+  if (o.grasps.enabled()) {
+    StageTimer tg("grasps");
+    const GraspGroup all = io::readGraspGroup(o.grasps.path);
+    const GraspSelection sel = selectGrasps(all, o.grasps.selection(in.cloud, gripper));
+    shown = subset(all, sel.indices);
+    flagged = sel.flagged;
+    graspStyle = resolveGraspStyle(shown, flagged, o.grasps.style());
+    Log::info("grasps: " + std::to_string(sel.input) + " read, " + std::to_string(sel.afterNms) +
+              " after NMS, " + std::to_string(sel.afterCollision) +
+              " after the collision filter, " + std::to_string(shown.size()) + " drawn");
+  }
 
   std::optional<StageTimer> t;
   t.emplace("GL context + shaders");
   HeadlessRenderer renderer(*platform);
   t.emplace("upload");
   renderer.setCloud(in.cloud);
+  if (graspStyle) renderer.setGrasps(shown, flagged, gripper.drawing);
   t.emplace("draw + read-back");
-  const ImageRgba8 image = renderer.render(resolved, picture, view);
+  const ImageRgba8 image =
+      renderer.render(resolved, picture, view, graspStyle ? &*graspStyle : nullptr);
   t.emplace("PNG encode + write");
   io::writePng(o.output, image);
   t.reset();
@@ -134,7 +157,8 @@ void addRenderVerb(CLI::App& root) {
       "sensor (the frame's own camera: pixel-aligned with color.png), orbit, or a view "
       "JSON file (default: sensor for frames, orbit for clouds)");
   verb->add_option("--point-size", o->pointSize,
-                   "Point sprite diameter in pixels (default: 1 per depth pixel in sensor view, else from the point density)");
+                   "Point sprite diameter in pixels (default: 1 per depth pixel in sensor view, "
+                   "else from the point density)");
   verb->add_option("--width", o->width, "Image width (default: the frame's, or 1280)");
   verb->add_option("--height", o->height, "Image height (default: the frame's, or 720)");
   verb->add_option("--azimuth", o->azimuth,
@@ -148,6 +172,7 @@ void addRenderVerb(CLI::App& root) {
                    "Also write the view used as JSON (reusable with --view)");
   verb->add_option("--gl-platform", o->glPlatform,
                    "EGL platform: auto (GPU device, else surfaceless), device, surfaceless");
+  o->grasps.add(*verb);
   verb->callback([o] { runRender(*o); });
 }
 

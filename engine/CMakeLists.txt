@@ -7,6 +7,7 @@ add_library(graspscope_engine STATIC
   frame/back_projection.cpp
   color/colormap.cpp
   scene/point_style.cpp
+  scene/grasp_style.cpp
   scene/procedural_scene.cpp
   geometry/voxel_grid.cpp
   grasp/grasp.cpp
@@ -14,6 +15,7 @@ add_library(graspscope_engine STATIC
   grasp/gripper.cpp
   grasp/grasp_nms.cpp
   grasp/model_free_collision.cpp
+  grasp/grasp_selection.cpp
 )
 target_include_directories(graspscope_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspscope_engine PUBLIC Eigen3::Eigen Threads::Threads)

@@ -7,6 +7,8 @@ add_library(graspscope_test_support STATIC
   support/image_compare.cpp
   support/cli_runner.cpp
   support/frame_fixtures.cpp
+  support/scene_grasps.cpp
+
 )
 target_include_directories(graspscope_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspscope_test_support PUBLIC graspscope_io GTest::gtest)
@@ -45,7 +47,8 @@ target_link_libraries(graspscope_render_tests PRIVATE graspscope_test_support gr
 gtest_discover_tests(graspscope_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 # app tier: build/bin/graspscope end to end on real files.
-add_executable(graspscope_app_tests app/cli_test.cpp)
+add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp)
+
 target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support GTest::gtest_main)
 add_dependencies(graspscope_app_tests graspscope)
 gtest_discover_tests(graspscope_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)

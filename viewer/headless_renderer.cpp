@@ -33,12 +33,21 @@ void HeadlessRenderer::setCloud(const PointCloud& cloud) {
   renderer_->setCloud(cloud);
 }
 
+void HeadlessRenderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
+                                 const DrawingGripper& gripper) {
+  renderer_->setGrasps(grasps, flagged, gripper);
+}
+
 ImageRgba8 HeadlessRenderer::render(const ResolvedPointStyle& style, const PictureStyle& picture,
-                                    const ViewSpec& view) {
-  renderer_->draw(style, view, picture.background);
-  if (picture.legend && style.legend) {
+                                    const ViewSpec& view, const ResolvedGraspStyle* grasps) {
+  renderer_->draw(style, view, picture.background, grasps);
+  std::vector<LegendSpec> legends;
+  if (picture.legend && style.legend) legends.push_back(*style.legend);
+  if (picture.legend && grasps && grasps->legend && renderer_->graspCount())
+    legends.push_back(*grasps->legend);
+  if (!legends.empty()) {
     if (!overlay_) overlay_ = std::make_unique<ui::OverlayPainter>();
-    overlay_->drawLegend(*style.legend, view.width, view.height);
+    overlay_->drawLegends(legends, view.width, view.height);
   }
   return backend_->readPixels();
 }

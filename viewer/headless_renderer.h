@@ -6,7 +6,9 @@
 
 #include "engine/camera/view_spec.h"
 #include "engine/cloud/point_cloud.h"
+#include "engine/grasp/gripper.h"
 #include "engine/image/image.h"
+#include "engine/scene/grasp_style.h"
 #include "engine/scene/point_style.h"
 #include "viewer/render/gl_context.h"
 
@@ -31,9 +33,14 @@ class HeadlessRenderer {
 
   /// Uploads a cloud (once); it must outlive the pictures rendered from it.
   void setCloud(const PointCloud& cloud);
-  /// Renders the current cloud with `style` from `view`, legend included when it applies.
+  /// Uploads the grippers of `grasps` (see Renderer::setGrasps).
+  void setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
+                 const DrawingGripper& gripper);
+
+  /// Renders the current cloud with `style` from `view` (and the renderer's grasps when
+  /// `grasps` is given), legends included when they apply.
   ImageRgba8 render(const ResolvedPointStyle& style, const PictureStyle& picture,
-                    const ViewSpec& view);
+                    const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr);
 
   /// GL_RENDERER of the context ("llvmpipe (LLVM 15.0.6, 256 bits)", a GPU name, ...).
   const std::string& glRenderer() const { return glRenderer_; }

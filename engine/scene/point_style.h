@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/cloud/point_cloud.h"
@@ -41,6 +42,8 @@ struct LegendSpec {
   std::vector<int> categories;  ///< Sorted ids present (categorical fields only).
   bool clippedLow = false;      ///< Some values lie below range.min (drawn as an arrow end).
   bool clippedHigh = false;     ///< Some values lie above range.max.
+  /// Extra named colours shown under the bar ("collides" grippers, ...).
+  std::vector<std::pair<std::string, Eigen::Vector3f>> swatches;
 };
 
 /// A style checked against a cloud: the field exists, the range is known.

@@ -19,12 +19,13 @@ using test::runCli;
 TEST(Cli, EveryVerbHasHelp) {
   const auto root = runCli({"--help"});
   EXPECT_EQ(root.exitCode, 0);
-  for (const char* verb : {"render", "info"}) {
+  for (const char* verb : {"render", "info", "nms", "collide"}) {
     EXPECT_NE(root.output.find(verb), std::string::npos) << verb;
     const auto r = runCli({verb, "--help"});
     EXPECT_EQ(r.exitCode, 0) << verb;
-    EXPECT_NE(r.output.find("INPUT"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("Options:"), std::string::npos) << r.output;
   }
+
   const auto render = runCli({"render", "--help"});
   for (const char* option : {"--label", "--color", "--colormap", "--range", "--view",
                              "--point-size", "--width", "--height", "--no-legend", "--output"})

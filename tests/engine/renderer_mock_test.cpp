@@ -40,3 +40,28 @@ TEST(RendererOnMock, ChangingColoursOrCamerasNeverReuploadsGeometry) {
 
 }  // namespace
 }  // namespace graspscope
+
+namespace graspscope {
+namespace {
+
+TEST(RendererOnMock, GraspsUploadOnceAndDrawInOneInstancedCall) {
+  auto backend = render::createMockBackend();
+  render::Renderer renderer(*backend);
+  const PointCloud scene = makeTableTopScene();
+  renderer.setCloud(scene);
+  GraspGroup grasps(40);
+  renderer.setGrasps(grasps, std::vector<bool>(40, false),
+                     DrawingGripper{0.004, 0.004, 0.04, 0.02});
+  const auto uploaded = backend->counters();
+  PictureStyle p;
+  const ResolvedGraspStyle gs = resolveGraspStyle(grasps, {}, {});
+  for (int i = 0; i < 3; ++i)
+    renderer.draw(resolvePointStyle(scene, p, "s"), ViewSpec{}, p.background, &gs);
+  EXPECT_EQ(backend->counters().buffersCreated, uploaded.buffersCreated);
+  EXPECT_EQ(backend->counters().gripperDraws, 3u);
+  renderer.draw(resolvePointStyle(scene, p, "s"), ViewSpec{}, p.background);  // grasps hidden
+  EXPECT_EQ(backend->counters().gripperDraws, 3u);
+}
+
+}  // namespace
+}  // namespace graspscope

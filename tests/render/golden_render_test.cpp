@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "engine/scene/procedural_scene.h"
+#include "io/grasp_files.h"
+#include "tests/support/scene_grasps.h"
+
 #include "tests/support/image_compare.h"
 #include "viewer/headless_renderer.h"
 
@@ -104,6 +107,61 @@ TEST(RenderFacts, LegendIsDrawnForFieldsOnly) {
   EXPECT_GT(corner(withLegend, without, 10, 240 - 40), 100);
   EXPECT_EQ(corner(withLegend, without, 230, 5), 0);
   EXPECT_EQ(rgb.width, 320);
+}
+
+}  // namespace
+}  // namespace graspscope
+
+namespace graspscope {
+namespace {
+
+TEST(GraspOverlay, TableTopGraspsMatchTheirGolden) {
+  const PointCloud scene = makeTableTopScene();
+  HeadlessRenderer renderer;
+  renderer.setCloud(scene);
+  const GraspGroup grasps = test::tableTopGrasps();
+  std::vector<bool> flagged(grasps.size(), false);
+  flagged.back() = true;  // drawn in the "collides" colour
+  renderer.setGrasps(grasps, flagged, io::defaultGripperSpec().drawing);
+  PictureStyle picture;
+  picture.points.source = ColorSource::Uniform;
+  const ResolvedPointStyle points = resolvePointStyle(scene, picture, "tabletop");
+  const ResolvedGraspStyle style = resolveGraspStyle(grasps, flagged, {});
+  const ViewSpec view = orbitView(scene.frameAlignedBounds(), scene.frame, {30, 35, 1.0}, 320, 240);
+  EXPECT_TRUE(
+      test::matchesGolden(renderer.render(points, picture, view, &style), "tabletop_grasps"));
+}
+
+TEST(GraspOverlay, AGraspInTheSensorViewCoversItsProjectedPixel) {
+  // One grasp approaching along the camera axis: its palm and tail sit on the line of sight
+  // through the grasp point, so that pixel shows the gripper in its score colour.
+  PointCloud far;
+  far.positions = {{0, 0, 3}};
+  HeadlessRenderer renderer;
+  renderer.setCloud(far);
+  Grasp g;
+  g.rotation << 0, 0, -1, 0, 1, 0, 1, 0, 0;  // approach (x) = camera +z
+  g.translation = {0.05, -0.03, 0.6};
+  g.width = 0.06;
+  g.score = 1.0;
+  renderer.setGrasps({g}, {false}, io::defaultGripperSpec().drawing);
+  PictureStyle picture;
+  picture.points.source = ColorSource::Uniform;
+  picture.legend = false;
+  const ResolvedGraspStyle style = resolveGraspStyle({g}, {false}, {});
+  const ViewSpec view = sensorView({600, 600, 319.5, 239.5, 640, 480});
+  const ImageRgba8 img =
+      renderer.render(resolvePointStyle(far, picture, "far"), picture, view, &style);
+  const Eigen::Vector2d px = *projectToPixel(view, g.translation);
+  EXPECT_NEAR(px.x(), 319.5 + 600 * 0.05 / 0.6, 1e-9);
+  const Rgb8 at = img.rgb(int(std::lround(px.x())), int(std::lround(px.y())));
+  EXPECT_GT(at.r, 60);  // graspnet colormap at score 1 is pure red, shaded by the headlight
+  EXPECT_EQ(at.g, 0);
+  EXPECT_EQ(at.b, 0);
+  // The palm spans the width along y (image rows) but is only 4 mm thick along z (image
+  // columns, about 4 px here): 15 px to the side of the grasp point is background.
+  EXPECT_EQ(img.rgb(int(std::lround(px.x())) + 15, int(std::lround(px.y()))),
+            toRgb8(picture.background));
 }
 
 }  // namespace

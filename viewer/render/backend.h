@@ -31,11 +31,28 @@ struct PointDraw {
   Eigen::Vector3f uniformColor{0.8f, 0.8f, 0.8f};
 };
 
+/// One instanced draw of grippers. The template holds 9 floats per vertex (base, perWidth,
+/// perDepth; a plain triangle list); each instance 16 floats (rotation columns x, y, z,
+/// translation, then width, depth, colour value, flagged).
+struct GripperDraw {
+  BufferHandle templateVertices = 0;
+  std::size_t templateVertexCount = 0;
+  BufferHandle instances = 0;
+  std::size_t instanceCount = 0;
+  ColormapId colormap = ColormapId::GraspNet;
+  ValueRange range;
+  Eigen::Vector3f flaggedColor{1.f, 0.84f, 0.f};
+  Eigen::Vector3f eye = Eigen::Vector3f::Zero();  ///< for the headlight
+};
+inline constexpr int kGripperTemplateFloats = 9;
+inline constexpr int kGripperInstanceFloats = 16;
+
 /// What a backend has done: lets tests prove that a colour change uploads no geometry.
 struct BackendCounters {
   std::size_t buffersCreated = 0;
   std::size_t bytesUploaded = 0;
   std::size_t pointDraws = 0;
+  std::size_t gripperDraws = 0;
   std::size_t frames = 0;
 };
 
@@ -49,6 +66,7 @@ class Backend {
   /// Binds an offscreen target of this size and clears it.
   virtual void beginFrame(int width, int height, const Eigen::Vector3f& background) = 0;
   virtual void drawPoints(const PointDraw& draw, const Eigen::Matrix4f& viewProjection) = 0;
+  virtual void drawGrippers(const GripperDraw& draw, const Eigen::Matrix4f& viewProjection) = 0;
   /// Waits until the GPU has finished the frame (for honest timings).
   virtual void finish() = 0;
   /// The current target's pixels, rows top to bottom.

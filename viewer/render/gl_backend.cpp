@@ -4,6 +4,7 @@
 #include <GL/glext.h>
 
 #include <array>
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -19,7 +20,9 @@ class GlBackend final : public Backend {
  public:
   GlBackend() {
     points_ = std::make_unique<ShaderProgram>("points.vert.glsl", "points.frag.glsl");
+    grippers_ = std::make_unique<ShaderProgram>("grippers.vert.glsl", "grippers.frag.glsl");
     glGenVertexArrays(1, &vao_);
+    glGenVertexArrays(1, &gripperVao_);
   }
 
   ~GlBackend() override {
@@ -28,6 +31,7 @@ class GlBackend final : public Backend {
     for (auto b : buffers_)
       glDeleteBuffers(1, &b);
     if (vao_) glDeleteVertexArrays(1, &vao_);
+    if (gripperVao_) glDeleteVertexArrays(1, &gripperVao_);
     releaseTarget();
   }
 
@@ -98,6 +102,42 @@ class GlBackend final : public Backend {
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(d.count));
     glBindVertexArray(0);
     ++counters_.pointDraws;
+  }
+
+  void drawGrippers(const GripperDraw& d, const Eigen::Matrix4f& viewProjection) override {
+    if (d.instanceCount == 0 || !d.instances || !d.templateVertices) return;
+    glUseProgram(grippers_->id());
+    glBindVertexArray(gripperVao_);
+    const GLsizei tStride = kGripperTemplateFloats * sizeof(float),
+                  iStride = kGripperInstanceFloats * sizeof(float);
+    glBindBuffer(GL_ARRAY_BUFFER, d.templateVertices);
+    for (GLuint a = 0; a < 3; ++a) {
+      glEnableVertexAttribArray(a);
+      glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, tStride,
+                            reinterpret_cast<const void*>(std::uintptr_t(a * 12)));
+      glVertexAttribDivisor(a, 0);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, d.instances);
+    for (GLuint a = 3; a < 8; ++a) {
+      glEnableVertexAttribArray(a);
+      const GLint size = a == 7 ? 4 : 3;
+      glVertexAttribPointer(a, size, GL_FLOAT, GL_FALSE, iStride,
+                            reinterpret_cast<const void*>(std::uintptr_t((a - 3) * 12)));
+      glVertexAttribDivisor(a, 1);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glUniformMatrix4fv(grippers_->uniform("u_view_proj"), 1, GL_FALSE, viewProjection.data());
+    glUniform2f(grippers_->uniform("u_range"), d.range.min, d.range.max);
+    glUniform3f(grippers_->uniform("u_flag_color"), d.flaggedColor.x(), d.flaggedColor.y(),
+                d.flaggedColor.z());
+    glUniform3f(grippers_->uniform("u_eye"), d.eye.x(), d.eye.y(), d.eye.z());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, colormapTexture(d.colormap));
+    glUniform1i(grippers_->uniform("u_colormap"), 0);
+    glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(d.templateVertexCount),
+                          static_cast<GLsizei>(d.instanceCount));
+    glBindVertexArray(0);
+    ++counters_.gripperDraws;
   }
 
   void finish() override { glFinish(); }
@@ -176,7 +216,8 @@ class GlBackend final : public Backend {
     fbo_ = color_ = depth_ = 0;
   }
 
-  std::unique_ptr<ShaderProgram> points_;
+  std::unique_ptr<ShaderProgram> points_, grippers_;
+  GLuint gripperVao_ = 0;
   GLuint vao_ = 0, fbo_ = 0, color_ = 0, depth_ = 0;
   int width_ = 0, height_ = 0;
   std::vector<BufferHandle> buffers_;

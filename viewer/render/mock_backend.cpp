@@ -18,6 +18,9 @@ class MockBackend final : public Backend {
     ++counters_.frames;
   }
   void drawPoints(const PointDraw&, const Eigen::Matrix4f&) override { ++counters_.pointDraws; }
+  void drawGrippers(const GripperDraw&, const Eigen::Matrix4f&) override {
+    ++counters_.gripperDraws;
+  }
   void finish() override {}
   ImageRgba8 readPixels() override { return ImageRgba8(width_, height_); }
   std::string name() const override { return "mock"; }

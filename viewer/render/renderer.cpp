@@ -5,6 +5,41 @@ namespace graspscope::render {
 
 Renderer::~Renderer() {
   release();
+  backend_.destroyBuffer(gripperTemplate_);
+  backend_.destroyBuffer(gripperInstances_);
+}
+
+void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
+                         const DrawingGripper& gripper) {
+  backend_.destroyBuffer(gripperTemplate_);
+  backend_.destroyBuffer(gripperInstances_);
+  gripperTemplate_ = gripperInstances_ = 0;
+  graspCount_ = grasps.size();
+  if (grasps.empty()) return;
+  const GripperTemplate t = gripperTemplate(gripper);
+  std::vector<float> vertices;
+  for (const auto& tri : t.triangles)
+    for (int k = 0; k < 3; ++k)
+      for (const auto* v : {&t.base, &t.perWidth, &t.perDepth})
+        for (int c = 0; c < 3; ++c)
+          vertices.push_back((*v)[tri[k]][c]);
+  gripperTemplateVertices_ = vertices.size() / kGripperTemplateFloats;
+  gripperTemplate_ = backend_.createBuffer(vertices.data(), vertices.size() * sizeof(float));
+  std::vector<float> instances;
+  instances.reserve(grasps.size() * kGripperInstanceFloats);
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const Grasp& g = grasps[i];
+    for (int col = 0; col < 3; ++col)
+      for (int r = 0; r < 3; ++r)
+        instances.push_back(static_cast<float>(g.rotation(r, col)));
+    for (int c = 0; c < 3; ++c)
+      instances.push_back(static_cast<float>(g.translation[c]));
+    instances.push_back(static_cast<float>(g.width));
+    instances.push_back(static_cast<float>(g.depth));
+    instances.push_back(static_cast<float>(g.score));
+    instances.push_back(i < flagged.size() && flagged[i] ? 1.f : 0.f);
+  }
+  gripperInstances_ = backend_.createBuffer(instances.data(), instances.size() * sizeof(float));
 }
 
 void Renderer::release() {
@@ -43,8 +78,20 @@ BufferHandle Renderer::fieldBuffer(const ScalarField& field) {
 }
 
 void Renderer::draw(const ResolvedPointStyle& resolved, const ViewSpec& view,
-                    const Eigen::Vector3f& background) {
+                    const Eigen::Vector3f& background, const ResolvedGraspStyle* grasps) {
   backend_.beginFrame(view.width, view.height, background);
+  if (grasps && graspCount_) {
+    GripperDraw g;
+    g.templateVertices = gripperTemplate_;
+    g.templateVertexCount = gripperTemplateVertices_;
+    g.instances = gripperInstances_;
+    g.instanceCount = graspCount_;
+    g.colormap = grasps->style.colormap;
+    g.range = grasps->range;
+    g.flaggedColor = grasps->style.flaggedColor;
+    g.eye = view.eye.cast<float>();
+    backend_.drawGrippers(g, viewProjection(view));
+  }
   if (!cloud_ || cloud_->empty()) return;
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "positions upload as packed floats");
   static_assert(sizeof(Rgb8) == 3, "colours upload as packed bytes");

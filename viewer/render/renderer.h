@@ -6,6 +6,8 @@
 
 #include "engine/camera/view_spec.h"
 #include "engine/cloud/point_cloud.h"
+#include "engine/grasp/gripper.h"
+#include "engine/scene/grasp_style.h"
 #include "engine/scene/point_style.h"
 #include "viewer/render/backend.h"
 
@@ -28,9 +30,16 @@ class Renderer {
   /// Drops the cached GPU copy of one field after its values changed.
   void invalidateField(const std::string& name);
 
-  /// Clears a width×height target to the background and draws the cloud as styled.
+  /// Uploads grippers for `grasps` (drawn in this order; `flagged` ones in the flagged colour),
+  /// shaped like `gripper`. Replaces any previous grasps; an empty group removes them.
+  void setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
+                 const DrawingGripper& gripper);
+  std::size_t graspCount() const { return graspCount_; }
+
+  /// Clears a width×height target to the background, draws the cloud as styled and, when
+  /// `grasps` is given, the grippers.
   void draw(const ResolvedPointStyle& style, const ViewSpec& view,
-            const Eigen::Vector3f& background);
+            const Eigen::Vector3f& background, const ResolvedGraspStyle* grasps = nullptr);
 
   Backend& backend() { return backend_; }
 
@@ -41,6 +50,8 @@ class Renderer {
   Backend& backend_;
   const PointCloud* cloud_ = nullptr;
   BufferHandle positions_ = 0, colors_ = 0;
+  BufferHandle gripperTemplate_ = 0, gripperInstances_ = 0;
+  std::size_t gripperTemplateVertices_ = 0, graspCount_ = 0;
   std::map<std::string, BufferHandle> fields_;
 };
 

@@ -41,6 +41,7 @@ std::string_view shaderSource(std::string_view file) {
 const std::vector<ProgramSpec>& allProgramSpecs() {
   static const std::vector<ProgramSpec> specs = {
       {"points", "points.vert.glsl", "points.frag.glsl"},
+      {"grippers", "grippers.vert.glsl", "grippers.frag.glsl"},
   };
   return specs;
 }

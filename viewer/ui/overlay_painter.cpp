@@ -72,23 +72,38 @@ void OverlayPainter::endFrame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-void OverlayPainter::drawLegend(const LegendSpec& legend, int width, int height) {
+void OverlayPainter::drawLegends(const std::vector<LegendSpec>& legends, int width, int height) {
+  if (legends.empty()) return;
   ImGuiContext* previous = ImGui::GetCurrentContext();
   beginFrame(width, height);
+  const float pad = 8.f * static_cast<float>(fontScale_);
+  float x = pad;
+  for (const auto& legend : legends)
+    x += drawOne(legend, x, static_cast<float>(height) - pad, width) + pad;
+  endFrame();
+  ImGui::SetCurrentContext(previous);
+}
+
+float OverlayPainter::drawOne(const LegendSpec& legend, float x, float bottom, int width) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   const float s = static_cast<float>(fontScale_);
-  const float pad = 8.f * s, fontSize = ImGui::GetFontSize();
+  const float pad = 8.f * s, fontSize = ImGui::GetFontSize(), row = fontSize + 4.f * s,
+              swatch = fontSize;
   const ImU32 text = IM_COL32(235, 235, 235, 255), panel = IM_COL32(20, 20, 24, 200);
   const Colormap& map = colormap(legend.colormap);
+  float swatchW = 0;
+  for (const auto& [label, colour] : legend.swatches)
+    swatchW = std::max(swatchW, swatch + pad / 2 + ImGui::CalcTextSize(label.c_str()).x);
+  const float swatchH = row * static_cast<float>(legend.swatches.size());
 
   if (legend.categories.empty()) {
     const float barW = std::clamp(0.3f * static_cast<float>(width), 100.f * s, 260.f * s),
                 barH = 10.f * s;
     const float arrow = barH * 0.8f;  // length of the "values beyond the range" arrow ends
-    const float panelW = barW + 2 * pad + 2 * arrow,
-                panelH = fontSize * 2 + barH + 4 * pad / 2 + pad;
-    const ImVec2 p0(pad, static_cast<float>(height) - pad - panelH);
-    dl->AddRectFilled(p0, ImVec2(p0.x + panelW, p0.y + panelH), panel, 4.f * s);
+    const float panelW = std::max(barW + 2 * arrow, swatchW) + 2 * pad;
+    const float panelH = fontSize * 2 + barH + 2 * pad + pad / 4 + swatchH;
+    const ImVec2 p0(x, bottom - panelH);
+    dl->AddRectFilled(p0, ImVec2(p0.x + panelW, bottom), panel, 4.f * s);
     dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2), text, legend.title.c_str());
     const float barY = p0.y + pad / 2 + fontSize + pad / 2, barX = p0.x + pad + arrow;
     const int segments = 64;
@@ -113,35 +128,47 @@ void OverlayPainter::drawLegend(const LegendSpec& legend, int width, int height)
     const float midW = ImGui::CalcTextSize(mid.c_str()).x, hiW = ImGui::CalcTextSize(hi.c_str()).x;
     dl->AddText(ImVec2(barX + 0.5f * (barW - midW), labelY), text, mid.c_str());
     dl->AddText(ImVec2(barX + barW - hiW, labelY), text, hi.c_str());
-  } else {
-    const std::size_t shown = std::min<std::size_t>(legend.categories.size(), 16);
-    const float row = fontSize + 4.f * s, swatch = fontSize;
-    float textW = ImGui::CalcTextSize(legend.title.c_str()).x;
-    for (std::size_t i = 0; i < shown; ++i)
-      textW =
-          std::max(textW, swatch + pad / 2 +
-                              ImGui::CalcTextSize(std::to_string(legend.categories[i]).c_str()).x);
-    const bool more = legend.categories.size() > shown;
-    const float panelW = textW + 2 * pad,
-                panelH = pad + row * static_cast<float>(shown + 1 + (more ? 1 : 0));
-    const ImVec2 p0(pad, static_cast<float>(height) - pad - panelH);
-    dl->AddRectFilled(p0, ImVec2(p0.x + panelW, p0.y + panelH), panel, 4.f * s);
-    dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2), text, legend.title.c_str());
-    for (std::size_t i = 0; i < shown; ++i) {
-      const float y = p0.y + pad / 2 + row * static_cast<float>(i + 1);
+    float y = labelY + fontSize + pad / 2;
+    for (const auto& [label, colour] : legend.swatches) {
       dl->AddRectFilled(ImVec2(p0.x + pad, y), ImVec2(p0.x + pad + swatch, y + swatch),
-                        toImColor(map.category(legend.categories[i])));
-      dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text,
-                  std::to_string(legend.categories[i]).c_str());
+                        toImColor(colour));
+      dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text, label.c_str());
+      y += row;
     }
-    if (more) {
-      const std::string rest = "+" + std::to_string(legend.categories.size() - shown) + " more";
-      dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2 + row * static_cast<float>(shown + 1)), text,
-                  rest.c_str());
-    }
+    return panelW;
   }
-  endFrame();
-  ImGui::SetCurrentContext(previous);
+
+  const std::size_t shown = std::min<std::size_t>(legend.categories.size(), 16);
+  float textW = std::max(ImGui::CalcTextSize(legend.title.c_str()).x, swatchW);
+  for (std::size_t i = 0; i < shown; ++i)
+    textW =
+        std::max(textW, swatch + pad / 2 +
+                            ImGui::CalcTextSize(std::to_string(legend.categories[i]).c_str()).x);
+  const bool more = legend.categories.size() > shown;
+  const float panelW = textW + 2 * pad;
+  const float panelH = pad + row * static_cast<float>(shown + 1 + (more ? 1 : 0)) + swatchH;
+  const ImVec2 p0(x, bottom - panelH);
+  dl->AddRectFilled(p0, ImVec2(p0.x + panelW, bottom), panel, 4.f * s);
+  dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2), text, legend.title.c_str());
+  float y = p0.y + pad / 2 + row;
+  for (std::size_t i = 0; i < shown; ++i, y += row) {
+    dl->AddRectFilled(ImVec2(p0.x + pad, y), ImVec2(p0.x + pad + swatch, y + swatch),
+                      toImColor(map.category(legend.categories[i])));
+    dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text,
+                std::to_string(legend.categories[i]).c_str());
+  }
+  if (more) {
+    const std::string rest = "+" + std::to_string(legend.categories.size() - shown) + " more";
+    dl->AddText(ImVec2(p0.x + pad, y), text, rest.c_str());
+    y += row;
+  }
+  for (const auto& [label, colour] : legend.swatches) {
+    dl->AddRectFilled(ImVec2(p0.x + pad, y), ImVec2(p0.x + pad + swatch, y + swatch),
+                      toImColor(colour));
+    dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text, label.c_str());
+    y += row;
+  }
+  return panelW;
 }
 
 }  // namespace graspscope::ui

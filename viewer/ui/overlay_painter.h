@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "engine/scene/point_style.h"
 
@@ -20,13 +21,18 @@ class OverlayPainter {
   OverlayPainter(const OverlayPainter&) = delete;
   OverlayPainter& operator=(const OverlayPainter&) = delete;
 
-  /// Draws the legend in the bottom-left corner of a width×height target. Text scales with
-  /// the image height (1× up to 900 px, 2× up to 1800 px, ...).
-  void drawLegend(const LegendSpec& legend, int width, int height);
+  /// Draws the legends side by side from the bottom-left corner of a width×height target.
+  /// Text scales with the image height (1× up to 900 px, 2× up to 1800 px, ...).
+  void drawLegends(const std::vector<LegendSpec>& legends, int width, int height);
+  void drawLegend(const LegendSpec& legend, int width, int height) {
+    drawLegends({legend}, width, height);
+  }
 
  private:
   void beginFrame(int width, int height);
   void endFrame();
+  /// Draws one legend with its bottom-left corner at (x, bottom); returns its width.
+  float drawOne(const LegendSpec& legend, float x, float bottom, int width);
   ImGuiContext* context_ = nullptr;
   int fontScale_ = 0;
 };

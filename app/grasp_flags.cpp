@@ -1,0 +1,84 @@
+// graspscope: app/grasp_flags.cpp
+#include "app/grasp_flags.h"
+
+#include <memory>
+
+#include "app/cli_support.h"
+#include "engine/core/log.h"
+#include "io/grasp_files.h"
+
+namespace graspscope::app {
+
+void CollisionFlags::add(CLI::App& verb) {
+  verb.add_option("--voxel", voxel, "Collision check: voxel size of the down-sampled scene (m)")
+      ->capture_default_str();
+  verb.add_option("--approach", approach, "Collision check: approach corridor behind the palm (m)")
+      ->capture_default_str();
+  verb.add_option("--threshold", threshold,
+                  "Collision check: collide when scene voxels / gripper volume exceeds this")
+      ->capture_default_str();
+  verb.add_option(
+          "--empty-threshold", emptyThreshold,
+          "Collision check: empty when voxels between the fingers / their volume is below this")
+      ->capture_default_str();
+}
+
+void GraspFlags::add(CLI::App& verb) {
+  verb.add_option("--grasps", path,
+                  "GraspGroup .npy (N x 17, float32 or float64) drawn over the cloud");
+  verb.add_option("--top", top,
+                  "Draw the K best grasps after NMS and the collision filter (0 = all)")
+      ->capture_default_str();
+  verb.add_flag("--nms", nms, "Apply grasp NMS first (0.03 m, 30 degrees, graspnetAPI semantics)");
+  verb.add_flag(
+      "--collision", collision,
+      "Drop grasps that collide with the scene (model-free detector of graspnet-baseline)");
+  verb.add_flag("--show-collided", showCollided,
+                "With --collision: draw collided grasps in a distinct colour instead");
+  verb.add_option("--min-score", minScore, "Drop grasps scoring below this");
+  verb.add_option("--grasp-colormap", colormap,
+                  "Colormap of grasp scores (default graspnet: red good, blue bad)");
+  verb.add_option("--grasp-range", range,
+                  "Score range MIN:MAX of the grasp colormap (default 0:1), or auto");
+  verb.add_option("--gripper", gripperPath,
+                  "Gripper dimensions JSON (default: assets/grippers/graspnet.json)");
+  collide.add(verb);
+}
+
+GripperSpec GraspFlags::gripper() const {
+  return gripperPath.empty() ? io::defaultGripperSpec() : io::readGripperSpec(gripperPath);
+}
+
+GraspSelectionOptions GraspFlags::selection(const PointCloud& scene,
+                                            const GripperSpec& spec) const {
+  GraspSelectionOptions o;
+  o.nms = nms;
+  o.topK = top;
+  if (minScore > -1e299) o.minScore = minScore;
+  if (collision || showCollided) {
+    o.dropCollided = !showCollided;
+    auto points = std::make_shared<std::vector<Eigen::Vector3d>>();
+    for (const auto& p : scene.positions)
+      points->push_back(p.cast<double>());
+    const CollisionFlags c = collide;
+    const DetectorGripper g = spec.detector;
+    o.collisionCheck = [points, c, g](const GraspGroup& grasps) {
+      const ModelFreeCollisionDetector detector(*points, c.voxel, g);
+      return detector.detect(grasps, c.options());
+    };
+  }
+  return o;
+}
+
+GraspStyle GraspFlags::style() const {
+  GraspStyle s;
+  s.colormap = parseColormap(colormap);
+  if (range == "auto") {
+    s.autoRange = true;
+  } else if (!range.empty()) {
+    s.range = parseRange(range, "--grasp-range");
+  }
+  return s;
+}
+
+}  // namespace graspscope::app

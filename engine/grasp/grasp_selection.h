@@ -1,0 +1,40 @@
+// graspscope: engine/grasp/grasp_selection.h — which grasps a picture shows.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/grasp/grasp.h"
+#include "engine/grasp/grasp_nms.h"
+#include "engine/grasp/model_free_collision.h"
+
+namespace graspscope {
+
+/// The display pipeline of `render --grasps`: NMS, then the collision check, then the
+/// top-K by score (as graspnetAPI's demos do: nms → sort_by_score → top 50).
+struct GraspSelectionOptions {
+  bool nms = false;
+  NmsThresholds nmsThresholds;
+  /// Checks the grasps that survive NMS; empty = no collision check.
+  std::function<std::vector<GraspCollision>(const GraspGroup&)> collisionCheck;
+  bool dropCollided = true;        ///< false: keep collided grasps, flagged
+  std::size_t topK = 50;           ///< 0 = all
+  std::optional<double> minScore;  ///< drop grasps scoring below this
+};
+
+/// The selected grasps in drawing order (score descending) with what happened on the way.
+struct GraspSelection {
+  std::vector<std::size_t> indices;        ///< into the input group
+  std::vector<bool> flagged;               ///< per selected grasp: collided (kept, flagged)
+  std::vector<GraspCollision> collisions;  ///< per selected grasp, when checked
+  std::size_t input = 0, afterNms = 0, afterCollision = 0;
+};
+
+GraspSelection selectGrasps(const GraspGroup& grasps, const GraspSelectionOptions& options);
+
+/// The grasps of `group` at `indices`, in that order.
+GraspGroup subset(const GraspGroup& group, const std::vector<std::size_t>& indices);
+
+}  // namespace graspscope

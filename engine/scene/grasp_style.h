@@ -1,0 +1,36 @@
+// graspscope: engine/scene/grasp_style.h
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/grasp/grasp.h"
+#include "engine/scene/point_style.h"
+
+namespace graspscope {
+
+/// How grasps are drawn: grippers coloured by score through a colormap (graspnetAPI's
+/// red = good, blue = bad by default, over the fixed range 0–1 like its figures), flagged
+/// grasps (collided) in one distinct colour.
+struct GraspStyle {
+  ColormapId colormap = ColormapId::GraspNet;
+  std::optional<ValueRange> range;  ///< default 0–1; set to the data range with autoRange
+  bool autoRange = false;
+  Eigen::Vector3f flaggedColor{1.0f, 0.84f, 0.0f};
+  std::string flaggedLabel = "collides";
+  bool legend = true;
+};
+
+/// A grasp style checked against the grasps it will draw.
+struct ResolvedGraspStyle {
+  GraspStyle style;
+  ValueRange range;
+  std::optional<LegendSpec> legend;
+};
+
+ResolvedGraspStyle resolveGraspStyle(const GraspGroup& shown, const std::vector<bool>& flagged,
+                                     const GraspStyle& style);
+
+}  // namespace graspscope

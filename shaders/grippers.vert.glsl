@@ -1,0 +1,36 @@
+#version 330 core
+// Instanced grippers: one template (graspnetAPI's four boxes as an affine function of width
+// and depth, engine/grasp/gripper.cpp) and one instance per grasp.
+
+layout(location = 0) in vec3 a_base;
+layout(location = 1) in vec3 a_per_width;
+layout(location = 2) in vec3 a_per_depth;
+layout(location = 3) in vec3 i_axis_x;        // rotation column 0: approach
+layout(location = 4) in vec3 i_axis_y;        // rotation column 1: closing
+layout(location = 5) in vec3 i_axis_z;        // rotation column 2: height
+layout(location = 6) in vec3 i_translation;
+layout(location = 7) in vec4 i_params;        // width, depth, colour value, flagged (0/1)
+
+uniform mat4 u_view_proj;
+uniform vec2 u_range;
+uniform sampler2D u_colormap;
+uniform vec3 u_flag_color;
+
+out vec3 v_world;
+flat out vec3 v_color;
+
+const float kTableSize = 256.0;
+
+void main() {
+  vec3 local = a_base + i_params.x * a_per_width + i_params.y * a_per_depth;
+  vec3 world = mat3(i_axis_x, i_axis_y, i_axis_z) * local + i_translation;
+  v_world = world;
+  gl_Position = u_view_proj * vec4(world, 1.0);
+  if (i_params.w > 0.5) {
+    v_color = u_flag_color;
+  } else {
+    float span = u_range.y - u_range.x;
+    float t = span > 0.0 ? clamp((i_params.z - u_range.x) / span, 0.0, 1.0) : 0.5;
+    v_color = texture(u_colormap, vec2((t * (kTableSize - 1.0) + 0.5) / kTableSize, 0.5)).rgb;
+  }
+}

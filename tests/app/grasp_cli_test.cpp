@@ -1,0 +1,96 @@
+// graspscope: tests/app/grasp_cli_test.cpp — nms, collide and render --grasps end to end.
+#include <gtest/gtest.h>
+
+#include "io/atomic_file.h"
+#include "io/grasp_files.h"
+#include "io/npy.h"
+#include "io/npz.h"
+#include "io/png_io.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/scene_grasps.h"
+#include "tests/support/test_paths.h"
+
+namespace graspscope {
+namespace {
+namespace fs = std::filesystem;
+using test::runCli;
+
+TEST(GraspCli, NmsVerbReproducesTheReference) {
+  GRASPSCOPE_REQUIRE_FIXTURES();
+  const fs::path dir = test::freshOutputDir("cli_nms");
+  const auto r = runCli({"nms", (test::fixturesDir() / "nms_input_2000.npy").string(), "-o",
+                         (dir / "k.npy").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("kept 1238 of 2000"), std::string::npos) << r.output;
+  const io::NpyArray got = io::readNpy((dir / "k.npy").string());
+  const io::NpyArray want = io::readNpy((test::fixturesDir() / "nms_output_2000.npy").string());
+  EXPECT_EQ(got.dtype, io::DType::Float64);
+  EXPECT_EQ(got.shape, want.shape);
+  EXPECT_EQ(got.bytes, want.bytes);  // bit for bit
+  // Looser thresholds keep fewer.
+  const auto loose =
+      runCli({"nms", (test::fixturesDir() / "nms_input_2000.npy").string(), "--translation", "0.1",
+              "--rotation-deg", "90", "-o", (dir / "l.npy").string()});
+  ASSERT_EQ(loose.exitCode, 0) << loose.output;
+  EXPECT_LT(io::readGraspGroup((dir / "l.npy").string()).size(), 1238u);
+}
+
+TEST(GraspCli, CollideVerbReproducesGraspnetBaseline) {
+  GRASPSCOPE_REQUIRE_REAL_FRAME();
+  GRASPSCOPE_REQUIRE_FIXTURES();
+  const fs::path dir = test::freshOutputDir("cli_collide");
+  const auto r = runCli({"collide", test::realFrameDir().string(), "--grasps",
+                         (test::fixturesDir() / "collision_grasps_1024.npy").string(), "-o",
+                         (dir / "m.npy").string(), "--report", (dir / "r.json").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("863 of 1024 grasps collide, 99 are empty"), std::string::npos)
+      << r.output;
+  const io::NpyArray mask = io::readNpy((dir / "m.npy").string());
+  EXPECT_EQ(mask.dtype, io::DType::Bool);
+  const io::NpzReader expected((test::fixturesDir() / "collision_expected_1024.npz").string());
+  EXPECT_EQ(mask.toInt64(), expected.read("collision").toInt64());
+  EXPECT_TRUE(fs::file_size(dir / "r.json") > 1000);
+}
+
+TEST(GraspCli, RenderDrawsTheTopGraspsAfterNmsAndCollision) {
+  const fs::path dir = test::freshOutputDir("cli_render_grasps");
+  io::writeGraspGroup((dir / "g.npy").string(), test::tableTopGrasps());
+  const std::string g = (dir / "g.npy").string();
+  const auto plain = runCli({"render", "builtin:tabletop", "--grasps", g, "--width", "320",
+                             "--height", "240", "-o", (dir / "a.png").string()});
+  ASSERT_EQ(plain.exitCode, 0) << plain.output;
+  EXPECT_NE(plain.output.find("5 read, 5 after NMS, 5 after the collision filter, 5 drawn"),
+            std::string::npos)
+      << plain.output;
+  const auto filtered =
+      runCli({"render", "builtin:tabletop", "--grasps", g, "--nms", "--collision", "--top", "2",
+              "--width", "320", "--height", "240", "-o", (dir / "b.png").string()});
+  ASSERT_EQ(filtered.exitCode, 0) << filtered.output;
+  EXPECT_NE(filtered.output.find("2 drawn"), std::string::npos) << filtered.output;
+  EXPECT_NE(io::readFileBytes((dir / "a.png").string()),
+            io::readFileBytes((dir / "b.png").string()));
+}
+
+TEST(GraspCli, BadGraspFilesAreRefusedClearly) {
+  const fs::path dir = test::freshOutputDir("cli_bad_grasps");
+  std::vector<double> r16(32, 0.0);
+  io::writeNpy((dir / "n16.npy").string(), io::DType::Float64, {2, 16}, r16.data());
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"nms", (dir / "n16.npy").string(), "-o", (dir / "o.npy").string()},
+           {"render", "builtin:tabletop", "--grasps", (dir / "n16.npy").string(), "-o",
+            (dir / "o.png").string()},
+           {"collide", "builtin:tabletop", "--grasps", (dir / "n16.npy").string(), "-o",
+            (dir / "o.npy").string()}}) {
+    const auto r = runCli(args);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("n16.npy: grasp array is (2, 16) float64"), std::string::npos)
+        << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "o.npy"));
+  EXPECT_FALSE(fs::exists(dir / "o.png"));
+  const auto missing = runCli({"nms", (dir / "nope.npy").string(), "-o", (dir / "o.npy").string()});
+  EXPECT_NE(missing.output.find("nope.npy: no such file"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace graspscope
