@@ -5,3 +5,8 @@ target_include_directories(bench_render_stages PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_render_stages PRIVATE
   GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}"
   GRASPSCOPE_BINARY="$<TARGET_FILE:graspscope>")
+
+add_executable(bench_grasps grasp_bench.cpp)
+target_link_libraries(bench_grasps PRIVATE graspscope_cli)
+target_include_directories(bench_grasps PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_grasps PRIVATE GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}")

@@ -51,6 +51,49 @@ std::vector<std::size_t> graspNmsReference(const GraspGroup& grasps, const NmsTh
   return kept;
 }
 
+namespace {
+
+// The fast path's pair test: exactly suppresses(), but decides most pairs without sqrt/acos.
+// Both functions are monotonic, so outside a thin band around each threshold the comparison
+// of the squared distance (or of the trace) already has the reference's answer; inside the
+// band the reference's own expression is evaluated.
+class FastPairTest {
+ public:
+  explicit FastPairTest(const NmsThresholds& t)
+      : t_(t),
+        t2lo_(t.translation * t.translation * (1 - 1e-9)),
+        t2hi_(t.translation * t.translation * (1 + 1e-9)),
+        cosLo_(std::cos(t.rotation) - 1e-9),
+        cosHi_(std::cos(t.rotation) + 1e-9) {}
+
+  bool operator()(const Grasp& a, const Grasp& b) const {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = a.translation[k] - b.translation[k];
+      d2 += d * d;
+    }
+    if (d2 >= t2hi_) return false;
+    if (d2 > t2lo_ && !(std::sqrt(d2) < t_.translation)) return false;
+    double trace = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      double row = 0.0;
+      for (int k = 0; k < 3; ++k) row += a.rotation(i, k) * b.rotation(i, k);
+      trace += row;
+    }
+    trace = std::clamp(trace, -1.0, 3.0);
+    const double c = 0.5 * (trace - 1.0);  // cos of the angle; the angle < r ⟺ c > cos r
+    if (c <= cosLo_) return false;
+    if (c >= cosHi_ && t_.rotation < 3.14159) return true;
+    return std::acos(c) < t_.rotation;
+  }
+
+ private:
+  NmsThresholds t_;
+  double t2lo_, t2hi_, cosLo_, cosHi_;
+};
+
+}  // namespace
+
 std::vector<std::size_t> graspNms(const GraspGroup& grasps, const NmsThresholds& t) {
   const std::vector<std::size_t> order = orderByScore(grasps);
   const std::size_t n = order.size();
@@ -67,29 +110,42 @@ std::vector<std::size_t> graspNms(const GraspGroup& grasps, const NmsThresholds&
            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.y()) & 0x1fffff) << 21) |
            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.z()) & 0x1fffff));
   };
-  // Cell → ranks (positions in score order) of its grasps, ascending.
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
-  cells.reserve(n);
-  std::vector<Eigen::Vector3i> cellOfRank(n);
+  // Cells, each with the ranks (positions in score order) of its grasps, ascending.
+  std::unordered_map<std::uint64_t, std::uint32_t> cellIndex;
+  std::vector<Eigen::Vector3i> cellCoords;
+  std::vector<std::vector<std::uint32_t>> members;
+  std::vector<std::uint32_t> cellOfRank(n);
   for (std::size_t r = 0; r < n; ++r) {
-    cellOfRank[r] = cellOf(grasps[order[r]].translation);
-    cells[key(cellOfRank[r])].push_back(static_cast<std::uint32_t>(r));
+    const Eigen::Vector3i c = cellOf(grasps[order[r]].translation);
+    auto [it, inserted] = cellIndex.try_emplace(key(c), static_cast<std::uint32_t>(members.size()));
+    if (inserted) {
+      members.emplace_back();
+      cellCoords.push_back(c);
+    }
+    members[it->second].push_back(static_cast<std::uint32_t>(r));
+    cellOfRank[r] = it->second;
   }
+  // Occupied neighbours of each cell, found once.
+  std::vector<std::vector<std::uint32_t>> neighbours(members.size());
+  for (std::size_t c = 0; c < members.size(); ++c)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cellIndex.find(key(cellCoords[c] + Eigen::Vector3i(dx, dy, dz)));
+          if (it != cellIndex.end()) neighbours[c].push_back(it->second);
+        }
+  const FastPairTest test(t);
   std::vector<bool> removed(n, false);
   std::vector<std::size_t> kept;
   for (std::size_t r = 0; r < n; ++r) {
     if (removed[r]) continue;
     kept.push_back(order[r]);
     const Grasp& g = grasps[order[r]];
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = cells.find(key(cellOfRank[r] + Eigen::Vector3i(dx, dy, dz)));
-          if (it == cells.end()) continue;
-          for (std::uint32_t other : it->second)
-            if (other > r && !removed[other] && suppresses(g, grasps[order[other]], t))
-              removed[other] = true;
-        }
+    for (std::uint32_t c : neighbours[cellOfRank[r]]) {
+      const auto& m = members[c];
+      for (auto it = std::upper_bound(m.begin(), m.end(), static_cast<std::uint32_t>(r)); it != m.end(); ++it)
+        if (!removed[*it] && test(g, grasps[order[*it]])) removed[*it] = true;
+    }
   }
   return kept;
 }

@@ -94,7 +94,12 @@ TEST(GraspNms, FastPathEqualsTheDefinitionOnRandomSets) {
       EXPECT_EQ(graspNms(g), graspNmsReference(g)) << "seed " << seed << " spread " << spread;
     }
   }
+  // Other thresholds, including a rotation threshold of half a turn and tiny ones.
+  const GraspGroup small = randomGrasps(3000, 5, 0.2);
+  for (NmsThresholds t : {NmsThresholds{0.1, M_PI}, NmsThresholds{0.01, 0.01}, NmsThresholds{0.05, 1.0}})
+    EXPECT_EQ(graspNms(small, t), graspNmsReference(small, t)) << t.translation << " " << t.rotation;
   // Negative coordinates and cells straddling zero.
+
   GraspGroup g = randomGrasps(3000, 9, 0.2);
   for (auto& x : g)
     x.translation -= Eigen::Vector3d(0.1, 0.1, 0.6);
