@@ -6,6 +6,8 @@ add_library(graspscope_cli STATIC
   huge_pages.cpp
   grasp_flags.cpp
   grasp_verbs.cpp
+  synth_verb.cpp
+
 
 )
 target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_viewer CLI11::CLI11 nlohmann_json::nlohmann_json)

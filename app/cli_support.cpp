@@ -58,10 +58,12 @@ ColormapId parseColormap(const std::string& name) {
 }
 
 void InputFlags::add(CLI::App& verb) {
-  verb.add_option(
-          "INPUT", input,
-          "Frame folder (color.png, depth.png, meta.mat[, workspace_mask.png]), a .ply/.pcd/.npy "
-          "cloud, or builtin:tabletop")
+  verb.add_option("INPUT", input,
+                  "Frame folder (color.png, depth.png, meta.mat[, workspace_mask.png]), a dataset "
+                  "root in the "
+                  "GraspNet layout (with --scene/--frame/--camera), a .ply/.pcd/.npy cloud, or "
+                  "builtin:tabletop")
+
       ->required();
   verb.add_option("--label", label,
                   "Label image of a frame folder (0 = background, v = model id + 1)");
@@ -70,6 +72,12 @@ void InputFlags::add(CLI::App& verb) {
                 "Remove NaN/inf points of a cloud file instead of refusing it");
   verb.add_option("--field", fields,
                   "Attach a per-point field NAME=FILE.npy ((N,) or (N,1), one value per point)");
+  verb.add_option("--scene", scene, "Dataset root input: scene id (scenes/scene_XXXX)")
+      ->capture_default_str();
+  verb.add_option("--frame", frame, "Dataset root input: frame (annotation) id")
+      ->capture_default_str();
+  verb.add_option("--camera", camera, "Dataset root input: kinect or realsense")
+      ->capture_default_str();
 }
 
 io::InputOptions InputFlags::options() const {
@@ -77,6 +85,10 @@ io::InputOptions InputFlags::options() const {
   o.labelPath = label;
   o.useWorkspaceMask = !noMask;
   o.dropNonFinite = dropNan;
+  o.scene = scene;
+  o.frame = frame;
+  o.camera = camera;
+
   for (const auto& f : fields) {
     const auto eq = f.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == f.size())

@@ -24,6 +24,8 @@ struct InputFlags {
   bool noMask = false;
   bool dropNan = false;
   std::vector<std::string> fields;  ///< NAME=FILE.npy
+  int scene = 0, frame = 0;
+  std::string camera = "kinect";
 
   void add(CLI::App& verb);
   io::InputOptions options() const;

@@ -13,7 +13,9 @@
 #include "engine/grasp/grasp_nms.h"
 #include "engine/grasp/model_free_collision.h"
 #include "io/atomic_file.h"
+#include "io/dataset_grasps.h"
 #include "io/grasp_files.h"
+#include "io/graspnet_layout.h"
 #include "io/input.h"
 #include "io/npy.h"
 
@@ -101,9 +103,40 @@ void runCollide(const CollideOptions& o) {
             " (bool, True = collides)");
 }
 
+struct LabelsToGraspsOptions {
+  std::string root, output, camera = "kinect";
+  int scene = 0, frame = 0;
+  double friction = 0.4;
+};
+
+void runLabelsToGrasps(const LabelsToGraspsOptions& o) {
+  if (!io::GraspNetLayout::looksLikeDataset(o.root))
+    throw Error(o.root, "is not a dataset root (no scenes/ folder)");
+  const GraspGroup g =
+      io::loadFrameGrasps(io::GraspNetLayout(o.root), o.scene, o.camera, o.frame, o.friction);
+  io::writeGraspGroup(o.output, g);
+  Log::info(std::to_string(g.size()) + " ground-truth grasps with 0 < mu <= " +
+            std::to_string(o.friction).substr(0, 4) + " and no scene collision; wrote " + o.output);
+}
+
 }  // namespace
 
 void addGraspVerbs(CLI::App& root) {
+  auto l = std::make_shared<LabelsToGraspsOptions>();
+  CLI::App* ltg = root.add_subcommand(
+      "labels-to-grasps",
+      "Ground-truth grasps of a dataset frame as a GraspGroup (graspnetAPI loadGrasp)");
+  ltg->add_option("DATASET_ROOT", l->root, "Dataset root in the GraspNet layout")->required();
+  ltg->add_option("--scene", l->scene, "Scene id")->capture_default_str();
+  ltg->add_option("--frame", l->frame, "Frame (annotation) id")->capture_default_str();
+  ltg->add_option("--camera", l->camera, "kinect or realsense")->capture_default_str();
+  ltg->add_option("--friction", l->friction,
+                  "Keep grasps with 0 < mu <= this (graspnetAPI default 0.4)")
+      ->capture_default_str();
+  ltg->add_option("-o,--output", l->output, "GraspGroup .npy (float64), score = 1.1 - mu")
+      ->required();
+  ltg->callback([l] { runLabelsToGrasps(*l); });
+
   auto n = std::make_shared<NmsOptions>();
   CLI::App* nms =
       root.add_subcommand("nms",

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app::addRenderVerb(root);
   app::addInfoVerb(root);
   app::addGraspVerbs(root);
+  app::addSynthVerb(root);
 
   try {
     root.parse(argc, argv);

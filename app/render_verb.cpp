@@ -47,6 +47,24 @@ PictureStyle pictureStyle(const RenderOptions& o, const io::LoadedInput& in) {
   return picture;
 }
 
+// What an orbit view frames: the objects when a label field says where they are (with 5 cm
+// around them), otherwise the whole cloud.
+OrientedBox sceneBox(const PointCloud& cloud) {
+  const ScalarField* label = cloud.field("label");
+  if (label) {
+    std::vector<bool> keep(cloud.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      n += (keep[i] = label->values[i] > 0) ? 1 : 0;
+    if (n > 100) {
+      OrientedBox box = cloud.select(keep).frameAlignedBounds(0.002f, 0.998f);
+      box.halfExtent += Eigen::Vector3f::Constant(0.05f);
+      return box;
+    }
+  }
+  return cloud.frameAlignedBounds();
+}
+
 ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in, bool& sensor) {
   const std::string kind = o.view.empty() ? (in.frame ? "sensor" : "orbit") : o.view;
   ViewSpec view;
@@ -60,9 +78,8 @@ ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in, bool& sen
     view = sensorView(in.frame->intrinsics);
     sensor = true;
   } else if (kind == "orbit") {
-    view =
-        orbitView(in.cloud.frameAlignedBounds(), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
-                  o.width ? o.width : 1280, o.height ? o.height : 720);
+    view = orbitView(sceneBox(in.cloud), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
+                     o.width ? o.width : 1280, o.height ? o.height : 720);
   } else {
     view = io::readViewSpec(kind);
   }

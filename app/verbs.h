@@ -8,5 +8,6 @@ namespace graspscope::app {
 void addRenderVerb(CLI::App& root);
 void addInfoVerb(CLI::App& root);
 void addGraspVerbs(CLI::App& root);
+void addSynthVerb(CLI::App& root);
 
 }  // namespace graspscope::app

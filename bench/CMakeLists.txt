@@ -10,3 +10,7 @@ add_executable(bench_grasps grasp_bench.cpp)
 target_link_libraries(bench_grasps PRIVATE graspscope_cli)
 target_include_directories(bench_grasps PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_grasps PRIVATE GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}")
+
+add_executable(bench_synth synth_bench.cpp)
+target_link_libraries(bench_synth PRIVATE graspscope_cli)
+target_include_directories(bench_synth PRIVATE ${PROJECT_SOURCE_DIR})

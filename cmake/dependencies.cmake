@@ -16,3 +16,6 @@ set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(glfw3 3.3 REQUIRED)
 find_package(Threads REQUIRED)
+# Ray casting: Embree directly (Open3D's RaycastingScene never hits in Debian's build).
+find_package(embree 3 REQUIRED)
+

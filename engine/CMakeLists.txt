@@ -1,6 +1,8 @@
 # engine: algorithms and state on Eigen and std containers. No GL, ImGui, PCL or file formats.
 add_library(graspscope_engine STATIC
   core/log.cpp
+  core/progress.cpp
+
   cloud/point_cloud.cpp
   geometry/plane_fit.cpp
   camera/view_spec.cpp
@@ -10,16 +12,30 @@ add_library(graspscope_engine STATIC
   scene/grasp_style.cpp
   scene/procedural_scene.cpp
   geometry/voxel_grid.cpp
+  geometry/mesh.cpp
+  geometry/ray_caster.cpp
+
+
   grasp/grasp.cpp
   grasp/grasp_grid.cpp
   grasp/gripper.cpp
   grasp/grasp_nms.cpp
   grasp/model_free_collision.cpp
   grasp/grasp_selection.cpp
+  grasp/label_grasps.cpp
+
 )
 target_include_directories(graspscope_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(graspscope_engine PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(graspscope_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE embree)
+
 # Grasp NMS and collision tests must reproduce the reference's float64 results bit for bit:
 # never contract a*b+c into an FMA.
 target_compile_options(graspscope_engine PRIVATE -ffp-contract=off)
 graspscope_warnings(graspscope_engine)
+
+# engine/synth: synthetic GraspNet-style scenes (object library, scene layout, labels).
+file(GLOB GRASPSCOPE_SYNTH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp)
+add_library(graspscope_synth STATIC ${GRASPSCOPE_SYNTH_SOURCES})
+target_link_libraries(graspscope_synth PUBLIC graspscope_engine)
+target_compile_options(graspscope_synth PRIVATE -ffp-contract=off)
+graspscope_warnings(graspscope_synth)

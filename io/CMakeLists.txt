@@ -12,10 +12,24 @@ add_library(graspscope_io STATIC
   view_spec_json.cpp
   plugin_loader.cpp
   npz.cpp
+  npy_stream.cpp
+  grasp_label_files.cpp
+  synthetic_dataset.cpp
+  dataset_grasps.cpp
+
+
+
+
   grasp_files.cpp
+  graspnet_layout.cpp
+  annotation_xml.cpp
+  mesh_files.cpp
+  dataset_frames.cpp
 )
+
 target_link_libraries(graspscope_io
-  PUBLIC graspscope_engine
+  PUBLIC graspscope_engine graspscope_synth
+
   PRIVATE PNG::PNG PkgConfig::MATIO PkgConfig::LIBZIP nlohmann_json::nlohmann_json graspscope_assets ${CMAKE_DL_LIBS})
 target_compile_definitions(graspscope_io PRIVATE
   GRASPSCOPE_BUILD_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

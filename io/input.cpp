@@ -7,7 +7,10 @@
 #include "engine/core/error.h"
 #include "engine/scene/procedural_scene.h"
 #include "io/cloud_files.h"
+#include "io/dataset_frames.h"
 #include "io/frame_loader.h"
+#include "io/graspnet_layout.h"
+
 #include "io/npy.h"
 
 namespace graspscope::io {
@@ -37,6 +40,18 @@ LoadedInput loadInput(const std::string& path, const InputOptions& options) {
   in.source = path;
   if (path == kBuiltinTableTop) {
     in.cloud = makeTableTopScene();
+  } else if (GraspNetLayout::looksLikeDataset(path)) {
+    const GraspNetLayout layout(path);
+    RgbdFrame frame = loadDatasetFrame(layout, options.scene, options.camera, options.frame);
+    if (!options.labelPath.empty())
+      throw Error(options.labelPath,
+                  "--label applies to frame folders; a dataset frame has its own label/");
+    BackProjection bp = backProject(frame);
+    in.cloud = std::move(bp.cloud);
+    in.pixelIndex = std::move(bp.pixelIndex);
+    in.frame = std::move(frame);
+    in.source =
+        layout.cameraDir(options.scene, options.camera) + " frame " + std::to_string(options.frame);
   } else if (fs::is_directory(path)) {
     FrameFiles files = frameFolderFiles(path, options.useWorkspaceMask);
     files.label = options.labelPath;

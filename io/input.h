@@ -20,6 +20,9 @@ struct InputOptions {
   bool dropNonFinite = false;    ///< Remove NaN/inf points instead of refusing the file.
   /// Extra per-point fields: (name, .npy path) pairs, one value per point (--field).
   std::vector<std::pair<std::string, std::string>> fields;
+  /// For a dataset root (GraspNet layout): which frame (--scene, --frame, --camera).
+  int scene = 0, frame = 0;
+  std::string camera = "kinect";
 };
 
 /// Whatever INPUT was, as a cloud, plus the frame when it was an RGB-D frame (for the sensor
@@ -31,7 +34,9 @@ struct LoadedInput {
   std::vector<std::int32_t> pixelIndex;  ///< Frames only: the pixel of each point.
 };
 
-/// Loads a frame folder, a .ply/.pcd/.npy cloud file or builtin:tabletop. Throws
+/// Loads a frame folder, a dataset root in the GraspNet layout (the frame options.scene,
+/// options.frame, options.camera), a .ply/.pcd/.npy cloud file or builtin:tabletop. Throws
+
 /// graspscope::Error naming the file and the problem.
 LoadedInput loadInput(const std::string& path, const InputOptions& options);
 

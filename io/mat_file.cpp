@@ -145,7 +145,11 @@ void writeMat(const std::string& path, const std::vector<MatVariable>& variables
   std::error_code ec;
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
-  mat_t* mat = Mat_CreateVer(tmp.c_str(), nullptr, MAT_FT_MAT5);
+  // A fixed header text: matio's default carries the creation time, which would make the same
+  // dataset differ byte for byte between runs.
+  mat_t* mat =
+      Mat_CreateVer(tmp.c_str(), "MATLAB 5.0 MAT-file, written by graspscope", MAT_FT_MAT5);
+
   if (!mat) throw Error(path, "cannot create MAT file");
   for (const auto& v : variables) {
     std::vector<size_t> dims(v.array.dims.begin(), v.array.dims.end());

@@ -193,7 +193,14 @@ std::vector<std::int64_t> NpyArray::toInt64() const {
   return convert<std::int64_t>(*this);
 }
 
-NpyArray parseNpy(const std::uint8_t* data, std::size_t size, const std::string& src) {
+std::size_t NpyHeader::count() const {
+  std::size_t n = 1;
+  for (auto v : shape)
+    n *= v;
+  return n;
+}
+
+NpyHeader parseNpyHeader(const std::uint8_t* data, std::size_t size, const std::string& src) {
   static const char kMagic[] = "\x93NUMPY";
   if (size < 10 || std::memcmp(data, kMagic, 6) != 0)
     throw Error(src, "is not an .npy file (bad magic)");
@@ -213,28 +220,34 @@ NpyArray parseNpy(const std::uint8_t* data, std::size_t size, const std::string&
   }
   if (offset + headerLen > size) throw Error(src, "npy file is truncated inside its header");
   const std::string_view header(reinterpret_cast<const char*>(data + offset), headerLen);
-
-  NpyArray a;
-  bool swap = false;
-  a.dtype = parseDescr(dictValue(header, "descr", src), swap, src);
+  NpyHeader h;
+  h.dtype = parseDescr(dictValue(header, "descr", src), h.bigEndian, src);
   std::string_view fo = dictValue(header, "fortran_order", src);
   while (!fo.empty() && fo.front() == ' ')
     fo.remove_prefix(1);
-  const bool fortran = fo.substr(0, 4) == "True";
-  a.shape = parseShape(dictValue(header, "shape", src), src);
+  h.fortranOrder = fo.substr(0, 4) == "True";
+  h.shape = parseShape(dictValue(header, "shape", src), src);
+  h.dataOffset = offset + headerLen;
+  return h;
+}
 
+NpyArray parseNpy(const std::uint8_t* data, std::size_t size, const std::string& src) {
+  const NpyHeader h = parseNpyHeader(data, size, src);
+  NpyArray a;
+  a.dtype = h.dtype;
+  a.shape = h.shape;
   const std::size_t item = dtypeSize(a.dtype), need = a.count() * item;
-  const std::size_t have = size - offset - headerLen;
+  const std::size_t have = size - h.dataOffset;
   if (have < need) {
     throw Error(src, "npy data is truncated: header says " + a.describe() + " (" +
                          std::to_string(need) + " bytes) but the file holds " +
                          std::to_string(have));
   }
-  a.bytes.assign(data + offset + headerLen, data + offset + headerLen + need);
-  if (swap)
+  a.bytes.assign(data + h.dataOffset, data + h.dataOffset + need);
+  if (h.bigEndian)
     for (std::size_t i = 0; i < a.count(); ++i)
       std::reverse(&a.bytes[i * item], &a.bytes[i * item] + item);
-  if (fortran && a.shape.size() > 1) a.bytes = fortranToC(a.bytes, a.shape, item);
+  if (h.fortranOrder && a.shape.size() > 1) a.bytes = fortranToC(a.bytes, a.shape, item);
   return a;
 }
 
@@ -243,8 +256,7 @@ NpyArray readNpy(const std::string& path) {
   return parseNpy(bytes.data(), bytes.size(), path);
 }
 
-std::vector<std::uint8_t> encodeNpy(DType dtype, const std::vector<std::size_t>& shape,
-                                    const void* data) {
+std::vector<std::uint8_t> encodeNpyHeader(DType dtype, const std::vector<std::size_t>& shape) {
   const auto& t = info(dtype);
   std::string descr = std::string(t.size == 1 ? "|" : "<") + t.kind + std::to_string(t.size);
   std::string shapeText = "(";
@@ -256,16 +268,11 @@ std::vector<std::uint8_t> encodeNpy(DType dtype, const std::vector<std::size_t>&
       "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shapeText + ", }";
   // NumPy pads with spaces so that magic + length field + header is a multiple of 64, then '\n'.
   std::size_t prefix = 10;
-  std::size_t total = prefix + header.size() + 1;
-  if ((total + 63) / 64 * 64 - prefix > 65535) prefix = 12;
-  total = prefix + header.size() + 1;
+  if (header.size() + 1 + prefix > 65535) prefix = 12;
+  const std::size_t total = prefix + header.size() + 1;
   header.append((64 - total % 64) % 64, ' ');
   header.push_back('\n');
-  std::size_t count = 1;
-  for (auto s : shape)
-    count *= s;
   std::vector<std::uint8_t> out;
-  out.reserve(prefix + header.size() + count * t.size);
   const char magic[] = "\x93NUMPY";
   out.insert(out.end(), magic, magic + 6);
   out.push_back(prefix == 10 ? 1 : 2);
@@ -278,8 +285,17 @@ std::vector<std::uint8_t> encodeNpy(DType dtype, const std::vector<std::size_t>&
     out.push_back((hl >> 24) & 0xff);
   }
   out.insert(out.end(), header.begin(), header.end());
+  return out;
+}
+
+std::vector<std::uint8_t> encodeNpy(DType dtype, const std::vector<std::size_t>& shape,
+                                    const void* data) {
+  std::vector<std::uint8_t> out = encodeNpyHeader(dtype, shape);
+  std::size_t count = 1;
+  for (auto s : shape)
+    count *= s;
   const auto* p = static_cast<const std::uint8_t*>(data);
-  out.insert(out.end(), p, p + count * t.size);
+  if (count) out.insert(out.end(), p, p + count * dtypeSize(dtype));
   return out;
 }
 

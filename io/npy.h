@@ -46,6 +46,22 @@ struct NpyArray {
   bool isFloating() const { return dtype == DType::Float32 || dtype == DType::Float64; }
 };
 
+/// What an .npy header says.
+struct NpyHeader {
+  DType dtype = DType::Float64;
+  std::vector<std::size_t> shape;
+  bool fortranOrder = false;
+  bool bigEndian = false;
+  std::size_t dataOffset = 0;  ///< bytes of magic + length field + header
+  std::size_t count() const;
+};
+
+/// Parses the header at the start of `data` (at least its first `size` bytes); throws
+/// graspscope::Error naming `source` for a bad magic, version, dtype or shape.
+NpyHeader parseNpyHeader(const std::uint8_t* data, std::size_t size, const std::string& source);
+/// The header bytes NumPy writes for this dtype and shape (C order, little-endian).
+std::vector<std::uint8_t> encodeNpyHeader(DType dtype, const std::vector<std::size_t>& shape);
+
 /// Parses an .npy image held in memory (format versions 1.0, 2.0, 3.0). `source` names it in
 /// errors: unsupported dtype, structured arrays, truncated data, bad header.
 NpyArray parseNpy(const std::uint8_t* data, std::size_t size, const std::string& source);

@@ -12,6 +12,9 @@
 
 namespace graspscope::io {
 
+// Member times are fixed (2020-01-01) so that the same data gives the same archive bytes.
+constexpr time_t kFixedZipTime = 1577836800;
+
 struct NpzReader::Impl {
   zip_t* archive = nullptr;
 };
@@ -100,6 +103,7 @@ void writeNpz(const std::string& path, const std::vector<NpzMember>& members, bo
     }
     zip_set_file_compression(archive, static_cast<zip_uint64_t>(index),
                              compress ? ZIP_CM_DEFLATE : ZIP_CM_STORE, compress ? 1 : 0);
+    zip_file_set_mtime(archive, static_cast<zip_uint64_t>(index), kFixedZipTime, 0);
   }
   if (zip_close(archive) != 0) {
     zip_discard(archive);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The main job on the embedded default: renders headless PNGs into out/demo/ with no display
-# and no GPU. Today that is the built-in table-top scene and, when ../shared is beside the
-# checkout, the real GraspNet-1Billion frame.
+# The main job on the embedded default: a small synthetic dataset in the GraspNet-1Billion
+# layout (generated once into out/default-dataset, then reused), rendered headless into
+# out/demo/ with no display and no GPU; plus the built-in table-top scene and, when ../shared
+# is beside the checkout, the real GraspNet-1Billion frame.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GS=build/bin/graspscope
@@ -11,6 +12,16 @@ if [[ ! -x $GS ]]; then
   echo "demo: $GS is missing; run scripts/setup.sh first" >&2
   exit 1
 fi
+
+DATA=${GRASPSCOPE_DEFAULT_DATASET:-out/default-dataset}
+# Resumable and deterministic: files already there are kept, so a second run only renders.
+$GS synth --out "$DATA" --scenes 1 --frames 8 --objects 6:8 --seed 1
+$GS -q labels-to-grasps "$DATA" --scene 0 --frame 0 --camera kinect -o "$OUT/synthetic_gt_grasps.npy"
+$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color rgb -o "$OUT/synthetic_sensor_rgb.png"
+$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color label -o "$OUT/synthetic_sensor_objects.png"
+$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --view orbit --color label \
+  --grasps "$OUT/synthetic_gt_grasps.npy" --nms --top 50 -o "$OUT/synthetic_top50_grasps.png"
+$GS -q render "$DATA" --scene 0 --frame 4 --camera realsense --color rgb -o "$OUT/synthetic_realsense_rgb.png"
 
 $GS render builtin:tabletop --color rgb -o "$OUT/tabletop_rgb.png" --save-view "$OUT/tabletop_view.json"
 $GS -q render builtin:tabletop --color height --colormap viridis -o "$OUT/tabletop_height.png"

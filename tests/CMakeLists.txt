@@ -52,3 +52,9 @@ add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp)
 target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support GTest::gtest_main)
 add_dependencies(graspscope_app_tests graspscope)
 gtest_discover_tests(graspscope_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
+
+# engine tier, synthetic scenes: object library, sampling, layout, labels.
+file(GLOB GRASPSCOPE_SYNTH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp)
+add_executable(graspscope_synth_tests ${GRASPSCOPE_SYNTH_TEST_SOURCES})
+target_link_libraries(graspscope_synth_tests PRIVATE graspscope_test_support graspscope_synth GTest::gtest_main)
+gtest_discover_tests(graspscope_synth_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)

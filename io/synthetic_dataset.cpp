@@ -1,0 +1,268 @@
+// graspscope: io/synthetic_dataset.cpp
+#include "io/synthetic_dataset.h"
+
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "engine/core/parallel.h"
+#include "engine/core/progress.h"
+#include "engine/geometry/mesh_sampling.h"
+#include "engine/synth/frame_renderer.h"
+#include "engine/synth/object_library.h"
+#include "engine/synth/scene_collision.h"
+#include "engine/synth/scene_layout.h"
+#include "io/annotation_xml.h"
+#include "io/dataset_frames.h"
+#include "io/grasp_files.h"
+#include "io/grasp_label_files.h"
+#include "io/graspnet_layout.h"
+#include "io/mesh_files.h"
+#include "io/png_io.h"
+
+namespace graspscope::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::uint64_t mix(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0, std::uint64_t c = 0) {
+  SplitMix64 r(seed ^ (a * 0x9E3779B97F4A7C15ull) ^ (b * 0xC2B2AE3D27D4EB4Full) ^
+               (c * 0x165667B19E3779F9ull));
+  return r.next();
+}
+
+std::vector<Eigen::Vector3f> pointsOf(const std::vector<SurfaceSample>& s) {
+  std::vector<Eigen::Vector3f> p;
+  for (const auto& x : s)
+    p.push_back(x.point);
+  return p;
+}
+
+void writeModels(const GraspNetLayout& layout, const std::vector<ObjectModel>& library,
+                 const SynthOptions& o, SynthSummary& summary) {
+  for (const auto& m : library) {
+    if (fs::exists(layout.modelPlyPath(m.id)) && fs::exists(layout.modelObjPath(m.id))) continue;
+    const auto samples = sampleSurfaceEven(m.mesh, o.modelPointSpacing,
+                                           mix(o.seed, 1, static_cast<std::uint64_t>(m.id)));
+    std::vector<Eigen::Vector3f> pts, normals;
+    for (const auto& s : samples) {
+      pts.push_back(s.point);
+      normals.push_back(s.normal);
+    }
+    writeObj(layout.modelObjPath(m.id), m.mesh, m.name + " (graspscope synthetic model)");
+    writeModelPly(layout.modelPlyPath(m.id), pts, normals);
+    ++summary.modelsWritten;
+  }
+}
+
+// The object labels of one model, streamed point batch by batch.
+void writeGraspLabels(const GraspNetLayout& layout, const ObjectModel& m, const SynthOptions& o) {
+  const auto labelPoints = pointsOf(
+      sampleSurfaceEven(m.mesh, o.labelSpacing, mix(o.seed, 2, static_cast<std::uint64_t>(m.id))));
+  const auto collisionPoints = pointsOf(sampleSurfaceEven(
+      m.mesh, o.labels.collisionPointSpacing, mix(o.seed, 3, static_cast<std::uint64_t>(m.id))));
+  const GraspLabeler labeler(m.mesh, collisionPoints, o.labels);
+  GraspLabelWriter writer(layout.graspLabelPath(m.id), labelPoints);
+  Progress progress(
+      "grasp labels of " + m.name + " (" + std::to_string(labelPoints.size()) + " points x 14400)",
+      labelPoints.size());
+  const std::size_t batch = 32;
+  std::vector<float> offsets(batch * kGraspsPerPoint * 3), scores(batch * kGraspsPerPoint);
+  std::vector<std::uint8_t> collision(batch * kGraspsPerPoint);
+  for (std::size_t b = 0; b < labelPoints.size(); b += batch) {
+    const std::size_t n = std::min(batch, labelPoints.size() - b);
+    parallelFor(
+        n,
+        [&](std::size_t i0, std::size_t i1) {
+          for (std::size_t i = i0; i < i1; ++i) {
+            labeler.label(labelPoints[b + i], {scores.data() + i * kGraspsPerPoint,
+                                               offsets.data() + i * kGraspsPerPoint * 3,
+                                               collision.data() + i * kGraspsPerPoint});
+            progress.advance();
+          }
+        },
+        1);
+    writer.append(n, offsets.data(), collision.data(), scores.data());
+  }
+  writer.finish();
+}
+
+void writeCollisionLabels(const GraspNetLayout& layout, int scene,
+                          const std::vector<ObjectModel>& library,
+                          const std::vector<PlacedObject>& objects, const SynthOptions& o) {
+  std::vector<std::vector<Eigen::Vector3f>> posed;
+  for (const auto& obj : objects) {
+    const ObjectModel& m = library[static_cast<std::size_t>(obj.modelId)];
+    auto pts = pointsOf(sampleSurfaceEven(m.mesh, o.labels.collisionPointSpacing,
+                                          mix(o.seed, 3, static_cast<std::uint64_t>(m.id))));
+    for (auto& p : pts)
+      p = (obj.objectToTable.topLeftCorner<3, 3>() * p.cast<double>() +
+           obj.objectToTable.topRightCorner<3, 1>())
+              .cast<float>();
+    posed.push_back(std::move(pts));
+  }
+  const SceneCollisionLabeler labeler(posed, o.labels.gripper, o.labels.maxWidth);
+  CollisionLabelWriter writer(layout.collisionLabelPath(scene));
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    GraspLabelReader labels(layout.graspLabelPath(objects[k].modelId));
+    writer.beginObject(k, labels.points().size());
+    Progress progress(
+        "collision labels, scene " + std::to_string(scene) + " object " + std::to_string(k),
+        labels.points().size());
+    std::vector<float> offsets, scores;
+    std::vector<std::uint8_t> self, out;
+    std::size_t done = 0;
+    while (labels.next(32, offsets, scores, self)) {
+      const std::size_t n = scores.size() / kGraspsPerPoint;
+      out.assign(n * kGraspsPerPoint, 0);
+      parallelFor(
+          n,
+          [&](std::size_t i0, std::size_t i1) {
+            for (std::size_t i = i0; i < i1; ++i)
+              labeler.label(static_cast<int>(k), objects[k].objectToTable,
+                            labels.points()[done + i], offsets.data() + i * kGraspsPerPoint * 3,
+                            self.data() + i * kGraspsPerPoint, out.data() + i * kGraspsPerPoint);
+          },
+          1);
+      writer.append(n, out.data());
+      done += n;
+      progress.advance(n);
+    }
+  }
+  writer.finish();
+}
+
+void writeFrames(const GraspNetLayout& layout, int scene, const std::string& camera,
+                 const SyntheticScene& synth, const std::vector<ObjectModel>& library,
+                 const std::vector<Eigen::Matrix4d>& camToTable, const SynthOptions& o,
+                 SynthSummary& summary, Progress& progress) {
+  const PinholeIntrinsics k = graspNetIntrinsics(camera);
+  const Eigen::Matrix4d cam0 = camToTable.front();
+  std::vector<Eigen::Matrix4d> relative;
+  for (const auto& t : camToTable)
+    relative.push_back(cam0.inverse() * t);
+  writeTransforms(layout.cameraPosesPath(scene, camera), relative);
+  writeTransform(layout.cam0WrtTablePath(scene, camera), cam0);
+  writeCamK(layout.camKPath(scene, camera), k);
+  const auto& objects = synth.objects();
+  for (int f = 0; f < static_cast<int>(camToTable.size()); ++f) {
+    if (fs::exists(
+            layout.annotationPath(scene, camera, f))) {  // written last: the frame is complete
+      ++summary.framesSkipped;
+      progress.advance();
+      continue;
+    }
+    DepthNoise noise;
+    noise.enabled = o.depthNoise;
+    noise.seed = mix(o.seed, 4, static_cast<std::uint64_t>(scene),
+                     static_cast<std::uint64_t>(f) * 2 + (camera == "kinect" ? 0 : 1));
+    const RenderedFrame r = renderFrame(synth, k, camToTable[f], noise);
+    ImageRgba8 rgb(r.width, r.height);
+    for (std::size_t i = 0; i < r.color.size(); ++i) {
+      rgb.pixels[4 * i] = r.color[i].r;
+      rgb.pixels[4 * i + 1] = r.color[i].g;
+      rgb.pixels[4 * i + 2] = r.color[i].b;
+      rgb.pixels[4 * i + 3] = 255;
+    }
+    writePng(layout.rgbPath(scene, camera, f), rgb);
+    writePngGray16(layout.depthPath(scene, camera, f), r.width, r.height, r.depthMm);
+    writePngGray8(layout.labelPath(scene, camera, f), r.width, r.height, r.label);
+    const Eigen::Matrix4d tableToCam = camToTable[f].inverse();
+    std::vector<int> cls;
+    std::vector<Eigen::Matrix<double, 3, 4>> poses;
+    std::vector<AnnotatedObject> annotations;
+    for (const auto& obj : objects) {
+      const Eigen::Matrix4d objToCam = tableToCam * obj.objectToTable;
+      cls.push_back(obj.modelId + 1);
+      poses.push_back(objToCam.topRows<3>());
+      const ObjectModel& m = library[static_cast<std::size_t>(obj.modelId)];
+      AnnotatedObject a;
+      a.objId = obj.modelId;
+      a.name = m.name;
+      a.path = "models/" + fs::path(layout.modelDir(m.id)).filename().string() + "/textured.obj";
+      a.position = objToCam.topRightCorner<3, 1>();
+      a.orientation = Eigen::Quaterniond(Eigen::Matrix3d(objToCam.topLeftCorner<3, 3>()));
+      annotations.push_back(a);
+    }
+    writeMeta(layout.metaPath(scene, camera, f), k, 1000.0, cls, poses);
+    writeAnnotations(layout.annotationPath(scene, camera, f), annotations);
+    ++summary.framesWritten;
+    progress.advance();
+  }
+}
+
+}  // namespace
+
+SynthSummary generateSyntheticDataset(const SynthOptions& options) {
+  SynthOptions o = options;
+  if (o.out.empty()) throw Error("synth needs --out DIR");
+  if (o.scenes < 1 || o.frames < 1 || o.frames > 256)
+    throw Error("synth needs at least one scene and 1-256 frames");
+  if (o.minObjects < 1 || o.maxObjects < o.minObjects)
+    throw Error("--objects MIN:MAX needs 1 <= MIN <= MAX");
+  if (o.libraryModels < o.maxObjects) o.libraryModels = o.maxObjects;
+  if (o.labels.gripper.height == 0) o.labels.gripper = defaultGripperSpec().evaluation;
+  const GraspNetLayout layout(o.out);
+  SynthSummary summary;
+  fs::create_directories(o.out);
+
+  const std::vector<ObjectModel> library = makeObjectLibrary(o.libraryModels, o.seed);
+  writeModels(layout, library, o, summary);
+
+  std::vector<std::vector<PlacedObject>> layouts;
+  for (int s = 0; s < o.scenes; ++s) {
+    SplitMix64 rng(mix(o.seed, 5, static_cast<std::uint64_t>(s)));
+    LayoutOptions lo;
+    lo.minObjects = o.minObjects;
+    lo.maxObjects = o.maxObjects;
+    layouts.push_back(layoutScene(library, lo, rng));
+  }
+
+  Progress frames("frames", static_cast<std::size_t>(o.scenes) * o.cameras.size() *
+                                static_cast<std::size_t>(o.frames));
+  for (int s = 0; s < o.scenes; ++s) {
+    std::vector<int> ids;
+    for (const auto& p : layouts[s])
+      ids.push_back(p.modelId);
+    writeObjectIdList(layout.objectIdListPath(s), ids);
+    const SyntheticScene synth(library, layouts[s]);
+    std::vector<std::vector<Eigen::Matrix4d>> trajectories;
+    for (std::size_t c = 0; c < o.cameras.size(); ++c) {
+      graspNetIntrinsics(o.cameras[c]);  // validates the name before any work
+      // The two cameras are mounted side by side: the second films from a slightly shifted sweep.
+      trajectories.push_back(
+          hemisphereTrajectory(o.frames, {}, o.cameras[c] == "kinect" ? 0.0 : 0.03));
+      writeFrames(layout, s, o.cameras[c], synth, library, trajectories.back(), o, summary, frames);
+    }
+    if (trajectories.size() == 2 && o.cameras[0] == "kinect") {
+      std::vector<Eigen::Matrix4d> rsWrtKn;
+      for (int f = 0; f < o.frames; ++f)
+        rsWrtKn.push_back(trajectories[0][f].inverse() * trajectories[1][f]);
+      writeTransforms(layout.rsWrtKnPath(s), rsWrtKn);
+    }
+  }
+  frames.finish();
+  if (!o.labelsWanted) return summary;
+
+  std::vector<int> used;
+  for (const auto& l : layouts)
+    for (const auto& p : l)
+      if (std::find(used.begin(), used.end(), p.modelId) == used.end()) used.push_back(p.modelId);
+  std::sort(used.begin(), used.end());
+  for (int id : used) {
+    if (fs::exists(layout.graspLabelPath(id))) {
+      ++summary.labelsSkipped;
+      continue;
+    }
+    writeGraspLabels(layout, library[static_cast<std::size_t>(id)], o);
+    ++summary.labelsWritten;
+  }
+  for (int s = 0; s < o.scenes; ++s) {
+    if (fs::exists(layout.collisionLabelPath(s))) continue;
+    writeCollisionLabels(layout, s, library, layouts[s], o);
+    ++summary.collisionLabelsWritten;
+  }
+  return summary;
+}
+
+}  // namespace graspscope::io
