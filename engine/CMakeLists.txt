@@ -14,6 +14,8 @@ add_library(graspscope_engine STATIC
   geometry/voxel_grid.cpp
   geometry/mesh.cpp
   geometry/ray_caster.cpp
+  geometry/mesh_sampling.cpp
+
 
 
   grasp/grasp.cpp

@@ -94,3 +94,35 @@ TEST(GraspCli, BadGraspFilesAreRefusedClearly) {
 
 }  // namespace
 }  // namespace graspscope
+
+namespace graspscope {
+namespace {
+
+TEST(SynthCli, GeneratesADatasetThatRenderAndLabelsToGraspsRead) {
+  const fs::path dir = test::freshOutputDir("cli_synth");
+  const std::string root = (dir / "ds").string();
+  const auto r = runCli({"synth", "--out", root, "--frames", "2", "--objects", "5:5", "--camera", "kinect",
+                         "--models", "9", "--label-spacing", "0.03", "--seed", "3"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("2 frames written"), std::string::npos) << r.output;
+  const auto again = runCli({"synth", "--out", root, "--frames", "2", "--objects", "5:5", "--camera", "kinect",
+                             "--models", "9", "--label-spacing", "0.03", "--seed", "3"});
+  EXPECT_NE(again.output.find("0 frames written (2 already there)"), std::string::npos) << again.output;
+  const auto gt = runCli({"labels-to-grasps", root, "--scene", "0", "--frame", "1", "-o", (dir / "gt.npy").string()});
+  ASSERT_EQ(gt.exitCode, 0) << gt.output;
+  EXPECT_GT(io::readGraspGroup((dir / "gt.npy").string()).size(), 0u);
+  const auto pic = runCli({"render", root, "--scene", "0", "--frame", "1", "--color", "label", "--grasps",
+                           (dir / "gt.npy").string(), "--nms", "--width", "640", "--height", "360", "-o",
+                           (dir / "f.png").string()});
+  ASSERT_EQ(pic.exitCode, 0) << pic.output;
+  EXPECT_EQ(io::readPng((dir / "f.png").string()).width, 640);
+  const auto missing = runCli({"render", root, "--scene", "3", "-o", (dir / "x.png").string()});
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.output.find("scene_0003/kinect: no such scene/camera"), std::string::npos) << missing.output;
+  const auto bad = runCli({"synth", "--out", (dir / "bad").string(), "--objects", "9:2"});
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.output.find("--objects MIN:MAX"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+}  // namespace graspscope

@@ -7,6 +7,10 @@
 #include <set>
 
 #include "engine/frame/rgbd_frame.h"
+#include "engine/synth/frame_renderer.h"
+#include "engine/synth/object_library.h"
+#include "engine/synth/scene_layout.h"
+
 #include "engine/geometry/ray_caster.h"
 #include "io/annotation_xml.h"
 #include "io/atomic_file.h"
@@ -202,6 +206,49 @@ TEST(SyntheticDatasetRuns, AreDeterministicAndResumable) {
   io::generateSyntheticDataset(other);
   EXPECT_NE(io::readFileBytes(la.depthPath(0, "kinect", 0)),
             io::readFileBytes(io::GraspNetLayout(other.out).depthPath(0, "kinect", 0)));
+}
+
+}  // namespace
+}  // namespace graspscope
+
+namespace graspscope {
+namespace {
+
+TEST(SyntheticDepthNoise, PerturbsDepthLikeASensorAndDropsGrazingPixels) {
+  const std::vector<ObjectModel> library = makeObjectLibrary(9, 3);
+  SplitMix64 rng(4);
+  LayoutOptions lo;
+  lo.minObjects = lo.maxObjects = 4;
+  const SyntheticScene scene(library, layoutScene(library, lo, rng));
+  const auto pose = hemisphereTrajectory(1, {})[0];
+  const PinholeIntrinsics k = kinectIntrinsics();
+  const RenderedFrame exact = renderFrame(scene, k, pose);
+  DepthNoise noise;
+  noise.enabled = true;
+  const RenderedFrame noisy = renderFrame(scene, k, pose, noise);
+  double sum = 0, sum2 = 0;
+  std::size_t both = 0, dropped = 0;
+  for (std::size_t i = 0; i < exact.depthMm.size(); ++i) {
+    if (!exact.depthMm[i]) continue;
+    if (!noisy.depthMm[i]) {
+      ++dropped;
+      continue;
+    }
+    const double d = double(noisy.depthMm[i]) - double(exact.depthMm[i]);
+    sum += d;
+    sum2 += d * d;
+    ++both;
+  }
+  ASSERT_GT(both, 100000u);
+  const double mean = sum / double(both), rms = std::sqrt(sum2 / double(both));
+  // σ = 2.5 mm at 1 m, growing with depth²: at 0.5–0.8 m about 0.6–1.6 mm, unbiased.
+  EXPECT_LT(std::fabs(mean), 0.1);
+  EXPECT_GT(rms, 0.4);
+  EXPECT_LT(rms, 2.0);
+  EXPECT_GT(dropped, 0u);
+  EXPECT_LT(dropped, both / 10);
+  const RenderedFrame again = renderFrame(scene, k, pose, noise);
+  EXPECT_EQ(again.depthMm, noisy.depthMm);  // seeded: the same noise every time
 }
 
 }  // namespace

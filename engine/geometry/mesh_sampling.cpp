@@ -1,5 +1,4 @@
-// graspscope: engine/synth/mesh_sampling_impl.cpp — implements engine/geometry/mesh_sampling.h
-// (built with the synth library).
+// graspscope: engine/geometry/mesh_sampling.cpp
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
