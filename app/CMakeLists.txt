@@ -7,6 +7,10 @@ add_library(graspscope_cli STATIC
   grasp_flags.cpp
   grasp_verbs.cpp
   synth_verb.cpp
+  graspness_verb.cpp
+  landscape_picture.cpp
+
+
 
 
 )

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   app::addInfoVerb(root);
   app::addGraspVerbs(root);
   app::addSynthVerb(root);
+  app::addGraspnessVerb(root);
 
   try {
     root.parse(argc, argv);

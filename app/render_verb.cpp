@@ -1,15 +1,18 @@
 // graspscope: app/render_verb.cpp — `graspscope render`: one headless PNG of an input.
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "app/cli_support.h"
 #include "app/grasp_flags.h"
+#include "app/landscape_picture.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/stage_timer.h"
 #include "io/grasp_files.h"
+#include "io/graspnet_layout.h"
 #include "io/input.h"
 #include "io/png_io.h"
 #include "io/view_spec_json.h"
@@ -21,6 +24,7 @@ namespace {
 struct RenderOptions {
   InputFlags input;
   GraspFlags grasps;
+  LandscapeFlags landscape;
   std::string color = "auto", colormap = "viridis", range, view, background, saveView, output;
   std::string glPlatform = "auto";
   float pointSize = 0.f;  // 0 = automatic
@@ -100,10 +104,20 @@ ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in, bool& sen
 void runRender(const RenderOptions& o) {
   const auto platform = render::headlessPlatformFromName(o.glPlatform);
   if (!platform) throw Error("--gl-platform must be auto, device or surfaceless");
+  io::InputOptions inputOptions = o.input.options();
+  inputOptions.groundTruthGraspness =
+      o.color == "graspness" && io::GraspNetLayout::looksLikeDataset(o.input.input);
   io::LoadedInput in = [&] {
     StageTimer t("load input");
-    return io::loadInput(o.input.input, o.input.options());
+    return io::loadInput(o.input.input, inputOptions);
   }();
+  if (o.color == "graspness" && !in.cloud.field("graspness"))
+    throw Error(in.source,
+                "--color graspness needs a dataset root in the GraspNet layout (ground truth from "
+                "its labels) "
+                "or --field graspness=FILE.npy");
+  std::optional<LandscapeOverlay> landscape;
+  if (o.landscape.enabled()) landscape = buildLandscape(o.landscape, in, o.input);
   PictureStyle picture = pictureStyle(o, in);
   bool sensor = false;
   const ViewSpec view = chooseView(o, in, sensor);
@@ -140,13 +154,30 @@ void runRender(const RenderOptions& o) {
   t.emplace("upload");
   renderer.setCloud(in.cloud);
   if (graspStyle) renderer.setGrasps(shown, flagged, gripper.drawing);
+  if (landscape) {
+    renderer.setOverlay(landscape->discs, landscape->arrow);
+    landscape->style.pointSize = discSize(*landscape, view);
+  }
   t.emplace("draw + read-back");
   const ImageRgba8 image =
-      renderer.render(resolved, picture, view, graspStyle ? &*graspStyle : nullptr);
+      renderer.render(resolved, picture, view, graspStyle ? &*graspStyle : nullptr,
+                      landscape ? &landscape->style : nullptr);
   t.emplace("PNG encode + write");
   io::writePng(o.output, image);
   t.reset();
   if (!o.saveView.empty()) io::writeViewSpec(o.saveView, view);
+  if (landscape) {
+    const ViewSpec close = closeupView(*landscape, view, in.cloud.frame);
+    landscape->style.pointSize = discSize(*landscape, close);
+    std::string path = o.landscape.closeup;
+    if (path.empty()) {
+      const std::filesystem::path out(o.output);
+      path = (out.parent_path() / (out.stem().string() + "_closeup" + out.extension().string()))
+                 .string();
+    }
+    io::writePng(path, renderer.render(nullptr, picture, close, nullptr, &landscape->style));
+    Log::info("wrote " + path + " (the landscape sphere alone)");
+  }
   const std::string colour =
       picture.points.source == ColorSource::Rgb ? "rgb" : picture.points.field;
   Log::info("wrote " + o.output + " (" + std::to_string(view.width) + "x" +
@@ -190,6 +221,7 @@ void addRenderVerb(CLI::App& root) {
   verb->add_option("--gl-platform", o->glPlatform,
                    "EGL platform: auto (GPU device, else surfaceless), device, surfaceless");
   o->grasps.add(*verb);
+  o->landscape.add(*verb);
   verb->callback([o] { runRender(*o); });
 }
 

@@ -9,5 +9,6 @@ void addRenderVerb(CLI::App& root);
 void addInfoVerb(CLI::App& root);
 void addGraspVerbs(CLI::App& root);
 void addSynthVerb(CLI::App& root);
+void addGraspnessVerb(CLI::App& root);
 
 }  // namespace graspscope::app

@@ -14,3 +14,7 @@ target_compile_definitions(bench_grasps PRIVATE GRASPSCOPE_SHARED_DIR="${GRASPSC
 add_executable(bench_synth synth_bench.cpp)
 target_link_libraries(bench_synth PRIVATE graspscope_cli)
 target_include_directories(bench_synth PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_executable(bench_graspness graspness_bench.cpp)
+target_link_libraries(bench_graspness PRIVATE graspscope_cli)
+target_include_directories(bench_graspness PRIVATE ${PROJECT_SOURCE_DIR})

@@ -18,4 +18,6 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(Threads REQUIRED)
 # Ray casting: Embree directly (Open3D's RaycastingScene never hits in Debian's build).
 find_package(embree 3 REQUIRED)
+find_package(nanoflann REQUIRED)
+
 

@@ -10,11 +10,15 @@ add_library(graspscope_engine STATIC
   color/colormap.cpp
   scene/point_style.cpp
   scene/grasp_style.cpp
+  scene/overlay_style.cpp
+
   scene/procedural_scene.cpp
   geometry/voxel_grid.cpp
   geometry/mesh.cpp
   geometry/ray_caster.cpp
   geometry/mesh_sampling.cpp
+  geometry/kd_tree.cpp
+
 
 
 
@@ -28,7 +32,8 @@ add_library(graspscope_engine STATIC
 
 )
 target_include_directories(graspscope_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(graspscope_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE embree)
+target_link_libraries(graspscope_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE embree nanoflann::nanoflann)
+
 
 # Grasp NMS and collision tests must reproduce the reference's float64 results bit for bit:
 # never contract a*b+c into an FMA.
@@ -41,3 +46,8 @@ add_library(graspscope_synth STATIC ${GRASPSCOPE_SYNTH_SOURCES})
 target_link_libraries(graspscope_synth PUBLIC graspscope_engine)
 target_compile_options(graspscope_synth PRIVATE -ffp-contract=off)
 graspscope_warnings(graspscope_synth)
+
+# engine/graspness: ground-truth graspness from labels (point-wise and view-wise).
+add_library(graspscope_graspness STATIC graspness/workspace_mask.cpp graspness/graspness.cpp)
+target_link_libraries(graspscope_graspness PUBLIC graspscope_engine)
+graspscope_warnings(graspscope_graspness)

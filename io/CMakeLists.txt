@@ -16,6 +16,10 @@ add_library(graspscope_io STATIC
   grasp_label_files.cpp
   synthetic_dataset.cpp
   dataset_grasps.cpp
+  graspness_files.cpp
+  view_landscape.cpp
+
+
 
 
 
@@ -28,7 +32,8 @@ add_library(graspscope_io STATIC
 )
 
 target_link_libraries(graspscope_io
-  PUBLIC graspscope_engine graspscope_synth
+  PUBLIC graspscope_engine graspscope_synth graspscope_graspness
+
 
   PRIVATE PNG::PNG PkgConfig::MATIO PkgConfig::LIBZIP nlohmann_json::nlohmann_json graspscope_assets ${CMAKE_DL_LIBS})
 target_compile_definitions(graspscope_io PRIVATE

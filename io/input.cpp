@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
+#include "engine/core/log.h"
 #include "engine/scene/procedural_scene.h"
 #include "io/cloud_files.h"
 #include "io/dataset_frames.h"
@@ -42,7 +43,21 @@ LoadedInput loadInput(const std::string& path, const InputOptions& options) {
     in.cloud = makeTableTopScene();
   } else if (GraspNetLayout::looksLikeDataset(path)) {
     const GraspNetLayout layout(path);
-    RgbdFrame frame = loadDatasetFrame(layout, options.scene, options.camera, options.frame);
+    RgbdFrame frame;
+    std::vector<double> graspness;
+    if (options.groundTruthGraspness) {
+      bool fromFile = false;
+      FrameGraspness g = loadFrameGraspness(layout, options.scene, options.camera, options.frame,
+                                            options.graspness, &fromFile);
+      Log::info(std::string("ground-truth graspness ") +
+                (fromFile ? "read from " : "computed for ") +
+                layout.graspnessPath(options.scene, options.camera, options.frame));
+      frame = std::move(g.frame);
+      graspness = std::move(g.values);
+    } else {
+      frame = loadDatasetFrame(layout, options.scene, options.camera, options.frame);
+    }
+
     if (!options.labelPath.empty())
       throw Error(options.labelPath,
                   "--label applies to frame folders; a dataset frame has its own label/");
@@ -52,6 +67,10 @@ LoadedInput loadInput(const std::string& path, const InputOptions& options) {
     in.frame = std::move(frame);
     in.source =
         layout.cameraDir(options.scene, options.camera) + " frame " + std::to_string(options.frame);
+    if (!graspness.empty())
+      in.cloud.setField(
+          {"graspness", std::vector<float>(graspness.begin(), graspness.end()), false});
+
   } else if (fs::is_directory(path)) {
     FrameFiles files = frameFolderFiles(path, options.useWorkspaceMask);
     files.label = options.labelPath;

@@ -7,6 +7,7 @@
 
 #include "engine/cloud/point_cloud.h"
 #include "engine/frame/rgbd_frame.h"
+#include "io/graspness_files.h"
 
 namespace graspscope::io {
 
@@ -23,6 +24,10 @@ struct InputOptions {
   /// For a dataset root (GraspNet layout): which frame (--scene, --frame, --camera).
   int scene = 0, frame = 0;
   std::string camera = "kinect";
+  /// Dataset frames: keep GraspNet's masked cloud (depth > 0 and the workspace box) and add the
+  /// ground-truth field "graspness" (read from its file, or computed).
+  bool groundTruthGraspness = false;
+  GraspnessOptions graspness;
 };
 
 /// Whatever INPUT was, as a cloud, plus the frame when it was an RGB-D frame (for the sensor

@@ -58,3 +58,9 @@ file(GLOB GRASPSCOPE_SYNTH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_executable(graspscope_synth_tests ${GRASPSCOPE_SYNTH_TEST_SOURCES})
 target_link_libraries(graspscope_synth_tests PRIVATE graspscope_test_support graspscope_synth GTest::gtest_main)
 gtest_discover_tests(graspscope_synth_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
+
+# engine tier, ground-truth graspness.
+add_executable(graspscope_graspness_tests graspness/graspness_test.cpp graspness/graspness_dataset_test.cpp)
+target_link_libraries(graspscope_graspness_tests PRIVATE graspscope_test_support graspscope_synth graspscope_graspness
+                      GTest::gtest_main)
+gtest_discover_tests(graspscope_graspness_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)

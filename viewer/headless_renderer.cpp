@@ -38,11 +38,18 @@ void HeadlessRenderer::setGrasps(const GraspGroup& grasps, const std::vector<boo
   renderer_->setGrasps(grasps, flagged, gripper);
 }
 
-ImageRgba8 HeadlessRenderer::render(const ResolvedPointStyle& style, const PictureStyle& picture,
-                                    const ViewSpec& view, const ResolvedGraspStyle* grasps) {
-  renderer_->draw(style, view, picture.background, grasps);
+void HeadlessRenderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
+  renderer_->setOverlay(points, mesh);
+}
+
+ImageRgba8 HeadlessRenderer::render(const ResolvedPointStyle* style, const PictureStyle& picture,
+                                    const ViewSpec& view, const ResolvedGraspStyle* grasps,
+                                    const ResolvedOverlayStyle* overlay) {
+  renderer_->draw(style, view, picture.background, grasps, overlay);
   std::vector<LegendSpec> legends;
-  if (picture.legend && style.legend) legends.push_back(*style.legend);
+  if (picture.legend && style && style->legend) legends.push_back(*style->legend);
+  if (picture.legend && overlay && overlay->legend) legends.push_back(*overlay->legend);
+
   if (picture.legend && grasps && grasps->legend && renderer_->graspCount())
     legends.push_back(*grasps->legend);
   if (!legends.empty()) {

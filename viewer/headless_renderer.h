@@ -9,6 +9,7 @@
 #include "engine/grasp/gripper.h"
 #include "engine/image/image.h"
 #include "engine/scene/grasp_style.h"
+#include "engine/scene/overlay_style.h"
 #include "engine/scene/point_style.h"
 #include "viewer/render/gl_context.h"
 
@@ -37,10 +38,20 @@ class HeadlessRenderer {
   void setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
                  const DrawingGripper& gripper);
 
-  /// Renders the current cloud with `style` from `view` (and the renderer's grasps when
-  /// `grasps` is given), legends included when they apply.
+  /// Uploads overlay geometry (see Renderer::setOverlay).
+  void setOverlay(const OverlayPoints& points, const Mesh& mesh);
+
+  /// Renders the current cloud with `style` from `view` (without the cloud when style is
+  /// null), with the renderer's grasps and overlay when their styles are given, legends
+  /// included when they apply.
+  ImageRgba8 render(const ResolvedPointStyle* style, const PictureStyle& picture,
+                    const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr,
+                    const ResolvedOverlayStyle* overlay = nullptr);
   ImageRgba8 render(const ResolvedPointStyle& style, const PictureStyle& picture,
-                    const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr);
+                    const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr,
+                    const ResolvedOverlayStyle* overlay = nullptr) {
+    return render(&style, picture, view, grasps, overlay);
+  }
 
   /// GL_RENDERER of the context ("llvmpipe (LLVM 15.0.6, 256 bits)", a GPU name, ...).
   const std::string& glRenderer() const { return glRenderer_; }

@@ -101,27 +101,70 @@ namespace {
 TEST(SynthCli, GeneratesADatasetThatRenderAndLabelsToGraspsRead) {
   const fs::path dir = test::freshOutputDir("cli_synth");
   const std::string root = (dir / "ds").string();
-  const auto r = runCli({"synth", "--out", root, "--frames", "2", "--objects", "5:5", "--camera", "kinect",
-                         "--models", "9", "--label-spacing", "0.03", "--seed", "3"});
+  const auto r = runCli({"synth", "--out", root, "--frames", "2", "--objects", "5:5", "--camera",
+                         "kinect", "--models", "9", "--label-spacing", "0.03", "--seed", "3"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("2 frames written"), std::string::npos) << r.output;
-  const auto again = runCli({"synth", "--out", root, "--frames", "2", "--objects", "5:5", "--camera", "kinect",
-                             "--models", "9", "--label-spacing", "0.03", "--seed", "3"});
-  EXPECT_NE(again.output.find("0 frames written (2 already there)"), std::string::npos) << again.output;
-  const auto gt = runCli({"labels-to-grasps", root, "--scene", "0", "--frame", "1", "-o", (dir / "gt.npy").string()});
+  const auto again =
+      runCli({"synth", "--out", root, "--frames", "2", "--objects", "5:5", "--camera", "kinect",
+              "--models", "9", "--label-spacing", "0.03", "--seed", "3"});
+  EXPECT_NE(again.output.find("0 frames written (2 already there)"), std::string::npos)
+      << again.output;
+  const auto gt = runCli(
+      {"labels-to-grasps", root, "--scene", "0", "--frame", "1", "-o", (dir / "gt.npy").string()});
   ASSERT_EQ(gt.exitCode, 0) << gt.output;
   EXPECT_GT(io::readGraspGroup((dir / "gt.npy").string()).size(), 0u);
-  const auto pic = runCli({"render", root, "--scene", "0", "--frame", "1", "--color", "label", "--grasps",
-                           (dir / "gt.npy").string(), "--nms", "--width", "640", "--height", "360", "-o",
-                           (dir / "f.png").string()});
+  const auto pic = runCli({"render", root, "--scene", "0", "--frame", "1", "--color", "label",
+                           "--grasps", (dir / "gt.npy").string(), "--nms", "--width", "640",
+                           "--height", "360", "-o", (dir / "f.png").string()});
   ASSERT_EQ(pic.exitCode, 0) << pic.output;
   EXPECT_EQ(io::readPng((dir / "f.png").string()).width, 640);
   const auto missing = runCli({"render", root, "--scene", "3", "-o", (dir / "x.png").string()});
   EXPECT_EQ(missing.exitCode, 1);
-  EXPECT_NE(missing.output.find("scene_0003/kinect: no such scene/camera"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("scene_0003/kinect: no such scene/camera"), std::string::npos)
+      << missing.output;
   const auto bad = runCli({"synth", "--out", (dir / "bad").string(), "--objects", "9:2"});
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.output.find("--objects MIN:MAX"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+}  // namespace graspscope
+
+namespace graspscope {
+namespace {
+
+TEST(GraspnessCli, WritesFilesAndRendersGraspnessAndALandscape) {
+  const fs::path dir = test::freshOutputDir("cli_graspness");
+  const std::string root = (dir / "ds").string();
+  ASSERT_EQ(runCli({"synth", "--out", root, "--frames", "2", "--objects", "5:5", "--camera",
+                    "kinect", "--models", "9", "--label-spacing", "0.02", "--seed", "5"})
+                .exitCode,
+            0);
+  const auto g = runCli({"graspness", root, "--camera", "kinect", "--frames", "0:2"});
+  ASSERT_EQ(g.exitCode, 0) << g.output;
+  EXPECT_NE(g.output.find("wrote 2 graspness files"), std::string::npos) << g.output;
+  const io::NpyArray a = io::readNpy(root + "/graspness/scene_0000/kinect/0001.npy");
+  EXPECT_EQ(a.dtype, io::DType::Float64);
+  EXPECT_EQ(a.shape.size(), 2u);
+  const auto resumed = runCli({"graspness", root, "--resume"});
+  EXPECT_NE(resumed.output.find("wrote 0 graspness files"), std::string::npos) << resumed.output;
+  const auto pic = runCli({"render", root, "--frame", "1", "--color", "graspness", "--landscape",
+                           "100", "--width", "640", "--height", "360", "--landscape-json",
+                           (dir / "l.json").string(), "-o", (dir / "g.png").string()});
+  ASSERT_EQ(pic.exitCode, 0) << pic.output;
+  EXPECT_NE(pic.output.find("read from"), std::string::npos) << pic.output;
+  EXPECT_TRUE(fs::exists(dir / "g_closeup.png"));
+  EXPECT_GT(fs::file_size(dir / "l.json"), 10000u);
+  const auto noDataset = runCli(
+      {"render", "builtin:tabletop", "--color", "graspness", "-o", (dir / "x.png").string()});
+  EXPECT_EQ(noDataset.exitCode, 1);
+  EXPECT_NE(noDataset.output.find("--color graspness needs a dataset root"), std::string::npos)
+      << noDataset.output;
+  const auto badFrames = runCli({"graspness", root, "--frames", "7:9"});
+  EXPECT_EQ(badFrames.exitCode, 1);
+  EXPECT_NE(badFrames.output.find("--frames 7:9 selects nothing"), std::string::npos)
+      << badFrames.output;
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <set>
 
+#include <unistd.h>
+
 #include "engine/frame/rgbd_frame.h"
 #include "engine/synth/frame_renderer.h"
 #include "engine/synth/object_library.h"
@@ -43,7 +45,9 @@ io::SynthOptions tinyDataset(const fs::path& dir) {
 class SyntheticDataset : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(test::freshOutputDir("synthetic_dataset"));
+    // ctest runs every test in its own process, possibly at the same time: one folder each.
+    dir_ = new fs::path(test::freshOutputDir("synthetic_dataset_" + std::to_string(::getpid())));
+
     io::generateSyntheticDataset(tinyDataset(*dir_));
   }
   static void TearDownTestSuite() { delete dir_; }

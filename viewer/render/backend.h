@@ -44,6 +44,14 @@ struct GripperDraw {
   Eigen::Vector3f flaggedColor{1.f, 0.84f, 0.f};
   Eigen::Vector3f eye = Eigen::Vector3f::Zero();  ///< for the headlight
 };
+/// One draw of a plain triangle list (3 floats per vertex) in a single colour.
+struct MeshDraw {
+  BufferHandle vertices = 0;
+  std::size_t vertexCount = 0;
+  Eigen::Vector3f color{0.9f, 0.9f, 0.9f};
+  Eigen::Vector3f eye = Eigen::Vector3f::Zero();
+};
+
 inline constexpr int kGripperTemplateFloats = 9;
 inline constexpr int kGripperInstanceFloats = 16;
 
@@ -53,6 +61,7 @@ struct BackendCounters {
   std::size_t bytesUploaded = 0;
   std::size_t pointDraws = 0;
   std::size_t gripperDraws = 0;
+  std::size_t meshDraws = 0;
   std::size_t frames = 0;
 };
 
@@ -67,6 +76,7 @@ class Backend {
   virtual void beginFrame(int width, int height, const Eigen::Vector3f& background) = 0;
   virtual void drawPoints(const PointDraw& draw, const Eigen::Matrix4f& viewProjection) = 0;
   virtual void drawGrippers(const GripperDraw& draw, const Eigen::Matrix4f& viewProjection) = 0;
+  virtual void drawMesh(const MeshDraw& draw, const Eigen::Matrix4f& viewProjection) = 0;
   /// Waits until the GPU has finished the frame (for honest timings).
   virtual void finish() = 0;
   /// The current target's pixels, rows top to bottom.

@@ -20,7 +20,8 @@ class GlBackend final : public Backend {
  public:
   GlBackend() {
     points_ = std::make_unique<ShaderProgram>("points.vert.glsl", "points.frag.glsl");
-    grippers_ = std::make_unique<ShaderProgram>("grippers.vert.glsl", "grippers.frag.glsl");
+    grippers_ = std::make_unique<ShaderProgram>("grippers.vert.glsl", "shaded.frag.glsl");
+    mesh_ = std::make_unique<ShaderProgram>("mesh.vert.glsl", "shaded.frag.glsl");
     glGenVertexArrays(1, &vao_);
     glGenVertexArrays(1, &gripperVao_);
   }
@@ -140,6 +141,21 @@ class GlBackend final : public Backend {
     ++counters_.gripperDraws;
   }
 
+  void drawMesh(const MeshDraw& d, const Eigen::Matrix4f& viewProjection) override {
+    if (!d.vertices || d.vertexCount == 0) return;
+    glUseProgram(mesh_->id());
+    glBindVertexArray(vao_);
+    bindAttribute(0, d.vertices, 3, GL_FLOAT, GL_FALSE);
+    for (GLuint a = 1; a < 3; ++a)
+      glDisableVertexAttribArray(a);
+    glUniformMatrix4fv(mesh_->uniform("u_view_proj"), 1, GL_FALSE, viewProjection.data());
+    glUniform3f(mesh_->uniform("u_color"), d.color.x(), d.color.y(), d.color.z());
+    glUniform3f(mesh_->uniform("u_eye"), d.eye.x(), d.eye.y(), d.eye.z());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(d.vertexCount));
+    glBindVertexArray(0);
+    ++counters_.meshDraws;
+  }
+
   void finish() override { glFinish(); }
 
   ImageRgba8 readPixels() override {
@@ -216,7 +232,7 @@ class GlBackend final : public Backend {
     fbo_ = color_ = depth_ = 0;
   }
 
-  std::unique_ptr<ShaderProgram> points_, grippers_;
+  std::unique_ptr<ShaderProgram> points_, grippers_, mesh_;
   GLuint gripperVao_ = 0;
   GLuint vao_ = 0, fbo_ = 0, color_ = 0, depth_ = 0;
   int width_ = 0, height_ = 0;

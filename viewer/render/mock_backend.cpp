@@ -21,6 +21,8 @@ class MockBackend final : public Backend {
   void drawGrippers(const GripperDraw&, const Eigen::Matrix4f&) override {
     ++counters_.gripperDraws;
   }
+  void drawMesh(const MeshDraw&, const Eigen::Matrix4f&) override { ++counters_.meshDraws; }
+
   void finish() override {}
   ImageRgba8 readPixels() override { return ImageRgba8(width_, height_); }
   std::string name() const override { return "mock"; }

@@ -7,6 +7,31 @@ Renderer::~Renderer() {
   release();
   backend_.destroyBuffer(gripperTemplate_);
   backend_.destroyBuffer(gripperInstances_);
+  backend_.destroyBuffer(overlayPositions_);
+  backend_.destroyBuffer(overlayValues_);
+  backend_.destroyBuffer(overlayMesh_);
+}
+
+void Renderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
+  for (BufferHandle* b : {&overlayPositions_, &overlayValues_, &overlayMesh_}) {
+    backend_.destroyBuffer(*b);
+    *b = 0;
+  }
+  overlayPointCount_ = std::min(points.positions.size(), points.values.size());
+  if (overlayPointCount_) {
+    overlayPositions_ = backend_.createBuffer(points.positions.data(),
+                                              overlayPointCount_ * sizeof(Eigen::Vector3f));
+    overlayValues_ =
+        backend_.createBuffer(points.values.data(), overlayPointCount_ * sizeof(float));
+  }
+  std::vector<float> tris;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c)
+        tris.push_back(mesh.vertices[static_cast<std::size_t>(t[k])][c]);
+  overlayMeshVertices_ = tris.size() / 3;
+  if (overlayMeshVertices_)
+    overlayMesh_ = backend_.createBuffer(tris.data(), tris.size() * sizeof(float));
 }
 
 void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
@@ -77,9 +102,30 @@ BufferHandle Renderer::fieldBuffer(const ScalarField& field) {
   return b;
 }
 
-void Renderer::draw(const ResolvedPointStyle& resolved, const ViewSpec& view,
-                    const Eigen::Vector3f& background, const ResolvedGraspStyle* grasps) {
+void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
+                    const Eigen::Vector3f& background, const ResolvedGraspStyle* grasps,
+                    const ResolvedOverlayStyle* overlay) {
   backend_.beginFrame(view.width, view.height, background);
+  if (overlay && overlayPointCount_) {
+    PointDraw d;
+    d.positions = overlayPositions_;
+    d.scalars = overlayValues_;
+    d.count = overlayPointCount_;
+    d.mode = PointColorMode::Scalar;
+    d.colormap = overlay->colormap;
+    d.range = overlay->range;
+    d.pointSize = overlay->pointSize;
+    backend_.drawPoints(d, viewProjection(view));
+  }
+  if (overlay && overlayMeshVertices_) {
+    MeshDraw m;
+    m.vertices = overlayMesh_;
+    m.vertexCount = overlayMeshVertices_;
+    m.color = overlay->meshColor;
+    m.eye = view.eye.cast<float>();
+    backend_.drawMesh(m, viewProjection(view));
+  }
+
   if (grasps && graspCount_) {
     GripperDraw g;
     g.templateVertices = gripperTemplate_;
@@ -92,7 +138,8 @@ void Renderer::draw(const ResolvedPointStyle& resolved, const ViewSpec& view,
     g.eye = view.eye.cast<float>();
     backend_.drawGrippers(g, viewProjection(view));
   }
-  if (!cloud_ || cloud_->empty()) return;
+  if (!style || !cloud_ || cloud_->empty()) return;
+  const ResolvedPointStyle& resolved = *style;
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "positions upload as packed floats");
   static_assert(sizeof(Rgb8) == 3, "colours upload as packed bytes");
 

@@ -6,8 +6,10 @@
 
 #include "engine/camera/view_spec.h"
 #include "engine/cloud/point_cloud.h"
+#include "engine/geometry/mesh.h"
 #include "engine/grasp/gripper.h"
 #include "engine/scene/grasp_style.h"
+#include "engine/scene/overlay_style.h"
 #include "engine/scene/point_style.h"
 #include "viewer/render/backend.h"
 
@@ -36,10 +38,20 @@ class Renderer {
                  const DrawingGripper& gripper);
   std::size_t graspCount() const { return graspCount_; }
 
-  /// Clears a width×height target to the background, draws the cloud as styled and, when
-  /// `grasps` is given, the grippers.
+  /// Overlay geometry drawn over the scene: extra coloured point sprites (a view landscape's
+  /// discs) and one single-coloured mesh (its best-view arrow). Replaces previous overlays.
+  void setOverlay(const OverlayPoints& points, const Mesh& mesh);
+
+  /// Clears a width×height target to the background, draws the cloud as styled (unless
+  /// style is null) and, when given, the grippers and the overlay.
+  void draw(const ResolvedPointStyle* style, const ViewSpec& view,
+            const Eigen::Vector3f& background, const ResolvedGraspStyle* grasps = nullptr,
+            const ResolvedOverlayStyle* overlay = nullptr);
   void draw(const ResolvedPointStyle& style, const ViewSpec& view,
-            const Eigen::Vector3f& background, const ResolvedGraspStyle* grasps = nullptr);
+            const Eigen::Vector3f& background, const ResolvedGraspStyle* grasps = nullptr,
+            const ResolvedOverlayStyle* overlay = nullptr) {
+    draw(&style, view, background, grasps, overlay);
+  }
 
   Backend& backend() { return backend_; }
 
@@ -51,6 +63,8 @@ class Renderer {
   const PointCloud* cloud_ = nullptr;
   BufferHandle positions_ = 0, colors_ = 0;
   BufferHandle gripperTemplate_ = 0, gripperInstances_ = 0;
+  BufferHandle overlayPositions_ = 0, overlayValues_ = 0, overlayMesh_ = 0;
+  std::size_t overlayPointCount_ = 0, overlayMeshVertices_ = 0;
   std::size_t gripperTemplateVertices_ = 0, graspCount_ = 0;
   std::map<std::string, BufferHandle> fields_;
 };

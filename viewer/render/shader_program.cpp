@@ -41,7 +41,8 @@ std::string_view shaderSource(std::string_view file) {
 const std::vector<ProgramSpec>& allProgramSpecs() {
   static const std::vector<ProgramSpec> specs = {
       {"points", "points.vert.glsl", "points.frag.glsl"},
-      {"grippers", "grippers.vert.glsl", "grippers.frag.glsl"},
+      {"grippers", "grippers.vert.glsl", "shaded.frag.glsl"},
+      {"mesh", "mesh.vert.glsl", "shaded.frag.glsl"},
   };
   return specs;
 }

@@ -1,6 +1,6 @@
 #version 330 core
-// Flat-shaded grippers lit by a headlight: the face normal comes from screen-space
-// derivatives, so the template needs no normals and every face reads as a solid box side.
+// Flat-shaded surfaces (grippers, overlay meshes) lit by a headlight: the face normal comes
+// from screen-space derivatives, so meshes need no normals and every face reads as a solid side.
 
 in vec3 v_world;
 flat in vec3 v_color;

@@ -1,0 +1,109 @@
+// graspscope: app/graspness_verb.cpp — `graspscope graspness`: ground-truth point graspness of
+// dataset frames, written where graspness_implementation writes it.
+#include <filesystem>
+#include <memory>
+
+#include "app/cli_support.h"
+#include "app/verbs.h"
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "engine/core/progress.h"
+#include "io/graspness_files.h"
+
+namespace graspscope::app {
+namespace {
+
+struct GraspnessFlags {
+  std::string root, camera = "kinect", scenes, frames, measure = "feasible";
+  double friction = 0.8;
+  bool objectLevel = false, resume = false;
+};
+
+// "A:B" (half-open, like Python), "A" (one), or empty (all of `available`).
+std::vector<int> parseSelection(const std::string& text, const std::vector<int>& available,
+                                const char* option) {
+  if (text.empty()) return available;
+  const auto colon = text.find(':');
+  int a = 0, b = 0;
+  try {
+    a = std::stoi(text.substr(0, colon));
+    b = colon == std::string::npos ? a + 1 : std::stoi(text.substr(colon + 1));
+  } catch (const std::exception&) {
+    throw Error(std::string(option) + " expects A:B (B excluded) or A, got '" + text + "'");
+  }
+  std::vector<int> out;
+  for (int v : available)
+    if (v >= a && v < b) out.push_back(v);
+  if (out.empty()) throw Error(std::string(option) + " " + text + " selects nothing that exists");
+  return out;
+}
+
+void runGraspness(const GraspnessFlags& f) {
+  if (!io::GraspNetLayout::looksLikeDataset(f.root))
+    throw Error(f.root, "is not a dataset root (no scenes/ folder)");
+  const io::GraspNetLayout layout(f.root);
+  io::GraspnessOptions o;
+  o.friction = f.friction;
+  o.sceneCollision = !f.objectLevel;
+  if (!parseGraspnessMeasure(f.measure, o.measure))
+    throw Error("--measure must be feasible, mean or max");
+  const std::vector<int> scenes = parseSelection(f.scenes, layout.scenes(), "--scenes");
+  std::size_t total = 0;
+  std::vector<std::vector<int>> frames;
+  for (int s : scenes) {
+    std::vector<int> all(static_cast<std::size_t>(layout.frameCount(s, f.camera)));
+    for (std::size_t i = 0; i < all.size(); ++i)
+      all[i] = static_cast<int>(i);
+    if (all.empty()) throw Error(layout.cameraDir(s, f.camera), "has no frames");
+    frames.push_back(parseSelection(f.frames, all, "--frames"));
+    total += frames.back().size();
+  }
+  Progress progress("graspness (" + f.camera + ")", total);
+  std::size_t written = 0, skipped = 0, constant = 0;
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    const io::SceneGraspness scene(layout, scenes[k], o);  // once per scene, reused by every frame
+    for (int frame : frames[k]) {
+      const std::string path = layout.graspnessPath(scenes[k], f.camera, frame);
+      if (f.resume && std::filesystem::exists(path)) {
+        ++skipped;
+        progress.advance();
+        continue;
+      }
+      const io::FrameGraspness g = io::computeFrameGraspness(layout, scene, f.camera, frame);
+      io::writeGraspnessFile(path,
+                             g.values);  // atomic: an interrupted run leaves no truncated file
+      constant += g.constant ? 1 : 0;
+      ++written;
+      progress.advance();
+    }
+  }
+  progress.finish();
+  Log::info("wrote " + std::to_string(written) + " graspness files under " + f.root +
+            "/graspness (" + std::to_string(skipped) + " kept, " + std::to_string(constant) +
+            " constant frames written as zeros)");
+}
+
+}  // namespace
+
+void addGraspnessVerb(CLI::App& root) {
+  auto f = std::make_shared<GraspnessFlags>();
+  CLI::App* verb = root.add_subcommand(
+      "graspness",
+      "Ground-truth point graspness of dataset frames (graspness/scene_XXXX/<camera>/NNNN.npy)");
+  verb->add_option("DATASET_ROOT", f->root, "Dataset root in the GraspNet layout")->required();
+  verb->add_option("--camera", f->camera, "kinect or realsense")->capture_default_str();
+  verb->add_option("--scenes", f->scenes, "Scenes A:B (B excluded) or one id; default all");
+  verb->add_option("--frames", f->frames, "Frames A:B (B excluded) or one id; default all");
+  verb->add_option("--friction", f->friction,
+                   "A grasp counts when 0 < mu <= this (the reference uses 0.8)")
+      ->capture_default_str();
+  verb->add_flag("--object-level", f->objectLevel,
+                 "Ignore the scene collision labels (the paper's object-level variant)");
+  verb->add_option("--measure", f->measure,
+                   "feasible (ratio of feasible grasps), mean or max (score 1.1 - mu)")
+      ->capture_default_str();
+  verb->add_flag("--resume", f->resume, "Keep graspness files that already exist");
+  verb->callback([f] { runGraspness(*f); });
+}
+
+}  // namespace graspscope::app

@@ -1,0 +1,33 @@
+// graspscope: engine/scene/overlay_style.h — overlays drawn over a scene: a view landscape's
+// discs (coloured point sprites) and a single-coloured mesh (the best-view arrow).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "engine/geometry/mesh.h"
+#include "engine/scene/point_style.h"
+
+namespace graspscope {
+
+/// Points with one scalar each, drawn as sprites through a colormap.
+struct OverlayPoints {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<float> values;
+};
+
+/// How overlays look.
+struct ResolvedOverlayStyle {
+  ColormapId colormap = ColormapId::Turbo;
+  ValueRange range{0.f, 1.f};
+  float pointSize = 10.f;
+  Eigen::Vector3f meshColor{0.95f, 0.95f, 0.95f};
+  std::optional<LegendSpec> legend;
+};
+
+/// An arrow from `tail` to `tip` as a closed mesh: a shaft of `radius` and a cone head.
+Mesh makeArrowMesh(const Eigen::Vector3f& tail, const Eigen::Vector3f& tip, float radius,
+                   int segments = 24);
+
+}  // namespace graspscope
