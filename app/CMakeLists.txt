@@ -9,6 +9,8 @@ add_library(graspscope_cli STATIC
   synth_verb.cpp
   graspness_verb.cpp
   landscape_picture.cpp
+  scene_session.cpp
+  picture_composer.cpp
 
 
 

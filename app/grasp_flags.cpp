@@ -49,27 +49,6 @@ GripperSpec GraspFlags::gripper() const {
   return gripperPath.empty() ? io::defaultGripperSpec() : io::readGripperSpec(gripperPath);
 }
 
-GraspSelectionOptions GraspFlags::selection(const PointCloud& scene,
-                                            const GripperSpec& spec) const {
-  GraspSelectionOptions o;
-  o.nms = nms;
-  o.topK = top;
-  if (minScore > -1e299) o.minScore = minScore;
-  if (collision || showCollided) {
-    o.dropCollided = !showCollided;
-    auto points = std::make_shared<std::vector<Eigen::Vector3d>>();
-    for (const auto& p : scene.positions)
-      points->push_back(p.cast<double>());
-    const CollisionFlags c = collide;
-    const DetectorGripper g = spec.detector;
-    o.collisionCheck = [points, c, g](const GraspGroup& grasps) {
-      const ModelFreeCollisionDetector detector(*points, c.voxel, g);
-      return detector.detect(grasps, c.options());
-    };
-  }
-  return o;
-}
-
 GraspStyle GraspFlags::style() const {
   GraspStyle s;
   s.colormap = parseColormap(colormap);

@@ -31,8 +31,6 @@ struct GraspFlags {
   void add(CLI::App& verb);
   bool enabled() const { return !path.empty(); }
   GripperSpec gripper() const;
-  /// The display pipeline for these flags; the collision check runs against `scene`.
-  GraspSelectionOptions selection(const PointCloud& scene, const GripperSpec& gripper) const;
   GraspStyle style() const;
 };
 

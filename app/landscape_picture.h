@@ -9,10 +9,12 @@
 #include "engine/camera/view_spec.h"
 #include "engine/scene/overlay_style.h"
 #include "io/input.h"
+#include "io/prediction_bundle.h"
+
 #include "io/view_landscape.h"
 
 namespace graspscope {
-class HeadlessRenderer;
+class PictureRenderer;
 }
 
 namespace graspscope::app {
@@ -36,10 +38,22 @@ struct LandscapeOverlay {
   ResolvedOverlayStyle style;
 };
 
-/// Computes the landscape at flags.at for a dataset frame input; throws graspscope::Error for
-/// other inputs or a bad point.
-LandscapeOverlay buildLandscape(const LandscapeFlags& flags, const io::LoadedInput& in,
-                                const InputFlags& input);
+/// The point flags.at names: a point index into the drawn cloud or x,y,z in the camera frame.
+/// Throws graspscope::Error for a bad index or text.
+Eigen::Vector3f landscapePoint(const LandscapeFlags& flags, const io::LoadedInput& in);
+
+/// Computes the landscape at `point` for a dataset frame input; throws graspscope::Error for
+/// other inputs.
+LandscapeOverlay buildLandscape(const Eigen::Vector3f& point, float radius,
+                                const io::LoadedInput& in, const InputFlags& input);
+
+/// The predicted landscape of the bundle seed nearest to `point`: its view_score over GSNet's
+/// 300 template views, the decoded (top) view as the arrow. Throws graspscope::Error when the
+/// bundle has no seeds or view scores.
+LandscapeOverlay buildPredictedLandscape(const Eigen::Vector3f& point, float radius,
+                                         const io::PredictionBundle& bundle);
+/// Index of the bundle seed nearest to `point` (-1 when there are none).
+int nearestSeed(const io::PredictionBundle& bundle, const Eigen::Vector3f& point);
 
 /// Disc size (pixels) that makes neighbouring views touch at this view's distance.
 float discSize(const LandscapeOverlay& overlay, const ViewSpec& view);

@@ -7,16 +7,16 @@
 #include "app/cli_support.h"
 #include "app/grasp_flags.h"
 #include "app/landscape_picture.h"
+#include "app/picture_composer.h"
+#include "app/scene_session.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/stage_timer.h"
-#include "io/grasp_files.h"
-#include "io/graspnet_layout.h"
-#include "io/input.h"
+#include "io/atomic_file.h"
 #include "io/png_io.h"
 #include "io/view_spec_json.h"
-#include "viewer/headless_renderer.h"
+#include "viewer/picture_renderer.h"
 
 namespace graspscope::app {
 namespace {
@@ -25,37 +25,19 @@ struct RenderOptions {
   InputFlags input;
   GraspFlags grasps;
   LandscapeFlags landscape;
-  std::string color = "auto", colormap = "viridis", range, view, background, saveView, output;
+  std::string color = "auto", colormap = "viridis", range, view, background, saveView, output,
+              bundle;
   std::string glPlatform = "auto";
   float pointSize = 0.f;  // 0 = automatic
-  int width = 0, height = 0;
+  int width = 0, height = 0, batch = 0;
   double azimuth = 25, elevation = 35, zoom = 1;
-  bool noLegend = false;
+  bool noLegend = false, hideBackground = false;
 };
-
-PictureStyle pictureStyle(const RenderOptions& o, const io::LoadedInput& in) {
-  PictureStyle picture;
-  PointStyle& s = picture.points;
-  std::string color = o.color;
-  if (color == "auto") color = in.cloud.hasColors() ? "rgb" : "height";
-  if (color == "rgb") {
-    s.source = ColorSource::Rgb;
-  } else {
-    s.source = ColorSource::Field;
-    s.field = color;
-  }
-  s.colormap = parseColormap(o.colormap);
-  if (!o.range.empty()) s.range = parseRange(o.range, "--range");
-  picture.legend = !o.noLegend;
-  if (!o.background.empty()) picture.background = parseColor(o.background, "--background");
-  return picture;
-}
 
 // What an orbit view frames: the objects when a label field says where they are (with 5 cm
 // around them), otherwise the whole cloud.
 OrientedBox sceneBox(const PointCloud& cloud) {
-  const ScalarField* label = cloud.field("label");
-  if (label) {
+  if (const ScalarField* label = cloud.field("label")) {
     std::vector<bool> keep(cloud.size());
     std::size_t n = 0;
     for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -69,23 +51,26 @@ OrientedBox sceneBox(const PointCloud& cloud) {
   return cloud.frameAlignedBounds();
 }
 
-ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in, bool& sensor) {
-  const std::string kind = o.view.empty() ? (in.frame ? "sensor" : "orbit") : o.view;
+ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in,
+                    const std::optional<ViewState>& state, bool& sensor) {
+  const std::string kind = state            ? "file"
+                           : o.view.empty() ? (in.frame ? "sensor" : "orbit")
+                                            : o.view;
   ViewSpec view;
   sensor = false;
   if (kind == "sensor") {
-    if (!in.frame) {
+    if (!in.frame)
       throw Error(in.source,
-                  "--view sensor needs an RGB-D frame (this input has no camera); "
-                  "use --view orbit or a view JSON");
-    }
+                  "--view sensor needs an RGB-D frame (this input has no camera); use --view orbit "
+                  "or a view JSON");
     view = sensorView(in.frame->intrinsics);
     sensor = true;
   } else if (kind == "orbit") {
     view = orbitView(sceneBox(in.cloud), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
                      o.width ? o.width : 1280, o.height ? o.height : 720);
   } else {
-    view = io::readViewSpec(kind);
+    view = state->camera;
+    sensor = in.frame && view.intrinsics && *view.intrinsics == in.frame->intrinsics;
   }
   if ((o.width && o.width != view.width) || (o.height && o.height != view.height)) {
     const int w = o.width
@@ -101,87 +86,111 @@ ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in, bool& sen
   return view;
 }
 
-void runRender(const RenderOptions& o) {
+// Flags win over a view state's display settings; the view state wins over defaults.
+PictureSettings pictureSettings(const RenderOptions& o, const CLI::App& verb,
+                                const std::optional<ViewState>& state) {
+  PictureSettings s;
+  if (state) s.apply(state->display);
+  const auto given = [&](const char* flag) { return verb.count(flag) > 0; };
+  if (given("--color") || !state) s.color = o.color;
+  if (given("--colormap") || !state) s.colormap = o.colormap;
+  if (!o.range.empty()) s.range = parseRange(o.range, "--range");
+  if (o.pointSize > 0) s.pointSize = o.pointSize;
+  if (given("--no-legend")) s.legend = false;
+  if (given("--hide-background")) s.hideBackground = true;
+  if (!o.background.empty()) s.background = parseColor(o.background, "--background");
+  if (given("--nms")) s.nms = true;
+  if (given("--collision")) s.collision = true;
+  if (given("--show-collided")) s.showCollided = true;
+  if (given("--top") || !state) s.top = o.grasps.top;
+  if (given("--min-score")) s.minScore = o.grasps.minScore;
+  s.graspColormap = o.grasps.colormap;
+  const GraspStyle gs = o.grasps.style();
+  s.graspRange = gs.range;
+  s.graspAutoRange = gs.autoRange;
+  s.collisionVoxel = o.grasps.collide.voxel;
+  s.collisionOptions = o.grasps.collide.options();
+  s.landscapeRadius = o.landscape.radius;
+  return s;
+}
+
+void runRender(const RenderOptions& o, const CLI::App& verb) {
   const auto platform = render::headlessPlatformFromName(o.glPlatform);
   if (!platform) throw Error("--gl-platform must be auto, device or surfaceless");
-  io::InputOptions inputOptions = o.input.options();
-  inputOptions.groundTruthGraspness =
-      o.color == "graspness" && io::GraspNetLayout::looksLikeDataset(o.input.input);
-  io::LoadedInput in = [&] {
-    StageTimer t("load input");
-    return io::loadInput(o.input.input, inputOptions);
-  }();
-  if (o.color == "graspness" && !in.cloud.field("graspness"))
-    throw Error(in.source,
-                "--color graspness needs a dataset root in the GraspNet layout (ground truth from "
-                "its labels) "
-                "or --field graspness=FILE.npy");
-  std::optional<LandscapeOverlay> landscape;
-  if (o.landscape.enabled()) landscape = buildLandscape(o.landscape, in, o.input);
-  PictureStyle picture = pictureStyle(o, in);
-  bool sensor = false;
-  const ViewSpec view = chooseView(o, in, sensor);
-  if (o.pointSize > 0) {
-    picture.points.pointSize = o.pointSize;
-  } else {
-    // One pixel per depth pixel fills a sensor view exactly; scale it with the picture.
-    const double scale = sensor ? double(view.width) / in.frame->width : 1.0;
-    picture.points.pointSize = sensor ? static_cast<float>(std::max(1.0, std::ceil(scale - 1e-9)))
-                                      : autoPointSize(in.cloud.size(), view.width, view.height);
-  }
-  const ResolvedPointStyle resolved = resolvePointStyle(in.cloud, picture, in.source);
+  std::optional<ViewState> state;
+  if (!o.view.empty() && o.view != "sensor" && o.view != "orbit") state = io::readViewState(o.view);
+  PictureSettings settings = pictureSettings(o, verb, state);
 
-  // Grasps: read, select (NMS → collision → top-K), style.
-  GraspGroup shown;
-  std::vector<bool> flagged;
-  std::optional<ResolvedGraspStyle> graspStyle;
-  const GripperSpec gripper = o.grasps.gripper();
-  if (o.grasps.enabled()) {
-    StageTimer tg("grasps");
-    const GraspGroup all = io::readGraspGroup(o.grasps.path);
-    const GraspSelection sel = selectGrasps(all, o.grasps.selection(in.cloud, gripper));
-    shown = subset(all, sel.indices);
-    flagged = sel.flagged;
-    graspStyle = resolveGraspStyle(shown, flagged, o.grasps.style());
-    Log::info("grasps: " + std::to_string(sel.input) + " read, " + std::to_string(sel.afterNms) +
-              " after NMS, " + std::to_string(sel.afterCollision) +
-              " after the collision filter, " + std::to_string(shown.size()) + " drawn");
+  SessionOptions so;
+  so.input = o.input;
+  if (state && state->frame) {  // the frame the window showed, unless flags say otherwise
+    if (!verb.count("--scene")) so.input.scene = state->frame->scene;
+    if (!verb.count("--frame")) so.input.frame = state->frame->frame;
+    if (!verb.count("--camera")) so.input.camera = state->frame->camera;
   }
+  so.bundle = o.bundle;
+  so.bundleBatch = o.batch;
+  so.grasps = o.grasps.path;
+  so.groundTruthGraspness = settings.color == "graspness" || settings.color == "error";
+  std::optional<SceneSession> session;
+  {
+    StageTimer t("load input");
+    session.emplace(so);
+  }
+  bool sensor = false;
+  const ViewSpec view = chooseView(o, session->input(), state, sensor);
+  const GripperSpec gripper = o.grasps.gripper();
+  if (o.landscape
+          .enabled()) {  // --landscape INDEX|x,y,z picks the point; the settings carry it as x,y,z
+    settings.landscapeAt = landscapePoint(o.landscape, session->input());
+  }
+  PictureComposer composer(*session, gripper);
+  {
+    StageTimer t("compose picture");
+    composer.update(settings, view, sensor);
+  }
+  Picture& picture = composer.picture();
+  if (picture.grasps)
+    Log::info("grasps: " + std::to_string(picture.selection.input) + " read, " +
+              std::to_string(picture.selection.afterNms) + " after NMS, " +
+              std::to_string(picture.selection.afterCollision) + " after the collision filter, " +
+              std::to_string(picture.shownGrasps.size()) + " drawn");
+  if (picture.landscape && !o.landscape.json.empty())
+    io::writeFileAtomic(o.landscape.json, io::viewLandscapeJson(picture.landscape->landscape));
 
   std::optional<StageTimer> t;
   t.emplace("GL context + shaders");
-  HeadlessRenderer renderer(*platform);
+  PictureRenderer renderer(*platform);
   t.emplace("upload");
-  renderer.setCloud(in.cloud);
-  if (graspStyle) renderer.setGrasps(shown, flagged, gripper.drawing);
-  if (landscape) {
-    renderer.setOverlay(landscape->discs, landscape->arrow);
-    landscape->style.pointSize = discSize(*landscape, view);
-  }
+  renderer.setCloud(session->cloud());
   t.emplace("draw + read-back");
-  const ImageRgba8 image =
-      renderer.render(resolved, picture, view, graspStyle ? &*graspStyle : nullptr,
-                      landscape ? &landscape->style : nullptr);
+  const ImageRgba8 image = renderPicture(renderer, picture, view, gripper);
   t.emplace("PNG encode + write");
   io::writePng(o.output, image);
   t.reset();
-  if (!o.saveView.empty()) io::writeViewSpec(o.saveView, view);
-  if (landscape) {
-    const ViewSpec close = closeupView(*landscape, view, in.cloud.frame);
-    landscape->style.pointSize = discSize(*landscape, close);
+  if (!o.saveView.empty()) {
+    ViewState saved{view, settings.toDisplayState(), std::nullopt};
+    if (session->isDataset())
+      saved.frame = FrameRef{so.input.scene, so.input.frame, so.input.camera};
+    io::writeViewState(o.saveView, saved);
+  }
+  if (picture.landscape) {
+    LandscapeOverlay& l = *picture.landscape;
+    const ViewSpec close = closeupView(l, view, session->cloud().frame);
+    l.style.pointSize = discSize(l, close);
     std::string path = o.landscape.closeup;
     if (path.empty()) {
       const std::filesystem::path out(o.output);
       path = (out.parent_path() / (out.stem().string() + "_closeup" + out.extension().string()))
                  .string();
     }
-    io::writePng(path, renderer.render(nullptr, picture, close, nullptr, &landscape->style));
+    io::writePng(path, renderer.render(nullptr, picture.style, close, nullptr, &l.style));
     Log::info("wrote " + path + " (the landscape sphere alone)");
   }
   const std::string colour =
-      picture.points.source == ColorSource::Rgb ? "rgb" : picture.points.field;
+      picture.style.points.source == ColorSource::Rgb ? "rgb" : picture.style.points.field;
   Log::info("wrote " + o.output + " (" + std::to_string(view.width) + "x" +
-            std::to_string(view.height) + ", " + std::to_string(in.cloud.size()) +
+            std::to_string(view.height) + ", " + std::to_string(session->cloud().size()) +
             " points, colour " + colour + ")");
 }
 
@@ -195,18 +204,20 @@ void addRenderVerb(CLI::App& root) {
   verb->add_option("-o,--output", o->output, "Output PNG")->required();
   verb->add_option(
       "--color", o->color,
-      "rgb, depth, height, label or any field of the input (auto: rgb when the input has "
-      "colours, else height)");
+      "rgb, depth, height, label, graspness (ground truth), graspness_pred, objectness, error "
+      "(pred - GT) or any field of the input (auto: rgb when the input has colours, else height)");
   verb->add_option("--colormap", o->colormap, "viridis, turbo, graspnet (s,0,1-s), coolwarm, gray");
   verb->add_option("--range", o->range,
                    "Fixed colormap range MIN:MAX (default: the field's min:max)");
   verb->add_option(
       "--view", o->view,
-      "sensor (the frame's own camera: pixel-aligned with color.png), orbit, or a view "
-      "JSON file (default: sensor for frames, orbit for clouds)");
-  verb->add_option("--point-size", o->pointSize,
-                   "Point sprite diameter in pixels (default: 1 per depth pixel in sensor view, "
-                   "else from the point density)");
+      "sensor (the frame's own camera: pixel-aligned with color.png), orbit, or a view JSON saved "
+      "by --save-view or the window (its display, grasp and selection settings apply too, "
+      "unless a flag overrides them)");
+  verb->add_option(
+      "--point-size", o->pointSize,
+      "Point sprite diameter in pixels (default: 1 per depth pixel in sensor view, else from the "
+      "point density)");
   verb->add_option("--width", o->width, "Image width (default: the frame's, or 1280)");
   verb->add_option("--height", o->height, "Image height (default: the frame's, or 720)");
   verb->add_option("--azimuth", o->azimuth,
@@ -216,13 +227,19 @@ void addRenderVerb(CLI::App& root) {
   verb->add_option("--background", o->background,
                    "Background colour R,G,B, white, black or #rrggbb");
   verb->add_flag("--no-legend", o->noLegend, "Do not draw the colour legend");
+  verb->add_flag("--hide-background", o->hideBackground,
+                 "Hide background points (label 0, or objectness < 0.5)");
+  verb->add_option("--bundle", o->bundle,
+                   "GSNet prediction bundle (.npz of end_points) shown with the input");
+  verb->add_option("--batch", o->batch, "Sample of a bundle with a batch dimension")
+      ->capture_default_str();
   verb->add_option("--save-view", o->saveView,
-                   "Also write the view used as JSON (reusable with --view)");
+                   "Also write the view used (camera and display) as JSON for --view");
   verb->add_option("--gl-platform", o->glPlatform,
                    "EGL platform: auto (GPU device, else surfaceless), device, surfaceless");
   o->grasps.add(*verb);
   o->landscape.add(*verb);
-  verb->callback([o] { runRender(*o); });
+  verb->callback([o, verb] { runRender(*o, *verb); });
 }
 
 }  // namespace graspscope::app

@@ -18,3 +18,13 @@ target_include_directories(bench_synth PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(bench_graspness graspness_bench.cpp)
 target_link_libraries(bench_graspness PRIVATE graspscope_cli)
 target_include_directories(bench_graspness PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Benchmarks added as single files bench/*_bench_standalone.cpp get one executable each.
+file(GLOB GRASPSCOPE_STANDALONE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench_standalone.cpp)
+foreach(source ${GRASPSCOPE_STANDALONE_BENCHES})
+  get_filename_component(name ${source} NAME_WE)
+  string(REPLACE "_bench_standalone" "" name ${name})
+  add_executable(bench_${name} ${source})
+  target_link_libraries(bench_${name} PRIVATE graspscope_cli graspscope_interaction graspscope_io_annotation)
+  target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+endforeach()

@@ -13,7 +13,7 @@
 #include "engine/scene/point_style.h"
 #include "io/frame_loader.h"
 #include "io/png_io.h"
-#include "viewer/headless_renderer.h"
+#include "viewer/picture_renderer.h"
 #include "viewer/render/backend.h"
 #include "viewer/render/renderer.h"
 
@@ -42,10 +42,10 @@ int main(int argc, char** argv) {
   printRow("back-project (513,688 points)",
            timeRepeated(repeats, [&] { bp = backProject(frame); }));
 
-  std::unique_ptr<HeadlessRenderer> r;
+  std::unique_ptr<PictureRenderer> r;
   printRow("EGL init + shader compile", timeRepeated(std::max(3, repeats / 3), [&] {
              r.reset();
-             r = std::make_unique<HeadlessRenderer>();
+             r = std::make_unique<PictureRenderer>();
            }));
   PictureStyle picture;
   picture.points.pointSize = 1;

@@ -11,6 +11,9 @@ add_library(graspscope_engine STATIC
   scene/point_style.cpp
   scene/grasp_style.cpp
   scene/overlay_style.cpp
+  scene/picture_settings.cpp
+  scene/histogram.cpp
+
 
   scene/procedural_scene.cpp
   geometry/voxel_grid.cpp
@@ -28,6 +31,8 @@ add_library(graspscope_engine STATIC
   grasp/grasp_nms.cpp
   grasp/model_free_collision.cpp
   grasp/grasp_selection.cpp
+  grasp/grasp_inspection.cpp
+
   grasp/label_grasps.cpp
 
 )
@@ -51,3 +56,31 @@ graspscope_warnings(graspscope_synth)
 add_library(graspscope_graspness STATIC graspness/workspace_mask.cpp graspness/graspness.cpp)
 target_link_libraries(graspscope_graspness PUBLIC graspscope_engine)
 graspscope_warnings(graspscope_graspness)
+
+# engine/interaction: camera navigation maths and CPU picking for the viewer (no GL).
+file(GLOB GRASPSCOPE_INTERACTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/interaction/*.cpp)
+if(GRASPSCOPE_INTERACTION_SOURCES)
+  add_library(graspscope_interaction STATIC ${GRASPSCOPE_INTERACTION_SOURCES})
+else()
+  add_library(graspscope_interaction INTERFACE)
+endif()
+if(GRASPSCOPE_INTERACTION_SOURCES)
+  target_link_libraries(graspscope_interaction PUBLIC graspscope_engine)
+  graspscope_warnings(graspscope_interaction)
+else()
+  target_link_libraries(graspscope_interaction INTERFACE graspscope_engine)
+endif()
+
+# engine/annotation: grasp verdicts and point labels with undo/redo (no files).
+file(GLOB GRASPSCOPE_ANNOTATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/annotation/*.cpp)
+if(GRASPSCOPE_ANNOTATION_SOURCES)
+  add_library(graspscope_annotation STATIC ${GRASPSCOPE_ANNOTATION_SOURCES})
+else()
+  add_library(graspscope_annotation INTERFACE)
+endif()
+if(GRASPSCOPE_ANNOTATION_SOURCES)
+  target_link_libraries(graspscope_annotation PUBLIC graspscope_engine)
+  graspscope_warnings(graspscope_annotation)
+else()
+  target_link_libraries(graspscope_annotation INTERFACE graspscope_engine)
+endif()

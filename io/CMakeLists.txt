@@ -18,6 +18,8 @@ add_library(graspscope_io STATIC
   dataset_grasps.cpp
   graspness_files.cpp
   view_landscape.cpp
+  prediction_bundle.cpp
+
 
 
 
@@ -53,3 +55,15 @@ graspscope_reader_plugin(graspscope_pcd plugins/pcd_plugin.cpp ${PCL_LIBRARIES})
 target_include_directories(graspscope_pcd SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(graspscope_pcd PRIVATE ${PCL_DEFINITIONS})
 add_dependencies(graspscope_io graspscope_ply graspscope_pcd)
+
+# io/annotation: the annotation sidecar (JSON, atomic saves) and its exports.
+file(GLOB GRASPSCOPE_IO_ANNOTATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/annotation/*.cpp)
+if(GRASPSCOPE_IO_ANNOTATION_SOURCES)
+  add_library(graspscope_io_annotation STATIC ${GRASPSCOPE_IO_ANNOTATION_SOURCES})
+  target_link_libraries(graspscope_io_annotation PUBLIC graspscope_io graspscope_annotation
+                        PRIVATE nlohmann_json::nlohmann_json)
+  graspscope_warnings(graspscope_io_annotation)
+else()
+  add_library(graspscope_io_annotation INTERFACE)
+  target_link_libraries(graspscope_io_annotation INTERFACE graspscope_io graspscope_annotation)
+endif()

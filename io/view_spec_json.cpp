@@ -105,4 +105,117 @@ void writeViewSpec(const std::string& path, const ViewSpec& view) {
   writeFileAtomic(path, viewSpecToJson(view));
 }
 
+namespace {
+
+template <class T>
+void put(json& section, const char* key, const std::optional<T>& v) {
+  if (v) section[key] = *v;
+}
+
+template <class T>
+void take(const json& section, const char* key, std::optional<T>& out, const std::string& source) {
+  if (!section.contains(key)) return;
+  try {
+    out = section.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw Error(source, std::string("view state field '") + key + "' has the wrong type");
+  }
+}
+
+}  // namespace
+
+std::string viewStateToJson(const ViewState& state) {
+  json j = json::parse(viewSpecToJson(state.camera));
+  const DisplayState& d = state.display;
+  json display = json::object(), grasps = json::object(), selection = json::object();
+  put(display, "color", d.color);
+  put(display, "colormap", d.colormap);
+  if (d.range) display["range"] = {d.range->min, d.range->max};
+  put(display, "point_size", d.pointSize);
+  put(display, "legend", d.legend);
+  put(display, "hide_background", d.hideBackground);
+  if (d.background)
+    display["background"] = {d.background->x(), d.background->y(), d.background->z()};
+  put(grasps, "nms", d.nms);
+  put(grasps, "collision", d.collision);
+  put(grasps, "show_collided", d.showCollided);
+  put(grasps, "top", d.top);
+  put(grasps, "min_score", d.minScore);
+  if (d.landscapeAt)
+    selection["landscape_at"] = {d.landscapeAt->x(), d.landscapeAt->y(), d.landscapeAt->z()};
+  put(selection, "grasp", d.inspectGrasp);
+  if (state.frame)
+    j["frame"] = {{"scene", state.frame->scene},
+                  {"frame", state.frame->frame},
+                  {"camera", state.frame->camera}};
+  if (!display.empty()) j["display"] = display;
+  if (!grasps.empty()) j["grasps"] = grasps;
+  if (!selection.empty()) j["selection"] = selection;
+  return j.dump(2) + "\n";
+}
+
+ViewState viewStateFromJson(const std::string& text, const std::string& source) {
+  ViewState s;
+  s.camera = viewSpecFromJson(text, source);
+  const json j = json::parse(text);
+  const auto vec3 = [&](const json& a, const char* key) {
+    if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() ||
+        !a[2].is_number())
+      throw Error(source, std::string("view state '") + key + "' must hold 3 numbers");
+    return Eigen::Vector3f(a[0].get<float>(), a[1].get<float>(), a[2].get<float>());
+  };
+  if (j.contains("display")) {
+    const json& d = j["display"];
+    take(d, "color", s.display.color, source);
+    take(d, "colormap", s.display.colormap, source);
+    if (d.contains("range")) {
+      const json& r = d["range"];
+      if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+        throw Error(source, "view state 'range' must be [min, max]");
+
+      s.display.range = ValueRange{r[0].get<float>(), r[1].get<float>()};
+    }
+    take(d, "point_size", s.display.pointSize, source);
+    take(d, "legend", s.display.legend, source);
+    take(d, "hide_background", s.display.hideBackground, source);
+    if (d.contains("background")) s.display.background = vec3(d["background"], "background");
+  }
+  if (j.contains("grasps")) {
+    const json& g = j["grasps"];
+    take(g, "nms", s.display.nms, source);
+    take(g, "collision", s.display.collision, source);
+    take(g, "show_collided", s.display.showCollided, source);
+    take(g, "top", s.display.top, source);
+    take(g, "min_score", s.display.minScore, source);
+  }
+  if (j.contains("selection")) {
+    const json& sel = j["selection"];
+    if (sel.contains("landscape_at"))
+      s.display.landscapeAt = vec3(sel["landscape_at"], "landscape_at");
+    take(sel, "grasp", s.display.inspectGrasp, source);
+  }
+  if (j.contains("frame")) {
+    const json& f = j["frame"];
+    FrameRef r;
+    std::optional<int> scene, frame;
+    std::optional<std::string> camera;
+    take(f, "scene", scene, source);
+    take(f, "frame", frame, source);
+    take(f, "camera", camera, source);
+    if (!scene || !frame || !camera)
+      throw Error(source, "view state 'frame' needs scene, frame and camera");
+    s.frame = FrameRef{*scene, *frame, *camera};
+  }
+  return s;
+}
+
+ViewState readViewState(const std::string& path) {
+  const auto bytes = readFileBytes(path);
+  return viewStateFromJson(std::string(bytes.begin(), bytes.end()), path);
+}
+
+void writeViewState(const std::string& path, const ViewState& state) {
+  writeFileAtomic(path, viewStateToJson(state));
+}
+
 }  // namespace graspscope::io

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "engine/camera/view_spec.h"
+#include "engine/scene/view_state.h"
 
 namespace graspscope::io {
 
@@ -18,5 +19,16 @@ ViewSpec viewSpecFromJson(const std::string& text, const std::string& source);
 
 ViewSpec readViewSpec(const std::string& path);
 void writeViewSpec(const std::string& path, const ViewSpec& view);
+
+/// A view spec with the optional sections the window writes:
+///   "display": {"color", "colormap", "range": [min, max], "point_size", "legend",
+///               "hide_background", "background": [r, g, b]},
+///   "grasps": {"nms", "collision", "show_collided", "top", "min_score"},
+///   "selection": {"landscape_at": [x, y, z]}
+/// Plain view specs read as a ViewState with an empty display.
+std::string viewStateToJson(const ViewState& state);
+ViewState viewStateFromJson(const std::string& text, const std::string& source);
+ViewState readViewState(const std::string& path);
+void writeViewState(const std::string& path, const ViewState& state);
 
 }  // namespace graspscope::io

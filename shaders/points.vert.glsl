@@ -6,6 +6,7 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_color;   // normalised unsigned bytes
 layout(location = 2) in float a_scalar;
+layout(location = 3) in float a_visible;  // 0 hides the point (background hidden, ...); 1 when unset
 
 uniform mat4 u_view_proj;
 uniform float u_point_size;
@@ -22,6 +23,10 @@ const float kTableSize = 256.0;
 void main() {
   gl_Position = u_view_proj * vec4(a_position, 1.0);
   gl_PointSize = u_point_size;
+  if (a_visible < 0.5) {
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume: the point is culled
+    gl_PointSize = 0.0;
+  }
   if (u_color_mode == 0) {
     v_color = a_color;
   } else if (u_color_mode == 2) {

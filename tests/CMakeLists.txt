@@ -33,7 +33,9 @@ add_executable(graspscope_engine_tests
   engine/grasp_nms_test.cpp
   engine/collision_test.cpp
   engine/grasp_io_test.cpp
+  engine/prediction_bundle_test.cpp
 )
+
 target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render GTest::gtest_main)
 gtest_discover_tests(graspscope_engine_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
@@ -64,3 +66,14 @@ add_executable(graspscope_graspness_tests graspness/graspness_test.cpp graspness
 target_link_libraries(graspscope_graspness_tests PRIVATE graspscope_test_support graspscope_synth graspscope_graspness
                       GTest::gtest_main)
 gtest_discover_tests(graspscope_graspness_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
+
+# engine tier, viewer logic without GL: camera navigation and picking; annotations.
+foreach(suite interaction annotation)
+  file(GLOB GRASPSCOPE_${suite}_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
+  if(GRASPSCOPE_${suite}_TEST_SOURCES)
+    add_executable(graspscope_${suite}_tests ${GRASPSCOPE_${suite}_TEST_SOURCES})
+    target_link_libraries(graspscope_${suite}_tests PRIVATE graspscope_test_support graspscope_interaction
+                          graspscope_io_annotation GTest::gtest_main)
+    gtest_discover_tests(graspscope_${suite}_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()

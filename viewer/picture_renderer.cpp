@@ -1,5 +1,5 @@
-// graspscope: viewer/headless_renderer.cpp
-#include "viewer/headless_renderer.h"
+// graspscope: viewer/picture_renderer.cpp
+#include "viewer/picture_renderer.h"
 
 #include "engine/core/log.h"
 #include "viewer/render/backend.h"
@@ -8,8 +8,12 @@
 
 namespace graspscope {
 
-HeadlessRenderer::HeadlessRenderer(render::HeadlessPlatform platform)
-    : context_(render::createHeadlessContext(platform)) {
+PictureRenderer::PictureRenderer(render::HeadlessPlatform platform)
+    : PictureRenderer(render::createHeadlessContext(platform)) {}
+
+PictureRenderer::PictureRenderer(std::unique_ptr<render::GlContext> context)
+    : context_(std::move(context)) {
+  context_->makeCurrent();
   glRenderer_ = render::currentGlRenderer();
   Log::info("GL_RENDERER = " + glRenderer_ + " [" + context_->description() + ", " +
             render::currentGlVersion() + "]");
@@ -17,7 +21,7 @@ HeadlessRenderer::HeadlessRenderer(render::HeadlessPlatform platform)
   renderer_ = std::make_unique<render::Renderer>(*backend_);
 }
 
-HeadlessRenderer::~HeadlessRenderer() {
+PictureRenderer::~PictureRenderer() {
   // GL objects go before the context that owns them.
   overlay_.reset();
   renderer_.reset();
@@ -25,26 +29,37 @@ HeadlessRenderer::~HeadlessRenderer() {
   context_.reset();
 }
 
-std::string HeadlessRenderer::contextDescription() const {
+std::string PictureRenderer::contextDescription() const {
   return context_->description();
 }
 
-void HeadlessRenderer::setCloud(const PointCloud& cloud) {
+void PictureRenderer::setCloud(const PointCloud& cloud) {
   renderer_->setCloud(cloud);
 }
 
-void HeadlessRenderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                                 const DrawingGripper& gripper) {
+void PictureRenderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
+                                const DrawingGripper& gripper) {
   renderer_->setGrasps(grasps, flagged, gripper);
 }
 
-void HeadlessRenderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
+void PictureRenderer::setVisibility(const std::vector<std::uint8_t>& visible) {
+  renderer_->setVisibility(visible);
+}
+
+void PictureRenderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
   renderer_->setOverlay(points, mesh);
 }
 
-ImageRgba8 HeadlessRenderer::render(const ResolvedPointStyle* style, const PictureStyle& picture,
-                                    const ViewSpec& view, const ResolvedGraspStyle* grasps,
-                                    const ResolvedOverlayStyle* overlay) {
+ImageRgba8 PictureRenderer::render(const ResolvedPointStyle* style, const PictureStyle& picture,
+                                   const ViewSpec& view, const ResolvedGraspStyle* grasps,
+                                   const ResolvedOverlayStyle* overlay) {
+  draw(style, picture, view, grasps, overlay);
+  return backend_->readPixels();
+}
+
+void PictureRenderer::draw(const ResolvedPointStyle* style, const PictureStyle& picture,
+                           const ViewSpec& view, const ResolvedGraspStyle* grasps,
+                           const ResolvedOverlayStyle* overlay) {
   renderer_->draw(style, view, picture.background, grasps, overlay);
   std::vector<LegendSpec> legends;
   if (picture.legend && style && style->legend) legends.push_back(*style->legend);
@@ -56,7 +71,10 @@ ImageRgba8 HeadlessRenderer::render(const ResolvedPointStyle* style, const Pictu
     if (!overlay_) overlay_ = std::make_unique<ui::OverlayPainter>();
     overlay_->drawLegends(legends, view.width, view.height);
   }
-  return backend_->readPixels();
+}
+
+void PictureRenderer::present(int windowWidth, int windowHeight) {
+  backend_->presentToWindow(windowWidth, windowHeight);
 }
 
 }  // namespace graspscope

@@ -1,4 +1,4 @@
-// graspscope: viewer/headless_renderer.h
+// graspscope: viewer/picture_renderer.h
 #pragma once
 
 #include <memory>
@@ -23,14 +23,18 @@ namespace ui {
 class OverlayPainter;
 }
 
-/// Renders pictures without a display: an EGL context, the one Renderer and the overlay
-/// painter, kept alive across pictures so a batch pays for context and shader set-up once.
-class HeadlessRenderer {
+/// Renders pictures: a GL context, the one Renderer and the overlay painter, kept alive across
+/// pictures so a batch pays for context and shader set-up once. Headless by default (EGL, no
+/// display); the window passes its own GLFW context, so both draw the very same way.
+class PictureRenderer {
  public:
-  explicit HeadlessRenderer(render::HeadlessPlatform platform = render::HeadlessPlatform::Auto);
-  ~HeadlessRenderer();
-  HeadlessRenderer(const HeadlessRenderer&) = delete;
-  HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
+  explicit PictureRenderer(render::HeadlessPlatform platform = render::HeadlessPlatform::Auto);
+  /// Draws with an existing context (a window's), which it keeps current.
+  explicit PictureRenderer(std::unique_ptr<render::GlContext> context);
+  render::GlContext& context() { return *context_; }
+  ~PictureRenderer();
+  PictureRenderer(const PictureRenderer&) = delete;
+  PictureRenderer& operator=(const PictureRenderer&) = delete;
 
   /// Uploads a cloud (once); it must outlive the pictures rendered from it.
   void setCloud(const PointCloud& cloud);
@@ -38,6 +42,8 @@ class HeadlessRenderer {
   void setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
                  const DrawingGripper& gripper);
 
+  /// Hides points whose flag is 0 (see Renderer::setVisibility).
+  void setVisibility(const std::vector<std::uint8_t>& visible);
   /// Uploads overlay geometry (see Renderer::setOverlay).
   void setOverlay(const OverlayPoints& points, const Mesh& mesh);
 
@@ -47,7 +53,14 @@ class HeadlessRenderer {
   ImageRgba8 render(const ResolvedPointStyle* style, const PictureStyle& picture,
                     const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr,
                     const ResolvedOverlayStyle* overlay = nullptr);
+  /// render() without the read-back: the picture stays in the offscreen target, for present().
+  void draw(const ResolvedPointStyle* style, const PictureStyle& picture, const ViewSpec& view,
+            const ResolvedGraspStyle* grasps = nullptr,
+            const ResolvedOverlayStyle* overlay = nullptr);
+  /// Copies the last picture 1:1 into the window's default framebuffer.
+  void present(int windowWidth, int windowHeight);
   ImageRgba8 render(const ResolvedPointStyle& style, const PictureStyle& picture,
+
                     const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr,
                     const ResolvedOverlayStyle* overlay = nullptr) {
     return render(&style, picture, view, grasps, overlay);

@@ -16,7 +16,11 @@ ResolvedGraspStyle resolveGraspStyle(const GraspGroup& shown, const std::vector<
             : style.autoRange ? finiteRange(scores)
                               : ValueRange{0.f, 1.f};
   if (style.legend && !shown.empty()) {
-    LegendSpec legend{"grasp score", style.colormap, r.range, {}};
+    LegendSpec legend;
+    legend.title = "grasp score";
+    legend.colormap = style.colormap;
+    legend.range = r.range;
+
     for (float s : scores) {
       legend.clippedLow |= s < r.range.min;
       legend.clippedHigh |= s > r.range.max;

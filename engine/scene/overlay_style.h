@@ -17,7 +17,8 @@ struct OverlayPoints {
   std::vector<float> values;
 };
 
-/// How overlays look.
+/// How overlays look. With the categorical colormap, values are palette ids.
+
 struct ResolvedOverlayStyle {
   ColormapId colormap = ColormapId::Turbo;
   ValueRange range{0.f, 1.f};

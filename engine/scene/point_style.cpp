@@ -12,7 +12,8 @@ namespace graspscope {
 float autoPointSize(std::size_t n, int width, int height) {
   if (n == 0) return 2.f;
   const double area = static_cast<double>(width) * static_cast<double>(height);
-  return static_cast<float>(std::clamp(std::ceil(std::sqrt(area / static_cast<double>(n))), 2.0, 6.0));
+  return static_cast<float>(
+      std::clamp(std::ceil(std::sqrt(area / static_cast<double>(n))), 2.0, 6.0));
 }
 
 ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle& picture,
@@ -42,7 +43,11 @@ ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle
   if (out.range.max < out.range.min) std::swap(out.range.min, out.range.max);
 
   if (picture.legend) {
-    LegendSpec legend{style.field, out.style.colormap, out.range, {}};
+    LegendSpec legend;
+    legend.title = style.field;
+    legend.colormap = out.style.colormap;
+    legend.range = out.range;
+
     if (out.field->categorical) {
       std::set<int> ids;
       for (float v : out.field->values)

@@ -40,10 +40,12 @@ struct LegendSpec {
   ColormapId colormap = ColormapId::Viridis;
   ValueRange range;
   std::vector<int> categories;  ///< Sorted ids present (categorical fields only).
-  bool clippedLow = false;      ///< Some values lie below range.min (drawn as an arrow end).
-  bool clippedHigh = false;     ///< Some values lie above range.max.
+
+  bool clippedLow = false;   ///< Some values lie below range.min (drawn as an arrow end).
+  bool clippedHigh = false;  ///< Some values lie above range.max.
   /// Extra named colours shown under the bar ("collides" grippers, ...).
   std::vector<std::pair<std::string, Eigen::Vector3f>> swatches;
+  std::vector<std::string> categoryNames;  ///< Shown instead of the ids when one per id.
 };
 
 /// A style checked against a cloud: the field exists, the range is known.

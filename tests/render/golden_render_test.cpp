@@ -7,7 +7,7 @@
 #include "tests/support/scene_grasps.h"
 
 #include "tests/support/image_compare.h"
-#include "viewer/headless_renderer.h"
+#include "viewer/picture_renderer.h"
 
 namespace graspscope {
 namespace {
@@ -31,7 +31,7 @@ class GoldenRender : public ::testing::TestWithParam<GoldenCase> {};
 TEST_P(GoldenRender, MatchesItsGolden) {
   const GoldenCase& g = GetParam();
   const PointCloud scene = makeTableTopScene();
-  HeadlessRenderer renderer;
+  PictureRenderer renderer;
   renderer.setCloud(scene);
   PictureStyle picture;
   picture.points = {g.source, g.field, g.colormap, g.range, g.pointSize, {200, 200, 200}};
@@ -59,7 +59,7 @@ TEST(RenderFacts, APointHasTheColormapColourAtItsProjectedPixel) {
   PointCloud c;
   c.positions = {{0, 0, 1}, {0.1f, 0, 1}};
   c.setField({"s", {0.8f, 0.2f}, false});
-  HeadlessRenderer renderer;
+  PictureRenderer renderer;
   renderer.setCloud(c);
   PictureStyle picture;
   picture.points.source = ColorSource::Field;
@@ -85,7 +85,7 @@ TEST(RenderFacts, APointHasTheColormapColourAtItsProjectedPixel) {
 
 TEST(RenderFacts, LegendIsDrawnForFieldsOnly) {
   const PointCloud scene = makeTableTopScene();
-  HeadlessRenderer renderer;
+  PictureRenderer renderer;
   renderer.setCloud(scene);
   PictureStyle picture;
   const ViewSpec view = orbitView(scene.frameAlignedBounds(), scene.frame, {}, 320, 240);
@@ -117,7 +117,7 @@ namespace {
 
 TEST(GraspOverlay, TableTopGraspsMatchTheirGolden) {
   const PointCloud scene = makeTableTopScene();
-  HeadlessRenderer renderer;
+  PictureRenderer renderer;
   renderer.setCloud(scene);
   const GraspGroup grasps = test::tableTopGrasps();
   std::vector<bool> flagged(grasps.size(), false);
@@ -137,7 +137,7 @@ TEST(GraspOverlay, AGraspInTheSensorViewCoversItsProjectedPixel) {
   // through the grasp point, so that pixel shows the gripper in its score colour.
   PointCloud far;
   far.positions = {{0, 0, 3}};
-  HeadlessRenderer renderer;
+  PictureRenderer renderer;
   renderer.setCloud(far);
   Grasp g;
   g.rotation << 0, 0, -1, 0, 1, 0, 1, 0, 0;  // approach (x) = camera +z

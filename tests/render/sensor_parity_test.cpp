@@ -5,7 +5,7 @@
 #include "io/input.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_paths.h"
-#include "viewer/headless_renderer.h"
+#include "viewer/picture_renderer.h"
 
 namespace graspscope {
 namespace {
@@ -13,7 +13,7 @@ namespace {
 TEST(SensorParity, RealFrameRgbRenderEqualsColorPngAtKeptPixels) {
   GRASPSCOPE_REQUIRE_REAL_FRAME();
   const io::LoadedInput in = io::loadInput(test::realFrameDir().string(), {});
-  HeadlessRenderer renderer;
+  PictureRenderer renderer;
   renderer.setCloud(in.cloud);
   PictureStyle picture;
   picture.points.pointSize = 1;

@@ -19,9 +19,10 @@ enum class PointColorMode { Rgb = 0, Scalar = 1, Uniform = 2, Categorical = 3 };
 
 /// One draw of a point set from buffers already on the GPU.
 struct PointDraw {
-  BufferHandle positions = 0;  ///< 3 floats per point.
-  BufferHandle colors = 0;     ///< 3 unsigned bytes per point (Rgb mode).
-  BufferHandle scalars = 0;    ///< 1 float per point (Scalar and Categorical modes).
+  BufferHandle positions = 0;   ///< 3 floats per point.
+  BufferHandle colors = 0;      ///< 3 unsigned bytes per point (Rgb mode).
+  BufferHandle scalars = 0;     ///< 1 float per point (Scalar and Categorical modes).
+  BufferHandle visibility = 0;  ///< 1 float per point, 0 = hidden; none = all visible.
   std::size_t count = 0;
   PointColorMode mode = PointColorMode::Uniform;
   ColormapId colormap = ColormapId::Viridis;
@@ -81,6 +82,10 @@ class Backend {
   virtual void finish() = 0;
   /// The current target's pixels, rows top to bottom.
   virtual ImageRgba8 readPixels() = 0;
+  /// Copies the current target into the window's default framebuffer (same size, 1:1), so
+  /// the window shows exactly the picture a headless render produces.
+  virtual void presentToWindow(int windowWidth, int windowHeight) = 0;
+
   virtual std::string name() const = 0;
   virtual BackendCounters counters() const = 0;
 };

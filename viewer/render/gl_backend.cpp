@@ -88,6 +88,12 @@ class GlBackend final : public Backend {
       glDisableVertexAttribArray(2);
       glVertexAttrib1f(2, 0.f);
     }
+    if (d.visibility) {
+      bindAttribute(3, d.visibility, 1, GL_FLOAT, GL_FALSE);
+    } else {
+      glDisableVertexAttribArray(3);
+      glVertexAttrib1f(3, 1.f);
+    }
     glEnable(GL_PROGRAM_POINT_SIZE);
     glUniformMatrix4fv(points_->uniform("u_view_proj"), 1, GL_FALSE, viewProjection.data());
     glUniform1f(points_->uniform("u_point_size"), d.pointSize);
@@ -157,6 +163,17 @@ class GlBackend final : public Backend {
   }
 
   void finish() override { glFinish(); }
+
+  void presentToWindow(int windowWidth, int windowHeight) override {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glViewport(0, 0, windowWidth, windowHeight);
+    glClearColor(0.f, 0.f, 0.f, 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
 
   ImageRgba8 readPixels() override {
     ImageRgba8 image(width_, height_);

@@ -24,6 +24,8 @@ class MockBackend final : public Backend {
   void drawMesh(const MeshDraw&, const Eigen::Matrix4f&) override { ++counters_.meshDraws; }
 
   void finish() override {}
+  void presentToWindow(int, int) override {}
+
   ImageRgba8 readPixels() override { return ImageRgba8(width_, height_); }
   std::string name() const override { return "mock"; }
   BackendCounters counters() const override { return counters_; }

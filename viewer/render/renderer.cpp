@@ -70,9 +70,11 @@ void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flag
 void Renderer::release() {
   backend_.destroyBuffer(positions_);
   backend_.destroyBuffer(colors_);
+  backend_.destroyBuffer(visibility_);
   for (auto& [name, buffer] : fields_)
     backend_.destroyBuffer(buffer);
-  positions_ = colors_ = 0;
+  positions_ = colors_ = visibility_ = 0;
+
   fields_.clear();
 }
 
@@ -84,6 +86,16 @@ void Renderer::setCloud(const PointCloud& cloud) {
       backend_.createBuffer(cloud.positions.data(), cloud.size() * sizeof(Eigen::Vector3f));
   if (cloud.hasColors())
     colors_ = backend_.createBuffer(cloud.colors.data(), cloud.size() * sizeof(Rgb8));
+}
+
+void Renderer::setVisibility(const std::vector<std::uint8_t>& visible) {
+  backend_.destroyBuffer(visibility_);
+  visibility_ = 0;
+  if (visible.empty() || !cloud_) return;
+  std::vector<float> v(cloud_->size(), 1.f);
+  for (std::size_t i = 0; i < v.size() && i < visible.size(); ++i)
+    v[i] = visible[i] ? 1.f : 0.f;
+  visibility_ = backend_.createBuffer(v.data(), v.size() * sizeof(float));
 }
 
 void Renderer::invalidateField(const std::string& name) {
@@ -111,8 +123,10 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
     d.positions = overlayPositions_;
     d.scalars = overlayValues_;
     d.count = overlayPointCount_;
-    d.mode = PointColorMode::Scalar;
+    d.mode = colormap(overlay->colormap).categorical() ? PointColorMode::Categorical
+                                                       : PointColorMode::Scalar;
     d.colormap = overlay->colormap;
+
     d.range = overlay->range;
     d.pointSize = overlay->pointSize;
     backend_.drawPoints(d, viewProjection(view));
@@ -146,7 +160,9 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
   const PointStyle& s = resolved.style;
   PointDraw d;
   d.positions = positions_;
+  d.visibility = visibility_;
   d.count = cloud_->size();
+
   d.pointSize = s.pointSize;
   d.colormap = s.colormap;
   d.range = resolved.range;

@@ -31,6 +31,9 @@ class Renderer {
   void setCloud(const PointCloud& cloud);
   /// Drops the cached GPU copy of one field after its values changed.
   void invalidateField(const std::string& name);
+  /// Hides the points whose flag is 0 (one byte per point; empty shows all). Uploads one float
+  /// per point, never the geometry.
+  void setVisibility(const std::vector<std::uint8_t>& visible);
 
   /// Uploads grippers for `grasps` (drawn in this order; `flagged` ones in the flagged colour),
   /// shaped like `gripper`. Replaces any previous grasps; an empty group removes them.
@@ -61,7 +64,8 @@ class Renderer {
 
   Backend& backend_;
   const PointCloud* cloud_ = nullptr;
-  BufferHandle positions_ = 0, colors_ = 0;
+  BufferHandle positions_ = 0, colors_ = 0, visibility_ = 0;
+
   BufferHandle gripperTemplate_ = 0, gripperInstances_ = 0;
   BufferHandle overlayPositions_ = 0, overlayValues_ = 0, overlayMesh_ = 0;
   std::size_t overlayPointCount_ = 0, overlayMeshVertices_ = 0;

@@ -140,10 +140,12 @@ float OverlayPainter::drawOne(const LegendSpec& legend, float x, float bottom, i
 
   const std::size_t shown = std::min<std::size_t>(legend.categories.size(), 16);
   float textW = std::max(ImGui::CalcTextSize(legend.title.c_str()).x, swatchW);
+  const bool named = legend.categoryNames.size() == legend.categories.size();
+  const auto name = [&](std::size_t i) {
+    return named ? legend.categoryNames[i] : std::to_string(legend.categories[i]);
+  };
   for (std::size_t i = 0; i < shown; ++i)
-    textW =
-        std::max(textW, swatch + pad / 2 +
-                            ImGui::CalcTextSize(std::to_string(legend.categories[i]).c_str()).x);
+    textW = std::max(textW, swatch + pad / 2 + ImGui::CalcTextSize(name(i).c_str()).x);
   const bool more = legend.categories.size() > shown;
   const float panelW = textW + 2 * pad;
   const float panelH = pad + row * static_cast<float>(shown + 1 + (more ? 1 : 0)) + swatchH;
@@ -154,8 +156,7 @@ float OverlayPainter::drawOne(const LegendSpec& legend, float x, float bottom, i
   for (std::size_t i = 0; i < shown; ++i, y += row) {
     dl->AddRectFilled(ImVec2(p0.x + pad, y), ImVec2(p0.x + pad + swatch, y + swatch),
                       toImColor(map.category(legend.categories[i])));
-    dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text,
-                std::to_string(legend.categories[i]).c_str());
+    dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text, name(i).c_str());
   }
   if (more) {
     const std::string rest = "+" + std::to_string(legend.categories.size() - shown) + " more";

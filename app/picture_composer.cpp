@@ -1,0 +1,233 @@
+// graspscope: app/picture_composer.cpp
+#include "app/picture_composer.h"
+
+#include <cmath>
+
+#include "app/cli_support.h"
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "viewer/picture_renderer.h"
+
+namespace graspscope::app {
+
+// What each cached part was computed from.
+struct PictureComposer::Keys {
+  std::uint64_t generation = ~0ull;
+  std::optional<bool> hideBackground;
+  // Grasps.
+  std::optional<std::tuple<bool, bool, bool, std::size_t, std::optional<double>, std::string,
+                           std::optional<ValueRange>, bool, double, double, double, double>>
+      grasps;
+  // Selection.
+  std::optional<
+      std::tuple<std::optional<Eigen::Vector3f>, float, std::optional<std::size_t>, double>>
+      selection;
+};
+
+const ResolvedOverlayStyle* Picture::overlayStyle() const {
+  if (landscape) return &landscape->style;
+  if (graspContents) return &graspContents->style;
+  return nullptr;
+}
+
+PictureComposer::PictureComposer(SceneSession& session, GripperSpec gripper)
+    : session_(session), gripper_(std::move(gripper)), keys_(std::make_unique<Keys>()) {}
+
+PictureComposer::~PictureComposer() = default;
+
+void PictureComposer::invalidate() {
+  *keys_ = Keys{};
+}
+
+const ModelFreeCollisionDetector& PictureComposer::detector(double voxel) {
+  if (!detector_ || detectorVoxel_ != voxel || detectorGeneration_ != session_.generation()) {
+    std::vector<Eigen::Vector3d> scene;
+    scene.reserve(session_.cloud().size());
+    for (const auto& q : session_.cloud().positions)
+      scene.push_back(q.cast<double>());
+    detector_ = std::make_unique<ModelFreeCollisionDetector>(scene, voxel, gripper_.detector);
+    detectorVoxel_ = voxel;
+    detectorGeneration_ = session_.generation();
+  }
+  return *detector_;
+}
+
+PictureChanges PictureComposer::update(const PictureSettings& s, const ViewSpec& view,
+                                       bool sensor) {
+  PictureChanges changes;
+  if (keys_->generation != session_.generation()) invalidate();
+  composePoints(s, view, sensor);
+  if (keys_->hideBackground != s.hideBackground || keys_->generation != session_.generation()) {
+    picture_.visibility =
+        s.hideBackground ? session_.foregroundMask() : std::vector<std::uint8_t>{};
+    keys_->hideBackground = s.hideBackground;
+    changes.visibility = true;
+  }
+  const auto& co = s.collisionOptions;
+  const auto graspKey =
+      std::make_tuple(s.nms, s.collision, s.showCollided, s.top, s.minScore, s.graspColormap,
+                      s.graspRange, s.graspAutoRange, s.collisionVoxel, co.approachDistance,
+                      co.collisionThreshold, co.emptyThreshold);
+  if (keys_->grasps != graspKey) {
+    composeGrasps(s);
+    keys_->grasps = graspKey;
+    changes.grasps = true;
+  }
+  const auto selectionKey =
+      std::make_tuple(s.landscapeAt, s.landscapeRadius, s.inspectGrasp, s.collisionVoxel);
+  if (keys_->selection != selectionKey) {
+    composeSelection(s, view);
+    keys_->selection = selectionKey;
+    changes.overlay = true;
+  }
+  keys_->generation = session_.generation();
+  followView(view);
+  return changes;
+}
+
+void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& view, bool sensor) {
+  Picture& p = picture_;
+  const PointCloud& cloud = session_.cloud();
+  std::string color = s.color;
+  if (color == "auto") color = cloud.hasColors() ? "rgb" : "height";
+  if (color != "rgb" && !cloud.field(color) && !session_.ensureField(color)) {
+    if (color == "graspness")
+      throw Error(session_.input().source,
+                  "--color graspness needs a dataset root in the GraspNet layout (ground truth "
+                  "from its labels) "
+                  "or --field graspness=FILE.npy");
+    if (color == "graspness_pred" || color == "objectness" || color == "error")
+      throw Error(session_.input().source,
+                  "--color " + color + " needs a prediction bundle (--bundle B.npz)" +
+                      (color == "error" ? " and a dataset frame for the ground truth" : ""));
+  }
+  PictureStyle style;
+  PointStyle& ps = style.points;
+  ps.source = color == "rgb" ? ColorSource::Rgb : ColorSource::Field;
+  ps.field = color == "rgb" ? "" : color;
+  ps.colormap = parseColormap(s.colormap);
+  ps.range = s.range;
+  style.legend = s.legend;
+  if (s.background) style.background = *s.background;
+  if (s.pointSize > 0) {
+    ps.pointSize = s.pointSize;
+  } else if (sensor && session_.input().frame) {
+    // One pixel per depth pixel fills a sensor view exactly; scale it with the picture.
+    const double scale = double(view.width) / session_.input().frame->width;
+    ps.pointSize = static_cast<float>(std::max(1.0, std::ceil(scale - 1e-9)));
+  } else {
+    ps.pointSize = autoPointSize(cloud.size(), view.width, view.height);
+  }
+  p.points = resolvePointStyle(session_.cloud(), style, session_.input().source);
+  p.style = style;
+}
+
+void PictureComposer::composeGrasps(const PictureSettings& s) {
+  Picture& p = picture_;
+  p.selection = {};
+  p.shownGrasps.clear();
+  p.flagged.clear();
+  p.grasps.reset();
+  if (session_.grasps().empty()) return;
+  GraspSelectionOptions o;
+  o.nms = s.nms;
+  o.topK = s.top;
+  o.minScore = s.minScore;
+  if (s.collision || s.showCollided) {
+    o.dropCollided = !s.showCollided;
+    const ModelFreeCollisionDetector& d = detector(s.collisionVoxel);
+    const CollisionOptions co = s.collisionOptions;
+    o.collisionCheck = [&d, co](const GraspGroup& grasps) { return d.detect(grasps, co); };
+  }
+  p.selection = selectGrasps(session_.grasps(), o);
+  p.shownGrasps = subset(session_.grasps(), p.selection.indices);
+  p.flagged = p.selection.flagged;
+  GraspStyle gs;
+  gs.colormap = parseColormap(s.graspColormap);
+  gs.range = s.graspRange;
+  gs.autoRange = s.graspAutoRange;
+  p.grasps = resolveGraspStyle(p.shownGrasps, p.flagged, gs);
+}
+
+void PictureComposer::composeSelection(const PictureSettings& s, const ViewSpec& view) {
+  Picture& p = picture_;
+  p.landscape.reset();
+  p.graspContents.reset();
+  if (s.landscapeAt) {
+    if (session_.isDataset()) {
+      p.landscape = buildLandscape(*s.landscapeAt, s.landscapeRadius, session_.input(),
+                                   session_.options().input);
+    } else if (session_.bundle() && !session_.bundle()->viewScores.empty()) {
+      p.landscape = buildPredictedLandscape(*s.landscapeAt, s.landscapeRadius, *session_.bundle());
+    } else {
+      throw Error(
+          session_.input().source,
+          "a view landscape needs a dataset frame (labels) or a prediction bundle with view_score");
+    }
+    p.landscape->style.pointSize = discSize(*p.landscape, view);
+  }
+  if (s.inspectGrasp) {
+    const std::size_t i = *s.inspectGrasp;
+    if (i >= session_.grasps().size())
+      throw Error(session_.input().source,
+                  "the selected grasp " + std::to_string(i) + " is not among the " +
+                      std::to_string(session_.grasps().size()) + " grasps");
+    GraspContentsOverlay g;
+    g.inspection =
+        inspectGrasp(i, session_.grasps()[i], detector(s.collisionVoxel), s.collisionOptions);
+    // Palette ids: 1 between the fingers, 2.. the parts (0 is the palette's background grey).
+    for (const auto& q : g.inspection.pointsBetweenFingers) {
+      g.points.positions.push_back(q);
+      g.points.values.push_back(1.f);
+    }
+    for (int part = 0; part < kGripperPartCount; ++part)
+      for (const auto& q : g.inspection.pointsInParts[static_cast<std::size_t>(part)]) {
+        g.points.positions.push_back(q);
+        g.points.values.push_back(static_cast<float>(part + 2));
+      }
+    g.style.colormap = ColormapId::Categorical;
+    g.style.pointSize = std::max(4.f, p.points.style.pointSize + 3.f);
+    LegendSpec legend;
+    legend.title = "grasp " + std::to_string(i) + " contents";
+    legend.colormap = ColormapId::Categorical;
+    legend.categories = {1, 2, 3, 4, 5};
+    legend.categoryNames = {"between the fingers", gripperPartName(GripperPart::LeftFinger),
+                            gripperPartName(GripperPart::RightFinger),
+                            gripperPartName(GripperPart::Palm),
+                            gripperPartName(GripperPart::ApproachCorridor)};
+
+    g.style.legend = legend;
+    p.graspContents = std::move(g);
+  }
+}
+
+void PictureComposer::followView(const ViewSpec& view) {
+  if (picture_.landscape) picture_.landscape->style.pointSize = discSize(*picture_.landscape, view);
+}
+
+void uploadPicture(PictureRenderer& r, const Picture& p, const GripperSpec& gripper,
+                   const PictureChanges* changes) {
+  if (!changes || changes->grasps) r.setGrasps(p.shownGrasps, p.flagged, gripper.drawing);
+  if (!changes || changes->visibility) r.setVisibility(p.visibility);
+  if (!changes || changes->overlay) {
+    if (p.landscape) {
+      r.setOverlay(p.landscape->discs, p.landscape->arrow);
+    } else if (p.graspContents) {
+      r.setOverlay(p.graspContents->points, {});
+    } else {
+      r.setOverlay({}, {});
+    }
+  }
+}
+
+void drawPicture(PictureRenderer& r, const Picture& p, const ViewSpec& view) {
+  r.draw(&p.points, p.style, view, p.grasps ? &*p.grasps : nullptr, p.overlayStyle());
+}
+
+ImageRgba8 renderPicture(PictureRenderer& r, const Picture& p, const ViewSpec& view,
+                         const GripperSpec& gripper) {
+  uploadPicture(r, p, gripper);
+  return r.render(&p.points, p.style, view, p.grasps ? &*p.grasps : nullptr, p.overlayStyle());
+}
+
+}  // namespace graspscope::app

@@ -1,0 +1,125 @@
+// graspscope: app/scene_session.cpp
+#include "app/scene_session.h"
+
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "engine/geometry/kd_tree.h"
+#include "io/grasp_files.h"
+#include "io/graspnet_layout.h"
+
+namespace graspscope::app {
+namespace fs = std::filesystem;
+
+SceneSession::SceneSession(SessionOptions options) : options_(std::move(options)) {
+  load();
+}
+
+void SceneSession::load() {
+  const std::string& path = options_.input.input;
+  dataset_ = io::GraspNetLayout::looksLikeDataset(path);
+  const bool bundleInput = fs::path(path).extension() == ".npz";
+  const std::string bundlePath = bundleInput ? path : options_.bundle;
+  if (!bundlePath.empty()) bundle_ = io::readPredictionBundle(bundlePath, options_.bundleBatch);
+  if (bundleInput) {
+    input_ = {};
+    input_.source = path;
+    input_.cloud.positions = bundle_->points;
+    if (input_.cloud.empty()) throw Error(path, "the bundle has no point_clouds to show");
+    addHeightField(input_.cloud);
+  } else {
+    io::InputOptions o = options_.input.options();
+    o.groundTruthGraspness = options_.groundTruthGraspness && dataset_;
+    input_ = io::loadInput(path, o);
+  }
+  if (bundle_ && !bundleInput) {
+    // Show the network's input points, with the frame's colours and fields carried over from
+    // the nearest frame point (the bundle samples them from the same masked cloud).
+    const PointCloud frameCloud = input_.cloud;
+    const KdTree3 tree(frameCloud.positions);
+    const std::vector<int> nearest = tree.nearest(bundle_->points);
+    PointCloud c;
+    c.positions = bundle_->points;
+    c.frame = frameCloud.frame;
+    if (frameCloud.hasColors())
+      for (int i : nearest)
+        c.colors.push_back(frameCloud.colors[static_cast<std::size_t>(i)]);
+    for (const auto& f : frameCloud.fields()) {
+      ScalarField g{f.name, {}, f.categorical};
+      for (int i : nearest)
+        g.values.push_back(f.values[static_cast<std::size_t>(i)]);
+      c.setField(std::move(g));
+    }
+    input_.cloud = std::move(c);
+    input_.pixelIndex.clear();
+  }
+  if (bundle_) {
+    if (bundle_->graspness.size() == input_.cloud.size())
+      input_.cloud.setField({"graspness_pred", bundle_->graspness, false});
+    if (bundle_->objectness.size() == input_.cloud.size())
+      input_.cloud.setField({"objectness", bundle_->objectness, false});
+  }
+  grasps_.clear();
+  if (!options_.grasps.empty()) {
+    grasps_ = io::readGraspGroup(options_.grasps);
+  } else if (bundle_ && !bundle_->grasps.empty()) {
+    grasps_ = bundle_->grasps;
+  }
+  if (input_.cloud.field("graspness") && input_.cloud.field("graspness_pred")) ensureField("error");
+  ++generation_;
+}
+
+void SceneSession::loadFrame(int frame, const std::string& camera) {
+  if (!dataset_) throw Error(options_.input.input, "is not a dataset: there are no other frames");
+  const SessionOptions before = options_;
+  options_.input.frame = frame;
+  options_.input.camera = camera;
+  try {
+    load();
+  } catch (...) {
+    options_ = before;
+    throw;
+  }
+}
+
+int SceneSession::frameCount() const {
+  return dataset_ ? io::GraspNetLayout(options_.input.input)
+                        .frameCount(options_.input.scene, options_.input.camera)
+                  : 1;
+}
+
+bool SceneSession::ensureField(const std::string& name) {
+  if (input_.cloud.field(name)) return true;
+  if (name == "graspness") {
+    if (!dataset_) return false;
+    options_.groundTruthGraspness = true;
+    load();
+    return input_.cloud.field("graspness") != nullptr;
+  }
+  if (name == "error") {
+    const ScalarField *gt = input_.cloud.field("graspness"),
+                      *pred = input_.cloud.field("graspness_pred");
+    if (!gt || !pred) return false;
+    ScalarField e{"error", std::vector<float>(gt->values.size()), false};
+    for (std::size_t i = 0; i < e.values.size(); ++i)
+      e.values[i] = pred->values[i] - gt->values[i];
+    input_.cloud.setField(std::move(e));
+    return true;
+  }
+  return false;
+}
+
+std::vector<std::uint8_t> SceneSession::foregroundMask() const {
+  std::vector<std::uint8_t> m(input_.cloud.size(), 1);
+  if (const ScalarField* label = input_.cloud.field("label")) {
+    for (std::size_t i = 0; i < m.size(); ++i)
+      m[i] = label->values[i] > 0 ? 1 : 0;
+  } else if (const ScalarField* obj = input_.cloud.field("objectness")) {
+    for (std::size_t i = 0; i < m.size(); ++i)
+      m[i] = obj->values[i] >= 0.5f ? 1 : 0;
+  }
+  return m;
+}
+
+}  // namespace graspscope::app

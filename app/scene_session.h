@@ -1,0 +1,63 @@
+// graspscope: app/scene_session.h — what `render` and `view` show: an input loaded with its
+// fields (GT graspness, a prediction bundle's fields, their error), its grasps and the dataset
+// frame it came from. The composition root of the CLI: io and engine meet here.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/cli_support.h"
+#include "engine/grasp/grasp.h"
+#include "io/input.h"
+#include "io/prediction_bundle.h"
+
+namespace graspscope::app {
+
+struct SessionOptions {
+  InputFlags input;
+  std::string bundle;  ///< --bundle B.npz (a .npz INPUT is a bundle too)
+  int bundleBatch = 0;
+  std::string grasps;  ///< --grasps G.npy
+  bool groundTruthGraspness = false;
+};
+
+class SceneSession {
+ public:
+  /// Loads everything; throws graspscope::Error naming the file that is wrong.
+  explicit SceneSession(SessionOptions options);
+
+  /// Loads another frame of the same dataset scene (or another camera) in place.
+  void loadFrame(int frame, const std::string& camera);
+  bool isDataset() const { return dataset_; }
+  int frame() const { return options_.input.frame; }
+  const std::string& camera() const { return options_.input.camera; }
+  int frameCount() const;
+
+  const io::LoadedInput& input() const { return input_; }
+  PointCloud& cloud() { return input_.cloud; }
+  const PointCloud& cloud() const { return input_.cloud; }
+  const std::optional<io::PredictionBundle>& bundle() const { return bundle_; }
+  const GraspGroup& grasps() const { return grasps_; }
+  const SessionOptions& options() const { return options_; }
+  /// Grows whenever the cloud is replaced (another frame, ground truth loaded), so a window
+  /// knows to upload it again.
+  std::uint64_t generation() const { return generation_; }
+
+  /// Makes sure a field exists: "graspness" (ground truth of a dataset frame, computed on
+  /// demand), "graspness_pred", "objectness", "error" (pred − GT). False when it cannot.
+  bool ensureField(const std::string& name);
+  /// 1 for foreground points: label > 0, or objectness ≥ 0.5 when there is no label.
+  std::vector<std::uint8_t> foregroundMask() const;
+
+ private:
+  void load();
+  SessionOptions options_;
+  io::LoadedInput input_;
+  std::optional<io::PredictionBundle> bundle_;
+  GraspGroup grasps_;
+  bool dataset_ = false;
+  std::uint64_t generation_ = 0;
+};
+
+}  // namespace graspscope::app

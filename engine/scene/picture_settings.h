@@ -1,0 +1,44 @@
+// graspscope: engine/scene/picture_settings.h — every choice behind a picture as plain values:
+// the window's panels edit them, the CLI fills them from flags, a view state JSON carries them.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "engine/color/colormap.h"
+#include "engine/grasp/model_free_collision.h"
+#include "engine/scene/view_state.h"
+
+namespace graspscope {
+
+/// What a picture shows and how.
+struct PictureSettings {
+  std::string color = "auto";  ///< "auto", "rgb" or a field
+  std::string colormap = "viridis";
+  std::optional<ValueRange> range;
+  float pointSize = 0.f;  ///< 0 = automatic
+  bool legend = true;
+  bool hideBackground = false;
+  std::optional<Eigen::Vector3f> background;
+  // Grasps.
+  bool nms = false, collision = false, showCollided = false;
+  std::size_t top = 50;
+  std::optional<double> minScore;
+  std::string graspColormap = "graspnet";
+  std::optional<ValueRange> graspRange;
+  bool graspAutoRange = false;
+  double collisionVoxel = 0.01;
+  CollisionOptions collisionOptions;
+  // Selection.
+  std::optional<Eigen::Vector3f> landscapeAt;
+  float landscapeRadius = 0.03f;
+  std::optional<std::size_t> inspectGrasp;
+
+  /// The parts a view state JSON keeps.
+  DisplayState toDisplayState() const;
+  /// Takes every field the state sets.
+  void apply(const DisplayState& state);
+};
+
+}  // namespace graspscope

@@ -1,0 +1,136 @@
+// graspscope: engine/scene/viewer_model.h — everything the window's panels show and edit, as
+// plain data. The panels (viewer/ui) read it and write requests into it; the controller (app)
+// fills it and carries the requests out. Neither side knows the other, and the controller is
+// testable without ImGui or GL.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/annotation/annotations.h"
+#include "engine/grasp/grasp.h"
+#include "engine/grasp/grasp_inspection.h"
+#include "engine/interaction/camera_controller.h"
+#include "engine/interaction/saved_views.h"
+#include "engine/scene/histogram.h"
+#include "engine/scene/picture_settings.h"
+
+namespace graspscope {
+
+/// A colouring the field panel offers.
+struct FieldChoice {
+  std::string name;   ///< what PictureSettings::color takes ("rgb", "graspness", ...)
+  std::string label;  ///< what the panel shows
+  bool available = true;
+  std::string why;  ///< when not available: what it needs
+};
+
+/// What lies under the cursor.
+struct HoverInfo {
+  std::optional<std::size_t> point;  ///< index into the shown cloud
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();
+  std::vector<std::pair<std::string, float>> values;  ///< every field at that point
+  std::optional<std::size_t> grasp;                   ///< index into the input grasps
+};
+
+/// A row of the grasp list.
+struct GraspListEntry {
+  std::size_t index = 0;  ///< into the input grasps
+  float score = 0, width = 0, depth = 0;
+  int objectId = -1;
+  bool flagged = false;  ///< drawn in the collided colour
+  GraspVerdict verdict = GraspVerdict::Unset;
+};
+
+/// A 300-view graspness landscape as a sphere of view directions.
+struct LandscapeSphere {
+  std::string title;                   ///< "ground truth" or "predicted"
+  std::vector<Eigen::Vector3f> views;  ///< unit approach directions (camera frame)
+  std::vector<float> values;           ///< per view, [0, 1]
+  int best = -1;
+};
+
+/// The 12 in-plane angles × 4 depths of one view (GraspNet's label grid), row = angle.
+struct AngleDepthTable {
+  std::string title;
+  int view = -1;  ///< template view
+  std::array<float, 48> score{}, width{};
+  std::array<std::uint8_t, 48> collision{};
+  bool hasCollision = false;
+  bool scoreIsFriction = false;  ///< GT: μ (lower is better, 0 = no grasp); predicted: a score
+};
+
+/// The seed inspector: a picked point's landscapes and the chosen view's grasp table.
+struct SeedInspection {
+  std::size_t point = 0;
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();
+  std::optional<LandscapeSphere> groundTruth, predicted;
+  std::string groundTruthNote, predictedNote;  ///< where the values came from, or why none
+  int chosenView = -1;
+  std::optional<AngleDepthTable> groundTruthTable, predictedTable;
+};
+
+/// What the annotation panel needs to know.
+struct AnnotationStatus {
+  std::string sidecar;  ///< where it autosaves
+  bool saved = true;
+  std::string lastError;
+  bool canUndo = false, canRedo = false;
+  std::size_t good = 0, bad = 0, paintedPoints = 0;
+  std::optional<GraspAnnotation> current;  ///< of the inspected grasp
+};
+
+/// What the mouse does on a left click.
+enum class ClickTool { Inspect, Paint };
+
+/// Asks from the panels, carried out by the controller after the frame.
+struct ViewerRequests {
+  bool resetCamera = false, sensorView = false, saveView = false, screenshot = false;
+  std::optional<std::string> restoreView;  ///< a saved view's name
+  std::optional<int> frame;
+  std::optional<std::string> camera;
+  std::optional<std::size_t> inspectGrasp;
+  std::optional<int> chooseView;
+  bool clearSelection = false;
+  std::optional<GraspAnnotation>
+      annotateGrasp;  ///< verdict, reason and note of the inspected grasp
+  bool clearGraspAnnotation = false;
+  bool undo = false, redo = false;
+  bool exportGrasps = false, exportPointLabels = false;
+  bool quit = false;
+};
+
+/// The window's whole state besides the picture itself.
+struct ViewerModel {
+  PictureSettings settings;
+  NavigationStyle navigation = NavigationStyle::Turntable;
+  bool zUp = false;  ///< turntable about +z instead of the frame's up
+  std::vector<FieldChoice> fields;
+  std::optional<Histogram> histogram;
+  std::optional<ValueRange> dataRange;
+  std::vector<GraspListEntry> graspList;
+  std::size_t graspsInput = 0, graspsAfterNms = 0, graspsAfterCollision = 0;
+  std::optional<HoverInfo> hover;
+  std::optional<SeedInspection> seed;
+  std::optional<GraspInspection> grasp;
+  ClickTool tool = ClickTool::Inspect;
+  PointLabel brushLabel = PointLabel::Graspable;
+  float brushRadius = 12.f;  ///< pixels
+  AnnotationStatus annotation;
+  bool dataset = false;
+  int frame = 0, frameCount = 1;
+  std::string camera;
+  std::vector<std::string> cameras;
+  SavedViews savedViews;
+  std::string title;   ///< the input
+  std::string status;  ///< last message (error or what was written)
+  float frameMs = 0;
+  bool showUi = true;
+  ViewerRequests requests;
+};
+
+}  // namespace graspscope
