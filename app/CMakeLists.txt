@@ -1,4 +1,5 @@
-# app: the one thin CLI, build/bin/graspscope.
+# app: the one thin CLI, build/bin/graspscope, and the composition root where io, engine and
+# viewer meet (scene sessions, picture composition, the window's controller).
 add_library(graspscope_cli STATIC
   cli_support.cpp
   render_verb.cpp
@@ -11,12 +12,15 @@ add_library(graspscope_cli STATIC
   landscape_picture.cpp
   scene_session.cpp
   picture_composer.cpp
-
-
-
-
+  picture_flags.cpp
+  view_verb.cpp
+  viewer_controller.cpp
+  viewer_requests.cpp
+  viewer_inspection.cpp
+  viewer_annotations.cpp
 )
-target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_io_annotation graspscope_viewer CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 graspscope_warnings(graspscope_cli)
 
 add_executable(graspscope main.cpp)

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app::addGraspVerbs(root);
   app::addSynthVerb(root);
   app::addGraspnessVerb(root);
+  app::addViewVerb(root);
 
   try {
     root.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include "app/grasp_flags.h"
 #include "app/landscape_picture.h"
 #include "app/picture_composer.h"
+#include "app/picture_flags.h"
 #include "app/scene_session.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
@@ -23,36 +24,18 @@ namespace {
 
 struct RenderOptions {
   InputFlags input;
-  GraspFlags grasps;
+  PictureFlags picture;
   LandscapeFlags landscape;
-  std::string color = "auto", colormap = "viridis", range, view, background, saveView, output,
-              bundle;
+  std::string view, saveView, output;
   std::string glPlatform = "auto";
-  float pointSize = 0.f;  // 0 = automatic
-  int width = 0, height = 0, batch = 0;
+  int width = 0, height = 0;
   double azimuth = 25, elevation = 35, zoom = 1;
-  bool noLegend = false, hideBackground = false;
 };
 
-// What an orbit view frames: the objects when a label field says where they are (with 5 cm
-// around them), otherwise the whole cloud.
-OrientedBox sceneBox(const PointCloud& cloud) {
-  if (const ScalarField* label = cloud.field("label")) {
-    std::vector<bool> keep(cloud.size());
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-      n += (keep[i] = label->values[i] > 0) ? 1 : 0;
-    if (n > 100) {
-      OrientedBox box = cloud.select(keep).frameAlignedBounds(0.002f, 0.998f);
-      box.halfExtent += Eigen::Vector3f::Constant(0.05f);
-      return box;
-    }
-  }
-  return cloud.frameAlignedBounds();
-}
-
-ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in,
+ViewSpec chooseView(const RenderOptions& o, const SceneSession& session,
                     const std::optional<ViewState>& state, bool& sensor) {
+  const io::LoadedInput& in = session.input();
+
   const std::string kind = state            ? "file"
                            : o.view.empty() ? (in.frame ? "sensor" : "orbit")
                                             : o.view;
@@ -66,7 +49,7 @@ ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in,
     view = sensorView(in.frame->intrinsics);
     sensor = true;
   } else if (kind == "orbit") {
-    view = orbitView(sceneBox(in.cloud), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
+    view = orbitView(session.sceneBox(), in.cloud.frame, {o.azimuth, o.elevation, o.zoom},
                      o.width ? o.width : 1280, o.height ? o.height : 720);
   } else {
     view = state->camera;
@@ -86,60 +69,22 @@ ViewSpec chooseView(const RenderOptions& o, const io::LoadedInput& in,
   return view;
 }
 
-// Flags win over a view state's display settings; the view state wins over defaults.
-PictureSettings pictureSettings(const RenderOptions& o, const CLI::App& verb,
-                                const std::optional<ViewState>& state) {
-  PictureSettings s;
-  if (state) s.apply(state->display);
-  const auto given = [&](const char* flag) { return verb.count(flag) > 0; };
-  if (given("--color") || !state) s.color = o.color;
-  if (given("--colormap") || !state) s.colormap = o.colormap;
-  if (!o.range.empty()) s.range = parseRange(o.range, "--range");
-  if (o.pointSize > 0) s.pointSize = o.pointSize;
-  if (given("--no-legend")) s.legend = false;
-  if (given("--hide-background")) s.hideBackground = true;
-  if (!o.background.empty()) s.background = parseColor(o.background, "--background");
-  if (given("--nms")) s.nms = true;
-  if (given("--collision")) s.collision = true;
-  if (given("--show-collided")) s.showCollided = true;
-  if (given("--top") || !state) s.top = o.grasps.top;
-  if (given("--min-score")) s.minScore = o.grasps.minScore;
-  s.graspColormap = o.grasps.colormap;
-  const GraspStyle gs = o.grasps.style();
-  s.graspRange = gs.range;
-  s.graspAutoRange = gs.autoRange;
-  s.collisionVoxel = o.grasps.collide.voxel;
-  s.collisionOptions = o.grasps.collide.options();
-  s.landscapeRadius = o.landscape.radius;
-  return s;
-}
-
 void runRender(const RenderOptions& o, const CLI::App& verb) {
   const auto platform = render::headlessPlatformFromName(o.glPlatform);
   if (!platform) throw Error("--gl-platform must be auto, device or surfaceless");
   std::optional<ViewState> state;
   if (!o.view.empty() && o.view != "sensor" && o.view != "orbit") state = io::readViewState(o.view);
-  PictureSettings settings = pictureSettings(o, verb, state);
-
-  SessionOptions so;
-  so.input = o.input;
-  if (state && state->frame) {  // the frame the window showed, unless flags say otherwise
-    if (!verb.count("--scene")) so.input.scene = state->frame->scene;
-    if (!verb.count("--frame")) so.input.frame = state->frame->frame;
-    if (!verb.count("--camera")) so.input.camera = state->frame->camera;
-  }
-  so.bundle = o.bundle;
-  so.bundleBatch = o.batch;
-  so.grasps = o.grasps.path;
-  so.groundTruthGraspness = settings.color == "graspness" || settings.color == "error";
+  PictureSettings settings = o.picture.settings(verb, state);
+  settings.landscapeRadius = o.landscape.radius;
+  const SessionOptions so = o.picture.session(o.input, verb, state, settings);
   std::optional<SceneSession> session;
   {
     StageTimer t("load input");
     session.emplace(so);
   }
   bool sensor = false;
-  const ViewSpec view = chooseView(o, session->input(), state, sensor);
-  const GripperSpec gripper = o.grasps.gripper();
+  const ViewSpec view = chooseView(o, *session, state, sensor);
+  const GripperSpec gripper = o.picture.grasps.gripper();
   if (o.landscape
           .enabled()) {  // --landscape INDEX|x,y,z picks the point; the settings carry it as x,y,z
     settings.landscapeAt = landscapePoint(o.landscape, session->input());
@@ -203,41 +148,21 @@ void addRenderVerb(CLI::App& root) {
   o->input.add(*verb);
   verb->add_option("-o,--output", o->output, "Output PNG")->required();
   verb->add_option(
-      "--color", o->color,
-      "rgb, depth, height, label, graspness (ground truth), graspness_pred, objectness, error "
-      "(pred - GT) or any field of the input (auto: rgb when the input has colours, else height)");
-  verb->add_option("--colormap", o->colormap, "viridis, turbo, graspnet (s,0,1-s), coolwarm, gray");
-  verb->add_option("--range", o->range,
-                   "Fixed colormap range MIN:MAX (default: the field's min:max)");
-  verb->add_option(
       "--view", o->view,
       "sensor (the frame's own camera: pixel-aligned with color.png), orbit, or a view JSON saved "
       "by --save-view or the window (its display, grasp and selection settings apply too, "
       "unless a flag overrides them)");
-  verb->add_option(
-      "--point-size", o->pointSize,
-      "Point sprite diameter in pixels (default: 1 per depth pixel in sensor view, else from the "
-      "point density)");
   verb->add_option("--width", o->width, "Image width (default: the frame's, or 1280)");
   verb->add_option("--height", o->height, "Image height (default: the frame's, or 720)");
   verb->add_option("--azimuth", o->azimuth,
                    "Orbit view: degrees around the up axis from the front");
   verb->add_option("--elevation", o->elevation, "Orbit view: degrees above the horizon");
   verb->add_option("--zoom", o->zoom, "Orbit view: distance scale (1 frames the scene)");
-  verb->add_option("--background", o->background,
-                   "Background colour R,G,B, white, black or #rrggbb");
-  verb->add_flag("--no-legend", o->noLegend, "Do not draw the colour legend");
-  verb->add_flag("--hide-background", o->hideBackground,
-                 "Hide background points (label 0, or objectness < 0.5)");
-  verb->add_option("--bundle", o->bundle,
-                   "GSNet prediction bundle (.npz of end_points) shown with the input");
-  verb->add_option("--batch", o->batch, "Sample of a bundle with a batch dimension")
-      ->capture_default_str();
   verb->add_option("--save-view", o->saveView,
                    "Also write the view used (camera and display) as JSON for --view");
   verb->add_option("--gl-platform", o->glPlatform,
                    "EGL platform: auto (GPU device, else surfaceless), device, surfaceless");
-  o->grasps.add(*verb);
+  o->picture.add(*verb);
   o->landscape.add(*verb);
   verb->callback([o, verb] { runRender(*o, *verb); });
 }

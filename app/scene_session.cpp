@@ -6,6 +6,7 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/geometry/kd_tree.h"
+#include "io/annotation/annotation_sidecar.h"
 #include "io/grasp_files.h"
 #include "io/graspnet_layout.h"
 
@@ -67,7 +68,53 @@ void SceneSession::load() {
     grasps_ = bundle_->grasps;
   }
   if (input_.cloud.field("graspness") && input_.cloud.field("graspness_pred")) ensureField("error");
+  // Painted labels show as a field, so `render --color annotation` draws what the window did.
+  const std::string sidecar = annotationPath();
+  if (!sidecar.empty()) {
+    std::vector<PointLabel> labels;
+    if (fs::exists(sidecar)) {
+      const AnnotationDocument doc = io::loadAnnotations(sidecar);
+      if (doc.pointCount != input_.cloud.size())
+        throw Error(sidecar, "annotates " + std::to_string(doc.pointCount) + " points but " + path +
+                                 " shows " + std::to_string(input_.cloud.size()) +
+                                 " (another input's sidecar?)");
+      labels = doc.pointLabels;
+    }
+    setAnnotationField(labels);
+  }
   ++generation_;
+}
+
+std::string SceneSession::annotationPath() const {
+  const auto& in = options_.input;
+  if (!options_.annotations.empty() && framesLoaded_ == 0) return options_.annotations;
+  if (!options_.bundle.empty()) return io::sidecarPathFor(options_.bundle);
+  if (dataset_) return io::datasetSidecarPath(in.input, in.scene, in.camera, in.frame);
+  if (in.input.rfind("builtin:", 0) == 0) return "";
+  return io::sidecarPathFor(in.input);
+}
+
+void SceneSession::setAnnotationField(const std::vector<PointLabel>& labels) {
+  ScalarField f{kAnnotationField, std::vector<float>(input_.cloud.size(), 0.f), true};
+  for (std::size_t i = 0; i < labels.size() && i < f.values.size(); ++i)
+    f.values[i] = static_cast<float>(labels[i]);
+  input_.cloud.setField(std::move(f));
+}
+
+OrientedBox SceneSession::sceneBox() const {
+  const PointCloud& cloud = input_.cloud;
+  if (const ScalarField* label = cloud.field("label")) {
+    std::vector<bool> keep(cloud.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      n += (keep[i] = label->values[i] > 0) ? 1 : 0;
+    if (n > 100) {
+      OrientedBox box = cloud.select(keep).frameAlignedBounds(0.002f, 0.998f);
+      box.halfExtent += Eigen::Vector3f::Constant(0.05f);
+      return box;
+    }
+  }
+  return cloud.frameAlignedBounds();
 }
 
 void SceneSession::loadFrame(int frame, const std::string& camera) {
@@ -75,10 +122,13 @@ void SceneSession::loadFrame(int frame, const std::string& camera) {
   const SessionOptions before = options_;
   options_.input.frame = frame;
   options_.input.camera = camera;
+  ++framesLoaded_;
   try {
     load();
   } catch (...) {
     options_ = before;
+    --framesLoaded_;
+    load();  // the frame shown before, as it was
     throw;
   }
 }

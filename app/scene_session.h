@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/cli_support.h"
+#include "engine/annotation/annotations.h"
 #include "engine/grasp/grasp.h"
 #include "io/input.h"
 #include "io/prediction_bundle.h"
@@ -20,7 +21,11 @@ struct SessionOptions {
   int bundleBatch = 0;
   std::string grasps;  ///< --grasps G.npy
   bool groundTruthGraspness = false;
+  std::string annotations;  ///< --annotations FILE.json (for the first frame shown)
 };
+
+/// The name of the cloud field that shows painted point labels (PointLabel values).
+inline constexpr const char* kAnnotationField = "annotation";
 
 class SceneSession {
  public:
@@ -49,6 +54,16 @@ class SceneSession {
   bool ensureField(const std::string& name);
   /// 1 for foreground points: label > 0, or objectness ≥ 0.5 when there is no label.
   std::vector<std::uint8_t> foregroundMask() const;
+  /// What an orbit view frames: the objects (5 cm around them) when a label field says where
+  /// they are, otherwise the whole cloud.
+  OrientedBox sceneBox() const;
+
+  /// The annotation sidecar of what is shown: --annotations, else beside the bundle (its points
+  /// are what is shown), the dataset frame's own, or beside the input file; empty for builtin
+  /// inputs, which have nowhere to keep one.
+  std::string annotationPath() const;
+  /// Shows `labels` (one per point, or empty) as the categorical field kAnnotationField.
+  void setAnnotationField(const std::vector<PointLabel>& labels);
 
  private:
   void load();
@@ -58,6 +73,7 @@ class SceneSession {
   GraspGroup grasps_;
   bool dataset_ = false;
   std::uint64_t generation_ = 0;
+  int framesLoaded_ = 0;
 };
 
 }  // namespace graspscope::app

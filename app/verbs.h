@@ -10,5 +10,6 @@ void addInfoVerb(CLI::App& root);
 void addGraspVerbs(CLI::App& root);
 void addSynthVerb(CLI::App& root);
 void addGraspnessVerb(CLI::App& root);
+void addViewVerb(CLI::App& root);
 
 }  // namespace graspscope::app

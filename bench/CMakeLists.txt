@@ -28,3 +28,8 @@ foreach(source ${GRASPSCOPE_STANDALONE_BENCHES})
   target_link_libraries(bench_${name} PRIVATE graspscope_cli graspscope_interaction graspscope_io_annotation)
   target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
+
+add_executable(bench_viewer_frames viewer_frames.cpp)
+target_link_libraries(bench_viewer_frames PRIVATE graspscope_cli)
+target_include_directories(bench_viewer_frames PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_viewer_frames PRIVATE GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}")

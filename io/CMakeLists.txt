@@ -19,13 +19,7 @@ add_library(graspscope_io STATIC
   graspness_files.cpp
   view_landscape.cpp
   prediction_bundle.cpp
-
-
-
-
-
-
-
+  replay_script.cpp
   grasp_files.cpp
   graspnet_layout.cpp
   annotation_xml.cpp
@@ -34,9 +28,7 @@ add_library(graspscope_io STATIC
 )
 
 target_link_libraries(graspscope_io
-  PUBLIC graspscope_engine graspscope_synth graspscope_graspness
-
-
+  PUBLIC graspscope_engine graspscope_synth graspscope_graspness graspscope_annotation graspscope_interaction
   PRIVATE PNG::PNG PkgConfig::MATIO PkgConfig::LIBZIP nlohmann_json::nlohmann_json graspscope_assets ${CMAKE_DL_LIBS})
 target_compile_definitions(graspscope_io PRIVATE
   GRASPSCOPE_BUILD_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

@@ -1,7 +1,9 @@
 // graspscope: io/view_spec_json.cpp
 #include "io/view_spec_json.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "io/atomic_file.h"
@@ -154,49 +156,57 @@ std::string viewStateToJson(const ViewState& state) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+Eigen::Vector3f vec3f(const json& a, const char* key, const std::string& source) {
+  if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() || !a[2].is_number())
+    throw Error(source, std::string("view state '") + key + "' must hold 3 numbers");
+  return Eigen::Vector3f(a[0].get<float>(), a[1].get<float>(), a[2].get<float>());
+}
+
+void readDisplaySection(const json& d, DisplayState& out, const std::string& source) {
+  take(d, "color", out.color, source);
+  take(d, "colormap", out.colormap, source);
+  if (d.contains("range")) {
+    const json& r = d["range"];
+    if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+      throw Error(source, "view state 'range' must be [min, max]");
+    out.range = ValueRange{r[0].get<float>(), r[1].get<float>()};
+  }
+  take(d, "point_size", out.pointSize, source);
+  take(d, "legend", out.legend, source);
+  take(d, "hide_background", out.hideBackground, source);
+  if (d.contains("background")) out.background = vec3f(d["background"], "background", source);
+}
+
+void readGraspSection(const json& g, DisplayState& out, const std::string& source) {
+  take(g, "nms", out.nms, source);
+  take(g, "collision", out.collision, source);
+  take(g, "show_collided", out.showCollided, source);
+  take(g, "top", out.top, source);
+  take(g, "min_score", out.minScore, source);
+}
+
+void readSelectionSection(const json& sel, DisplayState& out, const std::string& source) {
+  if (sel.contains("landscape_at"))
+    out.landscapeAt = vec3f(sel["landscape_at"], "landscape_at", source);
+  take(sel, "grasp", out.inspectGrasp, source);
+}
+
+}  // namespace
+
 ViewState viewStateFromJson(const std::string& text, const std::string& source) {
   ViewState s;
   s.camera = viewSpecFromJson(text, source);
   const json j = json::parse(text);
-  const auto vec3 = [&](const json& a, const char* key) {
-    if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() ||
-        !a[2].is_number())
-      throw Error(source, std::string("view state '") + key + "' must hold 3 numbers");
-    return Eigen::Vector3f(a[0].get<float>(), a[1].get<float>(), a[2].get<float>());
-  };
-  if (j.contains("display")) {
-    const json& d = j["display"];
-    take(d, "color", s.display.color, source);
-    take(d, "colormap", s.display.colormap, source);
-    if (d.contains("range")) {
-      const json& r = d["range"];
-      if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
-        throw Error(source, "view state 'range' must be [min, max]");
-
-      s.display.range = ValueRange{r[0].get<float>(), r[1].get<float>()};
-    }
-    take(d, "point_size", s.display.pointSize, source);
-    take(d, "legend", s.display.legend, source);
-    take(d, "hide_background", s.display.hideBackground, source);
-    if (d.contains("background")) s.display.background = vec3(d["background"], "background");
-  }
-  if (j.contains("grasps")) {
-    const json& g = j["grasps"];
-    take(g, "nms", s.display.nms, source);
-    take(g, "collision", s.display.collision, source);
-    take(g, "show_collided", s.display.showCollided, source);
-    take(g, "top", s.display.top, source);
-    take(g, "min_score", s.display.minScore, source);
-  }
-  if (j.contains("selection")) {
-    const json& sel = j["selection"];
-    if (sel.contains("landscape_at"))
-      s.display.landscapeAt = vec3(sel["landscape_at"], "landscape_at");
-    take(sel, "grasp", s.display.inspectGrasp, source);
-  }
+  for (const char* section : {"display", "grasps", "selection", "frame"})
+    if (j.contains(section) && !j[section].is_object())
+      throw Error(source, std::string("view state '") + section + "' must be an object");
+  if (j.contains("display")) readDisplaySection(j["display"], s.display, source);
+  if (j.contains("grasps")) readGraspSection(j["grasps"], s.display, source);
+  if (j.contains("selection")) readSelectionSection(j["selection"], s.display, source);
   if (j.contains("frame")) {
     const json& f = j["frame"];
-    FrameRef r;
     std::optional<int> scene, frame;
     std::optional<std::string> camera;
     take(f, "scene", scene, source);
@@ -207,6 +217,28 @@ ViewState viewStateFromJson(const std::string& text, const std::string& source) 
     s.frame = FrameRef{*scene, *frame, *camera};
   }
   return s;
+}
+
+DisplayState displayStateFromJson(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(source, std::string("is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw Error(source, "display settings must be a JSON object");
+  static const std::vector<std::string> known = {
+      "color",        "colormap", "range",     "point_size",    "legend", "hide_background",
+      "background",   "nms",      "collision", "show_collided", "top",    "min_score",
+      "landscape_at", "grasp"};
+  for (const auto& [key, value] : j.items())
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw Error(source, "unknown display setting '" + key + "'");
+  DisplayState d;
+  readDisplaySection(j, d, source);
+  readGraspSection(j, d, source);
+  readSelectionSection(j, d, source);
+  return d;
 }
 
 ViewState readViewState(const std::string& path) {

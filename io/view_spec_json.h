@@ -28,7 +28,11 @@ void writeViewSpec(const std::string& path, const ViewSpec& view);
 /// Plain view specs read as a ViewState with an empty display.
 std::string viewStateToJson(const ViewState& state);
 ViewState viewStateFromJson(const std::string& text, const std::string& source);
+/// One flat object of display, grasp and selection keys (a replay file's "set" action).
+/// Unknown keys are refused, so a typo does not silently do nothing.
+DisplayState displayStateFromJson(const std::string& text, const std::string& source);
 ViewState readViewState(const std::string& path);
+
 void writeViewState(const std::string& path, const ViewState& state);
 
 }  // namespace graspscope::io

@@ -44,12 +44,14 @@ add_executable(graspscope_render_tests
   render/shader_compile_test.cpp
   render/golden_render_test.cpp
   render/sensor_parity_test.cpp
+  render/viewer_upload_test.cpp
+  viewer/viewer_fixture.cpp
 )
-target_link_libraries(graspscope_render_tests PRIVATE graspscope_test_support graspscope_viewer GTest::gtest_main)
+target_link_libraries(graspscope_render_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)
 gtest_discover_tests(graspscope_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 # app tier: build/bin/graspscope end to end on real files.
-add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp)
+add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp app/view_window_test.cpp)
 
 target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support GTest::gtest_main)
 add_dependencies(graspscope_app_tests graspscope)
@@ -77,3 +79,9 @@ foreach(suite interaction annotation)
     gtest_discover_tests(graspscope_${suite}_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# engine tier, the window's logic without GL: controller, replay files, view states.
+add_executable(graspscope_viewer_tests viewer/viewer_fixture.cpp viewer/viewer_controller_test.cpp
+               viewer/replay_script_test.cpp)
+target_link_libraries(graspscope_viewer_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)
+gtest_discover_tests(graspscope_viewer_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)

@@ -73,8 +73,12 @@ void PictureRenderer::draw(const ResolvedPointStyle* style, const PictureStyle& 
   }
 }
 
-void PictureRenderer::present(int windowWidth, int windowHeight) {
-  backend_->presentToWindow(windowWidth, windowHeight);
+void PictureRenderer::drawToWindow() {
+  backend_->setWindowTarget(true);
+}
+
+ImageRgba8 PictureRenderer::readPixels() {
+  return backend_->readPixels();
 }
 
 }  // namespace graspscope

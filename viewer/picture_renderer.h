@@ -53,12 +53,14 @@ class PictureRenderer {
   ImageRgba8 render(const ResolvedPointStyle* style, const PictureStyle& picture,
                     const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr,
                     const ResolvedOverlayStyle* overlay = nullptr);
-  /// render() without the read-back: the picture stays in the offscreen target, for present().
+  /// render() without the read-back: the picture stays in the target.
   void draw(const ResolvedPointStyle* style, const PictureStyle& picture, const ViewSpec& view,
             const ResolvedGraspStyle* grasps = nullptr,
             const ResolvedOverlayStyle* overlay = nullptr);
-  /// Copies the last picture 1:1 into the window's default framebuffer.
-  void present(int windowWidth, int windowHeight);
+  /// Draws into the window's back buffer from now on (see Backend::setWindowTarget).
+  void drawToWindow();
+  /// The target's pixels: in a window, the back buffer as the next swap shows it.
+  ImageRgba8 readPixels();
   ImageRgba8 render(const ResolvedPointStyle& style, const PictureStyle& picture,
 
                     const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr,

@@ -84,9 +84,9 @@ void scanDisc(const std::vector<Eigen::Vector3f>& points, const DiscFilter& filt
     if (filter(p[i]) && (!visible || (*visible)[i])) onCandidate(i);
 }
 
-bool frontOf(const PointPick& x, const PointPick& y) {
-  if (x.depth != y.depth) return x.depth < y.depth;
+bool nearerToCursor(const PointPick& x, const PointPick& y) {
   if (x.pixelDistance != y.pixelDistance) return x.pixelDistance < y.pixelDistance;
+  if (x.depth != y.depth) return x.depth < y.depth;
   return x.index < y.index;
 }
 
@@ -120,28 +120,17 @@ Ray rayThroughPixel(const ViewSpec& view, const Eigen::Vector2d& pixel) {
 std::optional<PointPick> pickPoint(const std::vector<Eigen::Vector3f>& points, const ViewSpec& view,
                                    const Eigen::Vector2d& pixel, double radiusPx,
                                    const std::vector<std::uint8_t>* visible) {
-  requireMaskSize(visible, points.size(), "visibility");
+  // Visible = what the brush would paint: not hidden behind a nearer point in its own pixel
+  // neighbourhood. Of those, the one nearest the cursor wins, so a click lands on the point
+  // under it rather than on the nearest surface anywhere in the disc.
+  const std::vector<std::size_t> seen = pointsInBrush(points, view, pixel, radiusPx, visible);
   const Projector proj(view);
-  const DiscFilter filter(proj, pixel, radiusPx);
   std::optional<PointPick> best;
-  std::mutex mutex;
-  parallelFor(
-      points.size(),
-      [&](std::size_t begin, std::size_t end) {
-        std::optional<PointPick> local;
-        scanDisc(points, filter, visible, begin, end, [&](std::size_t i) {
-          const Eigen::Vector3d cam = proj.camera(points[i].cast<double>());
-          if (!proj.inDepthRange(cam.z()) || !(cam.z() > 0)) return;
-          const double d = (proj.pixel(cam) - pixel).norm();
-          if (!(d <= radiusPx)) return;
-          const PointPick pick{i, d, cam.z()};
-          if (!local || frontOf(pick, *local)) local = pick;
-        });
-        // The order is total, so merging chunks in any order gives the same answer.
-        std::lock_guard lock(mutex);
-        if (local && (!best || frontOf(*local, *best))) best = local;
-      },
-      kMinPointsPerThread);
+  for (std::size_t i : seen) {
+    const Eigen::Vector3d cam = proj.camera(points[i].cast<double>());
+    const PointPick pick{i, (proj.pixel(cam) - pixel).norm(), cam.z()};
+    if (!best || nearerToCursor(pick, *best)) best = pick;
+  }
   return best;
 }
 

@@ -33,11 +33,10 @@ struct PointPick {
   double depth = 0;          ///< camera-frame z (distance along the viewing axis)
 };
 
-/// The front-most point under the cursor: among points whose camera depth lies within
-/// [zNear, zFar] (what the renderer does not clip), that project within `radiusPx` of `pixel`
-/// and are visible (mask entry non-zero; no mask = all), the one with the smallest depth;
-/// ties go to the smaller pixel distance, then the smaller index, so the answer does not depend
-/// on threading. Brute force over all points, in parallel for large clouds. Throws
+/// The point under the cursor: of the points pointsInBrush() finds visible within `radiusPx`
+/// of `pixel` (in the depth range, unmasked, not hidden behind nearer points of their own
+/// pixel neighbourhood), the one projecting nearest to `pixel`; ties go to the smaller depth,
+/// then the smaller index, so the answer does not depend on threading. Throws
 /// graspscope::Error when the mask's size is not the number of points.
 std::optional<PointPick> pickPoint(const std::vector<Eigen::Vector3f>& points, const ViewSpec& view,
                                    const Eigen::Vector2d& pixel, double radiusPx = 4.0,

@@ -35,7 +35,10 @@ struct PictureSettings {
   float landscapeRadius = 0.03f;
   std::optional<std::size_t> inspectGrasp;
 
+  friend bool operator==(const PictureSettings&, const PictureSettings&) = default;
+
   /// The parts a view state JSON keeps.
+
   DisplayState toDisplayState() const;
   /// Takes every field the state sets.
   void apply(const DisplayState& state);

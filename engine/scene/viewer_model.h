@@ -89,7 +89,11 @@ enum class ClickTool { Inspect, Paint };
 
 /// Asks from the panels, carried out by the controller after the frame.
 struct ViewerRequests {
-  bool resetCamera = false, sensorView = false, saveView = false, screenshot = false;
+  bool resetCamera = false, sensorView = false;
+  bool saveView = false;                    ///< bookmark the camera (a saved view)
+  std::optional<std::string> saveViewFile;  ///< write the view state JSON for `render --view`
+  bool screenshot = false;
+  std::optional<std::string> screenshotFile;
   std::optional<std::string> restoreView;  ///< a saved view's name
   std::optional<int> frame;
   std::optional<std::string> camera;
@@ -108,13 +112,22 @@ struct ViewerRequests {
 struct ViewerModel {
   PictureSettings settings;
   NavigationStyle navigation = NavigationStyle::Turntable;
+  /// Camera-to-world rotation of the current view (OpenCV axes), so inspector widgets show
+  /// view spheres turned the way the scene is.
+  Eigen::Matrix3d cameraRotation = Eigen::Matrix3d::Identity();
+  int viewWidth = 0, viewHeight = 0;
   bool zUp = false;  ///< turntable about +z instead of the frame's up
   std::vector<FieldChoice> fields;
+  std::string resolvedColor;  ///< what "auto" became
+  ValueRange resolvedRange;
+  float resolvedPointSize = 0;
   std::optional<Histogram> histogram;
   std::optional<ValueRange> dataRange;
+  std::size_t grasps = 0;  ///< all grasps of the input
   std::vector<GraspListEntry> graspList;
   std::size_t graspsInput = 0, graspsAfterNms = 0, graspsAfterCollision = 0;
   std::optional<HoverInfo> hover;
+  std::optional<Eigen::Vector2d> cursor;  ///< last mouse position over the picture
   std::optional<SeedInspection> seed;
   std::optional<GraspInspection> grasp;
   ClickTool tool = ClickTool::Inspect;
@@ -126,7 +139,9 @@ struct ViewerModel {
   std::string camera;
   std::vector<std::string> cameras;
   SavedViews savedViews;
-  std::string title;   ///< the input
+  std::string title;  ///< the input
+  std::size_t points = 0;
+  bool hasBundle = false;
   std::string status;  ///< last message (error or what was written)
   float frameMs = 0;
   bool showUi = true;

@@ -83,27 +83,44 @@ TEST(PickPoint, IgnoresPointsOutsideTheRadiusAndOutsideTheDepthRange) {
   EXPECT_FALSE(pickPoint({}, v, {400, 300}));
 }
 
-TEST(PickPoint, LargeCloudMatchesABruteForceDoubleReference) {
+TEST(PickPoint, PicksWhatIsUnderTheCursorNotTheNearestSurfaceInTheDisc) {
+  const ViewSpec v = orbitingView();
+  const Eigen::Vector2d px(400, 300);
+  // A near point 3 px off the cursor and a far one right under it: the click means the far
+  // one, which nothing hides.
+  const std::vector<Eigen::Vector3f> points = {onRay(v, {403, 300}, 1.0), onRay(v, px, 1.5)};
+  const auto pick = pickPoint(points, v, px);
+  ASSERT_TRUE(pick);
+  EXPECT_EQ(pick->index, 1u);
+  // Half a pixel in front of it, a near point hides it.
+  const std::vector<Eigen::Vector3f> hidden = {onRay(v, {400.5, 300}, 1.0), onRay(v, px, 1.5)};
+  const auto front = pickPoint(hidden, v, px);
+  ASSERT_TRUE(front);
+  EXPECT_EQ(front->index, 0u);
+}
+
+TEST(PickPoint, LargeCloudPicksTheVisiblePointNearestTheCursor) {
   const ViewSpec v = orbitingView();
   SplitMix64 rng(7);
   std::vector<Eigen::Vector3f> points(300000);
   for (auto& p : points)
     p = Eigen::Vector3f(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() * 0.5);
   for (const Eigen::Vector2d& px : {Eigen::Vector2d(640, 360), Eigen::Vector2d(500.5, 410.25)}) {
-    std::optional<std::size_t> expected;
-    double bestZ = 1e30;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const auto q = projectToPixel(v, points[i].cast<double>());
-      const double z = (worldToCamera(v) * points[i].cast<double>().homogeneous()).z();
-      if (q && (*q - px).norm() <= 4.0 && z < bestZ) {
-        bestZ = z;
+    const std::vector<std::size_t> visible = pointsInBrush(points, v, px, 4.0);
+    ASSERT_FALSE(visible.empty());
+    std::size_t expected = visible[0];
+    double best = 1e30;
+    for (std::size_t i : visible) {
+      const double d = (*projectToPixel(v, points[i].cast<double>()) - px).norm();
+      if (d < best) {
+        best = d;
         expected = i;
       }
     }
-    ASSERT_TRUE(expected);
     const auto pick = pickPoint(points, v, px);
     ASSERT_TRUE(pick);
-    EXPECT_EQ(pick->index, *expected);
+    EXPECT_EQ(pick->index, expected);
+    EXPECT_NEAR(pick->pixelDistance, best, 1e-9);
   }
 }
 

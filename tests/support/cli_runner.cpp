@@ -20,7 +20,14 @@ std::string quote(const std::string& s) {
 }  // namespace
 
 CliResult runCli(const std::vector<std::string>& args) {
-  std::string cmd = quote(cliBinary().string());
+  return runCli(args, {});
+}
+
+CliResult runCli(const std::vector<std::string>& args, const std::vector<std::string>& prefix) {
+  std::string cmd;
+  for (const auto& p : prefix)
+    cmd += quote(p) + " ";
+  cmd += quote(cliBinary().string());
   for (const auto& a : args)
     cmd += " " + quote(a);
   cmd += " 2>&1";

@@ -14,5 +14,7 @@ struct CliResult {
 
 /// Runs build/bin/graspscope with `args` (each shell-quoted) and captures its output.
 CliResult runCli(const std::vector<std::string>& args);
+/// The same, run through a command prefix ({"xvfb-run", "-a"}, {"env", "-u", "DISPLAY"}, ...).
+CliResult runCli(const std::vector<std::string>& args, const std::vector<std::string>& prefix);
 
 }  // namespace graspscope::test

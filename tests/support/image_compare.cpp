@@ -46,17 +46,12 @@ ImageRgba8 toRgba(const io::PngImage& png) {
 }
 }  // namespace
 
-::testing::AssertionResult matchesGolden(const ImageRgba8& actual, const std::string& name) {
-  const fs::path golden = goldenDir() / (name + ".png");
-  const char* update = std::getenv("UPDATE_GOLDEN");
-  if (update && std::string(update) == "1") {
-    io::writePng(golden.string(), actual);
-    return ::testing::AssertionSuccess() << "rewrote " << golden;
-  }
-  if (!fs::exists(golden))
-    return ::testing::AssertionFailure()
-           << "no golden " << golden << "; run with UPDATE_GOLDEN=1 to create it";
-  const ImageRgba8 expected = toRgba(io::readPng(golden.string()));
+ImageRgba8 readPngRgba(const std::string& path) {
+  return toRgba(io::readPng(path));
+}
+
+::testing::AssertionResult imagesMatch(const ImageRgba8& expected, const ImageRgba8& actual,
+                                       const std::string& name, const std::string& expectedWhat) {
   const ImageTolerance tol = goldenTolerance();
   const ImageDiff d = compareImages(expected, actual, tol.perChannel);
   const std::size_t budget = std::min<std::size_t>(
@@ -68,6 +63,7 @@ ImageRgba8 toRgba(const io::PngImage& png) {
   const fs::path out = fs::path(GRASPSCOPE_TEST_OUTPUT_DIR) / "golden-failures";
   fs::create_directories(out);
   io::writePng((out / (name + ".actual.png")).string(), actual);
+  io::writePng((out / (name + ".expected.png")).string(), expected);
   if (d.sameSize) {
     ImageRgba8 diff(actual.width, actual.height);
     for (std::size_t i = 0; i < diff.pixels.size(); i += 4) {
@@ -80,7 +76,7 @@ ImageRgba8 toRgba(const io::PngImage& png) {
     io::writePng((out / (name + ".diff.png")).string(), diff);
   }
   return ::testing::AssertionFailure()
-         << name << " differs from " << golden << ": "
+         << name << " differs from " << expectedWhat << ": "
          << (d.sameSize
                  ? std::to_string(d.failedPixels) + " pixels off by > " +
                        std::to_string(tol.perChannel) + " (budget " + std::to_string(budget) +
@@ -88,7 +84,21 @@ ImageRgba8 toRgba(const io::PngImage& png) {
                  : std::string("size differs: ") + std::to_string(actual.width) + "x" +
                        std::to_string(actual.height) + " vs " + std::to_string(expected.width) +
                        "x" + std::to_string(expected.height))
-         << "; see " << out << " (UPDATE_GOLDEN=1 refreshes on purpose)";
+         << "; see " << out;
+}
+
+::testing::AssertionResult matchesGolden(const ImageRgba8& actual, const std::string& name) {
+  const fs::path golden = goldenDir() / (name + ".png");
+  const char* update = std::getenv("UPDATE_GOLDEN");
+  if (update && std::string(update) == "1") {
+    io::writePng(golden.string(), actual);
+    return ::testing::AssertionSuccess() << "rewrote " << golden;
+  }
+  if (!fs::exists(golden))
+    return ::testing::AssertionFailure()
+           << "no golden " << golden << "; run with UPDATE_GOLDEN=1 to create it";
+  return imagesMatch(readPngRgba(golden.string()), actual, name,
+                     golden.string() + " (UPDATE_GOLDEN=1 refreshes it on purpose)");
 }
 
 }  // namespace graspscope::test

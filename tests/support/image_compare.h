@@ -32,6 +32,15 @@ struct ImageDiff {
 
 ImageDiff compareImages(const ImageRgba8& expected, const ImageRgba8& actual, int perChannel);
 
+/// Two pictures that must be the same (a window screenshot and the headless render of its
+/// view), under goldenTolerance(). On a mismatch it writes <name>.actual/.expected/.diff.png to
+/// the test-output folder; `expectedWhat` names where the expected picture came from.
+::testing::AssertionResult imagesMatch(const ImageRgba8& expected, const ImageRgba8& actual,
+                                       const std::string& name, const std::string& expectedWhat);
+
+/// A PNG as RGBA8 (grey and RGB files too).
+ImageRgba8 readPngRgba(const std::string& path);
+
 /// Compares `actual` with tests/golden/<name>.png under goldenTolerance(). With
 /// UPDATE_GOLDEN=1 in the environment it rewrites the golden instead (and passes). On a
 /// mismatch it writes <name>.actual.png and <name>.diff.png to the test-output folder.

@@ -13,8 +13,12 @@ fs::path realFrameDir() {
 fs::path realLabelPath() {
   return sharedDir() / "data" / "anygrasp_sdk" / "seg_mask.png";
 }
-fs::path fixturesDir() { return sharedDir() / "data" / "fixtures"; }
-bool haveFixtures() { return fs::exists(fixturesDir() / "nms_input_2000.npy"); }
+fs::path fixturesDir() {
+  return sharedDir() / "data" / "fixtures";
+}
+bool haveFixtures() {
+  return fs::exists(fixturesDir() / "nms_input_2000.npy");
+}
 fs::path goldenDir() {
   return fs::path(GRASPSCOPE_SOURCE_DIR) / "tests" / "golden";
 }

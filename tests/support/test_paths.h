@@ -38,8 +38,8 @@ bool haveRealFrame();
   } while (0)
 
 /// Skips the current test when the reference fixtures are absent.
-#define GRASPSCOPE_REQUIRE_FIXTURES()                                                        \
-  do {                                                                                       \
-    if (!::graspscope::test::haveFixtures())                                                 \
-      GTEST_SKIP() << "no reference fixtures at " << ::graspscope::test::fixturesDir();      \
+#define GRASPSCOPE_REQUIRE_FIXTURES()                                                   \
+  do {                                                                                  \
+    if (!::graspscope::test::haveFixtures())                                            \
+      GTEST_SKIP() << "no reference fixtures at " << ::graspscope::test::fixturesDir(); \
   } while (0)

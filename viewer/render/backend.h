@@ -82,9 +82,9 @@ class Backend {
   virtual void finish() = 0;
   /// The current target's pixels, rows top to bottom.
   virtual ImageRgba8 readPixels() = 0;
-  /// Copies the current target into the window's default framebuffer (same size, 1:1), so
-  /// the window shows exactly the picture a headless render produces.
-  virtual void presentToWindow(int windowWidth, int windowHeight) = 0;
+  /// Draws into the window's default framebuffer instead of the offscreen target (same
+  /// RGBA8 colour and 24-bit depth, so the same pixels), saving a copy per frame.
+  virtual void setWindowTarget(bool window) = 0;
 
   virtual std::string name() const = 0;
   virtual BackendCounters counters() const = 0;

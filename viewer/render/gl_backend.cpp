@@ -56,8 +56,14 @@ class GlBackend final : public Backend {
   }
 
   void beginFrame(int width, int height, const Eigen::Vector3f& bg) override {
-    ensureTarget(width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    if (window_) {
+      width_ = width;
+      height_ = height;
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    } else {
+      ensureTarget(width, height);
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    }
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
@@ -164,26 +170,23 @@ class GlBackend final : public Backend {
 
   void finish() override { glFinish(); }
 
-  void presentToWindow(int windowWidth, int windowHeight) override {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glViewport(0, 0, windowWidth, windowHeight);
-    glClearColor(0.f, 0.f, 0.f, 1.f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
+  void setWindowTarget(bool window) override { window_ = window; }
 
   ImageRgba8 readPixels() override {
-    ImageRgba8 image(width_, height_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, window_ ? 0 : fbo_);
+    if (window_) glReadBuffer(GL_BACK);
+    return readBound(width_, height_);
+  }
+
+  // The bound read framebuffer's pixels, flipped to rows top to bottom.
+  static ImageRgba8 readBound(int width, int height) {
+    ImageRgba8 image(width, height);
     std::vector<std::uint8_t> raw(image.pixels.size());
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-    const std::size_t row = static_cast<std::size_t>(width_) * 4;
-    for (int y = 0; y < height_; ++y)  // OpenGL's rows run bottom to top
-      std::memcpy(&image.pixels[y * row], &raw[(height_ - 1 - y) * row], row);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y)  // OpenGL's rows run bottom to top
+      std::memcpy(&image.pixels[y * row], &raw[(height - 1 - y) * row], row);
     return image;
   }
 
@@ -252,6 +255,7 @@ class GlBackend final : public Backend {
   std::unique_ptr<ShaderProgram> points_, grippers_, mesh_;
   GLuint gripperVao_ = 0;
   GLuint vao_ = 0, fbo_ = 0, color_ = 0, depth_ = 0;
+  bool window_ = false;
   int width_ = 0, height_ = 0;
   std::vector<BufferHandle> buffers_;
   std::map<ColormapId, GLuint> colormapTextures_;

@@ -24,7 +24,7 @@ class MockBackend final : public Backend {
   void drawMesh(const MeshDraw&, const Eigen::Matrix4f&) override { ++counters_.meshDraws; }
 
   void finish() override {}
-  void presentToWindow(int, int) override {}
+  void setWindowTarget(bool) override {}
 
   ImageRgba8 readPixels() override { return ImageRgba8(width_, height_); }
   std::string name() const override { return "mock"; }

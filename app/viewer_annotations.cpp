@@ -1,0 +1,123 @@
+// graspscope: app/viewer_annotations.cpp — the window's annotations: the sidecar it autosaves
+// after every edit, brush strokes, verdicts, undo/redo and exports.
+#include <filesystem>
+
+#include "app/viewer_controller.h"
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "engine/interaction/picking.h"
+
+namespace graspscope::app {
+namespace fs = std::filesystem;
+
+void ViewerController::loadAnnotations() {
+  flushAnnotations();
+  annotations_.reset();
+  autosaver_.reset();
+  const std::string path = session_->annotationPath();
+  model_.annotation = {};
+  model_.annotation.sidecar = path;
+  if (path.empty()) {
+    model_.annotation.lastError = "no sidecar for a builtin input: pass --annotations FILE.json";
+    return;
+  }
+  AnnotationDocument doc;
+  if (fs::exists(path)) {
+    doc = io::loadAnnotations(path);  // SceneSession checked that it fits the cloud
+  } else {
+    doc.input = session_->options().input.input;
+    if (session_->isDataset())
+      doc.input += " scene " + std::to_string(session_->options().input.scene) + " " +
+                   session_->camera() + " frame " + std::to_string(session_->frame());
+    doc.graspsFile = session_->options().grasps;
+    doc.pointCount = session_->cloud().size();
+  }
+  annotations_ = std::make_unique<AnnotationSession>(std::move(doc));
+  autosaver_ = std::make_unique<io::Autosaver>(path);
+  autosaver_->markSaved(*annotations_);
+}
+
+void ViewerController::flushAnnotations() {
+  if (!annotations_ || !autosaver_) return;
+  try {
+    if (autosaver_->saveIfChanged(*annotations_)) model_.annotation.lastError.clear();
+    model_.annotation.saved = true;
+  } catch (const Error& e) {
+    // The edit stays in memory and the next edit retries; the old sidecar is intact.
+    model_.annotation.saved = false;
+    model_.annotation.lastError = e.what();
+    fail(std::string("annotations not saved: ") + e.what());
+  }
+}
+
+void ViewerController::editAnnotations(const std::function<bool(AnnotationSession&)>& edit) {
+  if (!annotations_) {
+    fail(model_.annotation.lastError.empty() ? "annotations are off for this input"
+                                             : model_.annotation.lastError);
+    return;
+  }
+  try {
+    if (!edit(*annotations_)) return;
+  } catch (const Error& e) {
+    fail(e.what());
+    return;
+  }
+  flushAnnotations();
+  syncAnnotationField();
+  refreshModel();
+}
+
+void ViewerController::syncAnnotationField() {
+  if (!annotations_ || !session_->cloud().field(kAnnotationField)) return;
+  session_->setAnnotationField(annotations_->document().pointLabels);
+  annotationFieldStale_ = true;
+  if (composed_.color == kAnnotationField)
+    composed_.pointSize = -1;  // the legend's categories may change
+}
+
+void ViewerController::paintAt(const Eigen::Vector2d& pixel) {
+  if (!annotations_) return;
+  const auto& visible = picture().visibility;
+  const auto points = pointsInBrush(session_->cloud().positions, view(), pixel, model_.brushRadius,
+                                    visible.empty() ? nullptr : &visible);
+  if (points.empty()) return;
+  stroke_.insert(stroke_.end(), points.begin(), points.end());
+  // Preview the stroke in the field; the document changes once, on release (one undo step).
+  const ScalarField* f = session_->cloud().field(kAnnotationField);
+  if (!f) return;
+  ScalarField preview = *f;
+  for (std::size_t i : points)
+    preview.values[i] = static_cast<float>(model_.brushLabel);
+  session_->cloud().setField(std::move(preview));
+  annotationFieldStale_ = true;
+}
+
+void ViewerController::endStroke() {
+  if (stroke_.empty()) return;
+  std::vector<std::size_t> stroke;
+  stroke.swap(stroke_);
+  const PointLabel label = model_.brushLabel;
+  editAnnotations([&](AnnotationSession& a) { return a.paintPoints(stroke, label); });
+  syncAnnotationField();  // also when the stroke changed nothing: drop the preview
+  model_.status = "painted " + std::to_string(stroke.size()) + " points " + pointLabelName(label);
+}
+
+void ViewerController::exportAnnotations(bool grasps) {
+  if (!annotations_) return fail("annotations are off for this input");
+  const std::string base =
+      model_.annotation.sidecar.substr(0, model_.annotation.sidecar.rfind(".json"));
+  const std::string path = base + (grasps ? "_accepted_grasps.npy" : "_point_labels.npy");
+  try {
+    if (grasps) {
+      io::exportAcceptedGrasps(annotations_->document(), path);
+    } else {
+      io::exportPointLabels(annotations_->document(), path);
+    }
+    model_.status = "wrote " + path;
+    Log::info(model_.status);
+  } catch (const Error& e) {
+    fail(e.what());
+  }
+}
+
+}  // namespace graspscope::app

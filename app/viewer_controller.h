@@ -1,0 +1,116 @@
+// graspscope: app/viewer_controller.h — the window's brain, without GL or ImGui: the session,
+// the camera, picking, inspectors, annotations with autosave, frame navigation and replay.
+// The window (viewer/window) feeds it events and draws what it composes; tests drive it
+// directly.
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/picture_composer.h"
+#include "app/scene_session.h"
+#include "engine/interaction/camera_controller.h"
+#include "engine/scene/view_state.h"
+#include "engine/scene/viewer_model.h"
+#include "io/annotation/annotation_sidecar.h"
+#include "io/replay_script.h"
+#include "viewer/window/viewer_client.h"
+
+namespace graspscope::app {
+
+struct ViewerOptions {
+  SessionOptions session;
+  PictureSettings settings;
+  std::optional<ViewState> view;  ///< --view FILE.json: camera, display and frame
+  int width = 1280, height = 720;
+  GripperSpec gripper;
+  std::string annotations;  ///< sidecar path (default: beside the input)
+  bool zUp = false;
+  std::vector<io::ReplayAction> replay;
+};
+
+class ViewerController final : public ViewerClient {
+ public:
+  /// Loads the input; throws graspscope::Error for bad input (nothing is written then).
+  explicit ViewerController(ViewerOptions options);
+  ~ViewerController() override;
+
+  // ViewerClient.
+  ViewerModel& model() override { return model_; }
+  void handle(const InputEvent& event) override;
+  void resize(int width, int height) override;
+  void update() override;
+  void draw(PictureRenderer& renderer) override;
+  std::optional<std::string> screenshotWanted() override;
+  void screenshotTaken(const std::string& path, const ImageRgba8& pixels) override;
+  bool wantsQuit() const override { return quit_; }
+
+  /// The camera as drawn now.
+  ViewSpec view() const { return camera_.toViewSpec(); }
+  const CameraController& camera() const { return camera_; }
+  /// Everything needed to render this picture headless (`render --view`).
+  ViewState viewState() const;
+  void saveView(const std::string& path);
+  SceneSession& session() { return *session_; }
+  const Picture& picture() const { return composer_->picture(); }
+  const AnnotationSession* annotations() const { return annotations_.get(); }
+  /// Saves the annotations now if they changed (also done after every edit).
+  void flushAnnotations();
+
+ private:
+  void loadAnnotations();
+  void refreshModel();
+  void recompose();
+  void carryOutRequests();
+  void playReplay();
+  void inspectPoint(std::size_t index);
+  void inspectGraspRow(std::size_t row);
+  void chooseView(int view);
+  void paintAt(const Eigen::Vector2d& pixel);
+  void endStroke();
+  void syncAnnotationField();
+  void exportAnnotations(bool grasps);
+  void click(const Eigen::Vector2d& pixel, double time);
+  void hover(const Eigen::Vector2d& pixel);
+  void key(ViewerKey key);
+  void switchFrame(int frame, const std::string& camera);
+  void resetCamera();
+  void sensorCamera();
+  bool sensorView() const;
+  Eigen::Vector3d worldUp() const;
+  void fail(const std::string& message);
+  void editAnnotations(const std::function<bool(AnnotationSession&)>& edit);
+
+  ViewerOptions options_;
+  ViewerModel model_;
+  std::unique_ptr<SceneSession> session_;
+  std::unique_ptr<PictureComposer> composer_;
+  CameraController camera_;
+  PictureSettings composed_;  ///< the settings the current picture shows
+  bool composedOnce_ = false;
+  PictureChanges pending_{true, true, true};
+  std::uint64_t uploadedGeneration_ = ~0ull;
+  // Annotations.
+  std::unique_ptr<AnnotationSession> annotations_;
+  std::unique_ptr<io::Autosaver> autosaver_;
+  std::vector<std::size_t> stroke_;  ///< points the brush touched since the press
+  bool annotationFieldStale_ = false;
+  int predictedSeed_ = -1;  ///< bundle seed of the inspected point
+  // Mouse state.
+  std::optional<MouseButton> pressed_;
+  Eigen::Vector2d pressPixel_ = Eigen::Vector2d::Zero(), lastPixel_ = Eigen::Vector2d::Zero();
+  bool dragged_ = false, pressShift_ = false;
+  double lastClickTime_ = -10;
+  Eigen::Vector2d lastClickPixel_ = Eigen::Vector2d::Zero();
+  // Replay.
+  std::deque<io::ReplayAction> replay_;
+  std::deque<InputEvent> replayEvents_;
+  int waitFrames_ = 0;
+  std::optional<std::string> screenshot_;
+  bool quit_ = false;
+};
+
+}  // namespace graspscope::app

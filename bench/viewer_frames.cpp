@@ -1,0 +1,113 @@
+// graspscope: bench/viewer_frames.cpp — interactive frame time of the window: a scripted
+// orbit drag (one mouse move per frame) with the panels shown, on the real frame (513,688
+// points) and on the network's input size (20,000 points of it in a prediction bundle), with
+// and without 50 grasps, and while the colouring switches field every frame.
+//
+// usage: xvfb-run -a -s "-screen 0 1400x900x24" bench_viewer_frames [FRAME_DIR] [STEPS]
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "app/huge_pages.h"
+#include "app/viewer_controller.h"
+#include "bench/bench_timer.h"
+#include "engine/core/log.h"
+#include "io/grasp_files.h"
+#include "io/input.h"
+#include "io/prediction_bundle.h"
+#include "viewer/window/viewer_window.h"
+
+using namespace graspscope;
+namespace fs = std::filesystem;
+
+namespace {
+
+// An orbit drag of `steps` mouse moves; with two fields, the colouring alternates between them
+// on every frame instead (while the mouse hovers across the picture).
+std::string script(int steps, const std::string& fieldA = "", const std::string& fieldB = "") {
+  std::string actions;
+  if (fieldA.empty()) {
+    actions += "{\"drag\": {\"from\": [300, 360], \"to\": [900, 300], \"steps\": " +
+               std::to_string(steps) + "}},";
+  } else {
+    for (int i = 0; i < steps; ++i) {
+      actions += "{\"set\": {\"color\": \"" + (i % 2 ? fieldA : fieldB) + "\"}},";
+      actions += "{\"move\": [" + std::to_string(300 + 600 * i / steps) + ", 360]},";
+    }
+  }
+  return "{\"version\": 1, \"actions\": [" + actions + "{\"quit\": true}]}";
+}
+
+void run(const std::string& name, app::ViewerOptions o, const std::string& script) {
+  o.replay = io::parseReplayScript(script, name);
+  o.width = 1280;
+  o.height = 720;
+  app::ViewerController controller(o);
+  WindowOptions w;
+  w.visible = false;
+  w.continuous = true;
+  const WindowStats s = runViewerWindow(controller, w);
+  // The first frames compile shaders, upload and JIT: reported apart.
+  const std::vector<double> steady(s.frameMs.begin() + 5, s.frameMs.end());
+  std::printf("| %s | %zu | %.1f | %.1f | %.0f | %.1f | %zu |\n", name.c_str(),
+              controller.session().cloud().size(), s.frameMs.front(), bench::median(steady),
+              1000.0 / bench::median(steady), *std::max_element(steady.begin(), steady.end()),
+              steady.size());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  app::reexecWithHugePages(argc, argv);
+  Log::setLevel(LogLevel::Quiet);
+  const std::string frame = argc > 1 ? argv[1] : GRASPSCOPE_SHARED_DIR "/data/graspnet-baseline";
+  const int steps = argc > 2 ? std::atoi(argv[2]) : 150;
+  const fs::path tmp = fs::temp_directory_path() / "graspscope_bench_viewer";
+  fs::create_directories(tmp);
+
+  // 20,000 points of the frame (GSNet samples its input from the masked cloud the same way),
+  // with smooth made-up predictions and 50 grasps on them.
+  const io::LoadedInput in = io::loadInput(frame, {});
+  std::mt19937 rng(7);
+  io::PredictionBundle b;
+  std::uniform_int_distribution<std::size_t> pick(0, in.cloud.size() - 1);
+  for (int i = 0; i < 20000; ++i)
+    b.points.push_back(in.cloud.positions[pick(rng)]);
+  for (const auto& p : b.points) {
+    b.graspness.push_back(0.5f + 0.5f * std::sin(40.f * p.x()) * std::cos(40.f * p.y()));
+    b.objectness.push_back(p.z() < 0.7f ? 0.9f : 0.1f);
+  }
+  GraspGroup grasps;
+  for (int i = 0; i < 50; ++i) {
+    Grasp g;
+    g.translation = b.points[static_cast<std::size_t>(i) * 397].cast<double>();
+    g.score = 0.02 * i;
+    g.width = 0.06;
+    grasps.push_back(g);
+  }
+  const std::string bundlePath = (tmp / "bundle_20k.npz").string(),
+                    graspPath = (tmp / "grasps_50.npy").string();
+  io::writePredictionBundle(bundlePath, b);
+  io::writeGraspGroup(graspPath, grasps);
+
+  std::printf(
+      "| scene | points | first frame ms | median ms | fps | max ms | frames "
+      "|\n|---|---|---|---|---|---|---|\n");
+  app::ViewerOptions full;
+  full.session.input.input = frame;
+  full.settings.color = "rgb";
+  full.gripper = io::defaultGripperSpec();
+  run("real frame, RGB, panels", full, script(steps));
+  app::ViewerOptions small = full;
+  small.session.bundle = bundlePath;
+  small.settings.color = "graspness_pred";
+  run("20k bundle points, predicted graspness, panels", small, script(steps));
+  app::ViewerOptions withGrasps = small;
+  withGrasps.session.grasps = graspPath;
+  run("20k points + 50 grasps, panels", withGrasps, script(steps));
+  run("20k points, colouring switches every frame", small,
+      script(steps, "graspness_pred", "objectness"));
+  run("real frame, colouring switches every frame", full, script(steps, "depth", "height"));
+  return 0;
+}

@@ -1,0 +1,71 @@
+// graspscope: viewer/ui/grasp_panel.cpp — grasp filters and the list of shown grasps.
+#include <imgui.h>
+
+#include "viewer/ui/ui_helpers.h"
+#include "viewer/ui/viewer_panels.h"
+
+namespace graspscope::ui {
+
+void drawGraspSection(ViewerModel& m) {
+  if (m.grasps == 0) {
+    ImGui::TextDisabled("no grasps (--grasps G.npy, or a bundle with grasps)");
+    return;
+  }
+  PictureSettings& s = m.settings;
+  ImGui::TextWrapped("%zu grasps -> %zu after NMS -> %zu after the collision filter -> %zu shown",
+                     m.graspsInput, m.graspsAfterNms, m.graspsAfterCollision, m.graspList.size());
+  ImGui::Checkbox("NMS", &s.nms);
+  helpMarker("graspnetAPI grasp NMS: 0.03 m translation, 30 degrees rotation");
+  ImGui::SameLine();
+  ImGui::Checkbox("collision filter", &s.collision);
+  ImGui::SameLine();
+  ImGui::Checkbox("show collided", &s.showCollided);
+  int top = static_cast<int>(s.top);
+  ImGui::SetNextItemWidth(160);
+  if (ImGui::SliderInt("top K", &top, 0, 200, top == 0 ? "all" : "%d"))
+    s.top = static_cast<std::size_t>(top);
+  bool threshold = s.minScore.has_value();
+  if (ImGui::Checkbox("min score", &threshold))
+    s.minScore = threshold ? std::optional(0.0) : std::nullopt;
+  if (s.minScore) {
+    float v = static_cast<float>(*s.minScore);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::SliderFloat("##minscore", &v, 0.f, 1.f, "%.2f")) s.minScore = v;
+  }
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
+  if (ImGui::BeginTable("grasps", 6, flags, ImVec2(0, 220))) {
+    ImGui::TableSetupScrollFreeze(0, 1);
+    for (const char* c : {"#", "row", "score", "width", "obj", "verdict"})
+      ImGui::TableSetupColumn(c);
+    ImGui::TableHeadersRow();
+    for (std::size_t k = 0; k < m.graspList.size(); ++k) {
+      const GraspListEntry& e = m.graspList[k];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const bool selected = m.grasp && m.grasp->index == e.index;
+      char label[32];
+      std::snprintf(label, sizeof label, "%zu", k + 1);
+      if (ImGui::Selectable(label, selected, ImGuiSelectableFlags_SpanAllColumns))
+        m.requests.inspectGrasp = e.index;
+      ImGui::TableNextColumn();
+      ImGui::Text("%zu", e.index);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3f", static_cast<double>(e.score));
+      ImGui::TableNextColumn();
+      ImGui::Text("%.1f cm", static_cast<double>(e.width) * 100);
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", e.objectId);
+      ImGui::TableNextColumn();
+      if (e.flagged) ImGui::TextColored(ImVec4(1.f, 0.84f, 0.f, 1.f), "collides ");
+      if (e.flagged && e.verdict != GraspVerdict::Unset) ImGui::SameLine();
+      if (e.verdict == GraspVerdict::Good)
+        ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1.f), "good");
+      if (e.verdict == GraspVerdict::Bad) ImGui::TextColored(ImVec4(0.95f, 0.4f, 0.4f, 1.f), "bad");
+    }
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace graspscope::ui

@@ -1,0 +1,31 @@
+// graspscope: viewer/window/viewer_window.h — the desktop window: a GLFW context handed to
+// the same PictureRenderer the headless path uses, ImGui panels over the picture, and input
+// turned into InputEvents for the client.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "viewer/window/viewer_client.h"
+
+namespace graspscope {
+
+struct WindowOptions {
+  int width = 1280, height = 720;  ///< framebuffer pixels wanted
+  std::string title = "graspscope";
+  bool visible = true;
+  /// Redraw continuously (replays, benchmarks) instead of waiting for input.
+  bool continuous = false;
+};
+
+/// Frame times (update + draw + panels + swap) of every frame drawn, in milliseconds.
+struct WindowStats {
+  std::vector<double> frameMs;
+  std::string glRenderer;
+};
+
+/// Opens the window and runs until it is closed or the client wants to quit. Throws
+/// graspscope::Error when there is no display or no OpenGL 3.3 context.
+WindowStats runViewerWindow(ViewerClient& client, const WindowOptions& options);
+
+}  // namespace graspscope
