@@ -14,6 +14,7 @@ add_library(graspscope_cli STATIC
   picture_composer.cpp
   picture_flags.cpp
   view_verb.cpp
+  eval_verb.cpp
   viewer_controller.cpp
   viewer_requests.cpp
   viewer_inspection.cpp

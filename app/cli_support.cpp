@@ -98,4 +98,23 @@ io::InputOptions InputFlags::options() const {
   return o;
 }
 
+// "A:B" (half-open, like Python), "A" (one), or empty (all of `available`).
+std::vector<int> parseSelection(const std::string& text, const std::vector<int>& available,
+                                const char* option) {
+  if (text.empty()) return available;
+  const auto colon = text.find(':');
+  int a = 0, b = 0;
+  try {
+    a = std::stoi(text.substr(0, colon));
+    b = colon == std::string::npos ? a + 1 : std::stoi(text.substr(colon + 1));
+  } catch (const std::exception&) {
+    throw Error(std::string(option) + " expects A:B (B excluded) or A, got '" + text + "'");
+  }
+  std::vector<int> out;
+  for (int v : available)
+    if (v >= a && v < b) out.push_back(v);
+  if (out.empty()) throw Error(std::string(option) + " " + text + " selects nothing that exists");
+  return out;
+}
+
 }  // namespace graspscope::app

@@ -17,6 +17,11 @@ Eigen::Vector3f parseColor(const std::string& text, const std::string& option);
 /// The colormap called `name`; throws graspscope::Error listing the choices.
 ColormapId parseColormap(const std::string& name);
 
+/// "A:B" (half-open, like Python), "A" (one), or empty (all of `available`): the members of
+/// `available` selected. Throws graspscope::Error naming `option` for bad text or an empty pick.
+std::vector<int> parseSelection(const std::string& text, const std::vector<int>& available,
+                                const char* option);
+
 /// The options every verb that loads an INPUT shares: --label, --no-mask, --drop-nan, --field.
 struct InputFlags {
   std::string input;

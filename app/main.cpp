@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   app::addSynthVerb(root);
   app::addGraspnessVerb(root);
   app::addViewVerb(root);
+  app::addEvalVerb(root);
 
   try {
     root.parse(argc, argv);

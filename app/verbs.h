@@ -11,5 +11,7 @@ void addGraspVerbs(CLI::App& root);
 void addSynthVerb(CLI::App& root);
 void addGraspnessVerb(CLI::App& root);
 void addViewVerb(CLI::App& root);
+void addEvalVerb(CLI::App& root);
+void addReportVerb(CLI::App& root);
 
 }  // namespace graspscope::app

@@ -84,3 +84,9 @@ if(GRASPSCOPE_ANNOTATION_SOURCES)
 else()
   target_link_libraries(graspscope_annotation INTERFACE graspscope_engine)
 endif()
+
+# engine/eval: GraspNet-1Billion's evaluation with a verdict per grasp (contacts on meshes).
+add_library(graspscope_eval STATIC eval/grasp_evaluation.cpp eval/force_closure.cpp)
+target_link_libraries(graspscope_eval PUBLIC graspscope_engine)
+target_compile_options(graspscope_eval PRIVATE -ffp-contract=off)
+graspscope_warnings(graspscope_eval)

@@ -20,6 +20,9 @@ add_library(graspscope_io STATIC
   view_landscape.cpp
   prediction_bundle.cpp
   replay_script.cpp
+  eval_dataset.cpp
+  eval_results.cpp
+  eval_run.cpp
   grasp_files.cpp
   graspnet_layout.cpp
   annotation_xml.cpp
@@ -28,7 +31,7 @@ add_library(graspscope_io STATIC
 )
 
 target_link_libraries(graspscope_io
-  PUBLIC graspscope_engine graspscope_synth graspscope_graspness graspscope_annotation graspscope_interaction
+  PUBLIC graspscope_engine graspscope_synth graspscope_graspness graspscope_annotation graspscope_interaction graspscope_eval
   PRIVATE PNG::PNG PkgConfig::MATIO PkgConfig::LIBZIP nlohmann_json::nlohmann_json graspscope_assets ${CMAKE_DL_LIBS})
 target_compile_definitions(graspscope_io PRIVATE
   GRASPSCOPE_BUILD_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

@@ -1,0 +1,108 @@
+// graspscope: app/eval_verb.cpp — `graspscope eval`: GraspNet AP of a dump, with verdicts.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "app/cli_support.h"
+#include "app/eval_flags.h"
+#include "app/verbs.h"
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "io/eval_run.h"
+
+namespace graspscope::app {
+namespace fs = std::filesystem;
+
+void EvalFlags::add(CLI::App& verb) {
+  verb.add_option("DATASET_ROOT", dataset, "Dataset root in the GraspNet-1Billion layout")
+      ->required();
+  verb.add_option("--dump", dump,
+                  "Predictions: DUMP/scene_XXXX/<camera>/NNNN.npy (GraspGroup N x 17)")
+      ->required();
+  verb.add_option("--camera", camera, "kinect or realsense")->capture_default_str();
+  verb.add_option("--scenes", scenes, "Scenes A:B (B excluded) or one id; default all");
+  verb.add_option("--frames", frames, "Frames A:B (B excluded) or one id; default all");
+  verb.add_option("--top", top, "Grasps per frame that count (graspnetAPI's TOP_K)")
+      ->capture_default_str();
+  verb.add_option("--max-width", maxWidth, "Widths are clipped to [0, this] (m)")
+      ->capture_default_str();
+  verb.add_flag(
+      "--missing-as-empty", missingAsEmpty,
+      "Score a frame whose dump file is missing as zero (with a warning) instead of failing");
+}
+
+io::EvalRequest EvalFlags::request() const {
+  io::EvalRequest q;
+  q.dataset = dataset;
+  q.dump = dump;
+  q.camera = camera;
+  if (camera != "kinect" && camera != "realsense")
+    throw Error("--camera must be kinect or realsense");
+  if (!io::GraspNetLayout::looksLikeDataset(dataset))
+    throw Error(dataset, "is not a dataset root in the GraspNet layout (scenes/, models/)");
+  const io::GraspNetLayout layout(dataset);
+  q.scenes = parseSelection(scenes, layout.scenes(), "--scenes");
+  if (!frames.empty()) {
+    std::vector<int> all(static_cast<std::size_t>(layout.frameCount(q.scenes.front(), camera)));
+    for (std::size_t i = 0; i < all.size(); ++i)
+      all[i] = static_cast<int>(i);
+    const std::vector<int> picked = parseSelection(frames, all, "--frames");
+    q.firstFrame = picked.front();
+    q.endFrame = picked.back() + 1;
+  }
+  if (top < 1 || top > 1000) throw Error("--top must be between 1 and 1000");
+  q.options.topK = static_cast<std::size_t>(top);
+  if (!(maxWidth > 0)) throw Error("--max-width must be positive");
+  q.options.maxWidth = maxWidth;
+  q.missingAsEmpty = missingAsEmpty;
+  return q;
+}
+
+void printRun(const io::EvalRun& run) {
+  std::printf("%-22s %8s %8s %8s\n", "", "AP", "AP0.8", "AP0.4");
+  for (const auto& s : run.scenes)
+    std::printf("scene %-16d %8.2f %8.2f %8.2f  (%zu frames)\n", s.scene, 100 * s.ap, 100 * s.ap08,
+                100 * s.ap04, s.frames.size());
+  for (const auto& s : run.splits)
+    std::printf("%-22s %8.2f %8.2f %8.2f  (%zu scenes)\n", s.name.c_str(), 100 * s.ap, 100 * s.ap08,
+                100 * s.ap04, s.scenes.size());
+  std::printf("%-22s %8.2f %8.2f %8.2f\n", "all", 100 * run.ap, 100 * run.ap08, 100 * run.ap04);
+}
+
+namespace {
+
+struct EvalOptions {
+  EvalFlags eval;
+  std::string output;
+  bool noVerdicts = false;
+};
+
+void runEval(const EvalOptions& o) {
+  io::EvalRequest q = o.eval.request();
+  const fs::path out(o.output);
+  if (out.extension() != ".json") throw Error(o.output, "the results file must end in .json");
+  if (!o.noVerdicts) q.verdictDir = (out.parent_path() / "verdicts").string();
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  const io::EvalRun run = io::evaluateDump(q);
+  io::writeEvalResults(o.output, run);
+  printRun(run);
+  Log::info("wrote " + o.output +
+            (q.verdictDir.empty() ? "" : " and the verdicts under " + q.verdictDir));
+}
+
+}  // namespace
+
+void addEvalVerb(CLI::App& root) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* verb = root.add_subcommand(
+      "eval", "GraspNet-1Billion AP, AP0.8 and AP0.4 of a dump, with a verdict for every grasp");
+  o->eval.add(*verb);
+  verb->add_option(
+          "-o,--output", o->output,
+          "Results JSON (also writes RESULTS_accuracy.npy, graspnetAPI's res array, and verdicts/)")
+      ->required();
+  verb->add_flag("--no-verdicts", o->noVerdicts, "Do not write the per-grasp verdict files");
+  verb->callback([o] { runEval(*o); });
+}
+
+}  // namespace graspscope::app

@@ -1,0 +1,280 @@
+// graspscope: engine/eval/grasp_evaluation.cpp — eval_grasp and the precision table, stage by
+// stage as graspnetAPI runs them.
+#include "engine/eval/grasp_evaluation.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "engine/core/error.h"
+#include "engine/eval/force_closure.h"
+
+namespace graspscope {
+
+const char* evalStageName(EvalStage s) {
+  switch (s) {
+    case EvalStage::Evaluated:
+      return "evaluated";
+    case EvalStage::RemovedByNms:
+      return "removed by NMS";
+    case EvalStage::RemovedByObjectCap:
+      return "removed by the per-object cap";
+    case EvalStage::RemovedByTopK:
+      return "removed by the top-K cut";
+  }
+  return "?";
+}
+
+const char* evalOutcomeName(EvalOutcome o) {
+  switch (o) {
+    case EvalOutcome::Success:
+      return "force closure";
+    case EvalOutcome::Collision:
+      return "collision";
+    case EvalOutcome::Empty:
+      return "empty";
+    case EvalOutcome::NoContact:
+      return "no contact";
+    case EvalOutcome::NoForceClosure:
+      return "no force closure";
+    case EvalOutcome::NotEvaluated:
+      return "not evaluated";
+  }
+  return "?";
+}
+
+void summariseAccuracy(const std::vector<std::array<double, 6>>& rows, double& ap, double& ap08,
+                       double& ap04) {
+  ap = ap08 = ap04 = 0;
+  if (rows.empty()) return;
+  for (const auto& r : rows) {
+    for (double v : r)
+      ap += v;
+    ap08 += r[3];
+    ap04 += r[1];
+  }
+  const double n = static_cast<double>(rows.size());
+  ap /= 6 * n;
+  ap08 /= n;
+  ap04 /= n;
+}
+
+namespace {
+
+// The scene of the collision check: every object's sampled points posed, then the table.
+struct SceneCloud {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<int> source;                                       // object index, −1 for the table
+  std::vector<std::pair<std::size_t, std::size_t>> objectRange;  // [begin, end) per object
+};
+
+SceneCloud poseScene(const EvalFrame& f) {
+  SceneCloud s;
+  for (std::size_t i = 0; i < f.objects.size(); ++i) {
+    const Eigen::Matrix3d R = f.poses[i].block<3, 3>(0, 0);
+    const Eigen::Vector3d t = f.poses[i].block<3, 1>(0, 3);
+    const std::size_t begin = s.points.size();
+    for (const auto& p : f.objects[i]->sampledPoints) {
+      s.points.push_back(R * p + t);
+      s.source.push_back(static_cast<int>(i));
+    }
+    s.objectRange.emplace_back(begin, s.points.size());
+  }
+  for (const auto& p : f.tablePoints) {
+    s.points.push_back(p);
+    s.source.push_back(-1);
+  }
+  return s;
+}
+
+// collision_detection for one grasp against the points cropped around its object.
+void checkCollision(const Grasp& g, int object, const SceneCloud& scene,
+                    const std::vector<std::size_t>& crop, const EvalOptions& o,
+                    GraspEvalVerdict& v) {
+  const Eigen::Matrix3d& R = g.rotation;
+  const double w = g.width, d = g.depth, h = o.height / 2, fw = o.fingerWidth, base = o.depthBase;
+  for (std::size_t k : crop) {
+    const Eigen::Vector3d q = R.transpose() * (scene.points[k] - g.translation);
+    if (!(q.z() > -h && q.z() < h)) continue;
+    const bool alongFingers = q.x() > -base && q.x() < d;
+    const bool outerLeft = q.y() > -(w / 2 + fw), innerLeft = q.y() < -w / 2;
+    const bool outerRight = q.y()<w / 2 + fw, innerRight = q.y()> w / 2;
+    const bool left = alongFingers && outerLeft && innerLeft;
+    const bool right = alongFingers && outerRight && innerRight;
+    const bool bottom = outerLeft && outerRight && q.x() > -(base + fw) && q.x() < -base;
+    if (alongFingers && !innerLeft && !innerRight) ++v.innerPoints;
+    if (left) ++v.leftPoints;
+    if (right) ++v.rightPoints;
+    if (bottom) ++v.bottomPoints;
+    if (left || right || bottom) {
+      const int src = scene.source[k];
+      if (src < 0) {
+        ++v.tablePoints;
+      } else if (src == object) {
+        ++v.ownObjectPoints;
+      } else {
+        ++v.otherObjectPoints;
+      }
+    }
+  }
+}
+
+// The scene points inside the posed object's axis-aligned box ± margin (strict).
+std::vector<std::size_t> cropAround(const SceneCloud& scene, std::size_t object, double margin) {
+  const auto [begin, end] = scene.objectRange[object];
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (std::size_t k = begin; k < end; ++k) {
+    lo = lo.cwiseMin(scene.points[k]);
+    hi = hi.cwiseMax(scene.points[k]);
+  }
+  std::vector<std::size_t> crop;
+  for (std::size_t k = 0; k < scene.points.size(); ++k) {
+    const Eigen::Vector3d& p = scene.points[k];
+    if ((p.array() > lo.array() - margin).all() && (p.array() < hi.array() + margin).all())
+      crop.push_back(k);
+  }
+  return crop;
+}
+
+// Force closure of a collision-free grasp on its object's mesh (dex-net's grasp in the model
+// frame).
+void scoreGrasp(const Grasp& g, const Eigen::Matrix4d& pose, const EvalModel& model,
+                GraspEvalVerdict& v) {
+  const Eigen::Matrix3d Rp = pose.block<3, 3>(0, 0);
+  const Eigen::Vector3d tp = pose.block<3, 1>(0, 3);
+  const Eigen::Vector3d centerCam = g.translation + g.rotation * Eigen::Vector3d(g.depth, 0, 0);
+  const Eigen::Vector3d center = Rp.transpose() * (centerCam - tp);
+  const Eigen::Vector3d axis =
+      (Rp.transpose() * g.rotation).col(1).normalized();  // dex-net's binormal
+  const JawContacts c = closeJaws(*model.mesh, center, axis, g.width);
+  v.contacts = c.found;
+  double a1 = 0, a2 = 0;
+  if (!frictionConeAngles(c, a1, a2)) {
+    v.outcome = EvalOutcome::NoContact;
+    v.forceClosure.fill(0);
+    v.score = -1;
+    return;
+  }
+  v.angle1 = a1;
+  v.angle2 = a2;
+  for (std::size_t j = 0; j < kEvalFrictions.size(); ++j)
+    v.forceClosure[j] = forceClosure(a1, a2, kEvalFrictions[j]);
+  v.score = graspScore(a1, a2);
+  v.outcome = v.score > 0 ? EvalOutcome::Success : EvalOutcome::NoForceClosure;
+}
+
+}  // namespace
+
+FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
+                              const EvalOptions& o) {
+  if (frame.objects.empty()) throw Error("the frame has no objects to evaluate grasps on");
+  FrameEvaluation r;
+  r.input = input.size();
+  r.verdicts.resize(input.size());
+  r.accuracy.assign(o.topK, std::array<double, 6>{});
+
+  // 1. Width clip, in place as the reference does.
+  GraspGroup g = input;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g[i].width < 0) {
+      g[i].width = 0;
+      r.verdicts[i].widthClipped = -1;
+    } else if (g[i].width > o.maxWidth) {
+      g[i].width = o.maxWidth;
+      r.verdicts[i].widthClipped = 1;
+    }
+  }
+  // 2. NMS.
+  const std::vector<std::size_t> kept = graspNms(g, o.nms);
+  for (auto& v : r.verdicts)
+    v.stage = EvalStage::RemovedByNms;
+  for (std::size_t i : kept)
+    r.verdicts[i].stage = EvalStage::Evaluated;
+  r.afterNms = kept.size();
+
+  // 3. Assignment to the object of the nearest sampled model point (first minimum on ties).
+  const SceneCloud scene = poseScene(frame);
+  const std::size_t modelPoints = scene.objectRange.empty() ? 0 : scene.objectRange.back().second;
+  if (modelPoints == 0) throw Error("the frame's models have no sampled points");
+  std::vector<std::vector<std::size_t>> perObject(frame.objects.size());
+  for (std::size_t i : kept) {
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t arg = 0;
+    for (std::size_t k = 0; k < modelPoints; ++k) {
+      const double d = (scene.points[k] - g[i].translation).squaredNorm();
+      if (d < best) {
+        best = d;
+        arg = k;
+      }
+    }
+    GraspEvalVerdict& v = r.verdicts[i];
+    v.object = scene.source[arg];
+    v.modelId = frame.objects[static_cast<std::size_t>(v.object)]->modelId;
+    v.objectDistance = std::sqrt(best);
+    perObject[static_cast<std::size_t>(v.object)].push_back(i);
+  }
+  // 4. Per-object cap: each object's best 10 by score (stable, so ties keep input order).
+  std::vector<std::size_t> capped;
+  for (auto& list : perObject) {
+    std::stable_sort(list.begin(), list.end(),
+                     [&](std::size_t a, std::size_t b) { return g[a].score > g[b].score; });
+    for (std::size_t k = o.perObjectCap; k < list.size(); ++k)
+      r.verdicts[list[k]].stage = EvalStage::RemovedByObjectCap;
+    if (list.size() > o.perObjectCap) list.resize(o.perObjectCap);
+    capped.insert(capped.end(), list.begin(), list.end());
+  }
+  r.afterCap = capped.size();
+  if (capped.empty()) return r;  // an empty dump (or nothing left) scores zero
+  // 5. Global top-K cut: keep everything scoring at least the K-th best (ties may keep more).
+  std::vector<double> scores;
+  for (std::size_t i : capped)
+    scores.push_back(g[i].score);
+  std::sort(scores.begin(), scores.end(), std::greater<>());
+  const double minScore = scores[std::min(o.topK - 1, scores.size() - 1)];
+  std::vector<std::size_t> evaluated;
+  for (const auto& list : perObject)
+    for (std::size_t i : list) {
+      if (g[i].score >= minScore) {
+        evaluated.push_back(i);
+      } else {
+        r.verdicts[i].stage = EvalStage::RemovedByTopK;
+      }
+    }
+  r.evaluated = evaluated.size();
+
+  // 6–7. Collision (with the empty test), then force closure on the mesh.
+  std::vector<std::vector<std::size_t>> crops(frame.objects.size());
+  for (std::size_t i : evaluated) {
+    GraspEvalVerdict& v = r.verdicts[i];
+    const std::size_t obj = static_cast<std::size_t>(v.object);
+    if (crops[obj].empty()) crops[obj] = cropAround(scene, obj, o.cropMargin);
+    checkCollision(g[i], v.object, scene, crops[obj], o, v);
+    if (v.leftPoints || v.rightPoints || v.bottomPoints) {
+      v.outcome = EvalOutcome::Collision;
+    } else if (static_cast<std::size_t>(v.innerPoints) < o.emptyThreshold) {
+      v.outcome = EvalOutcome::Empty;
+    } else {
+      scoreGrasp(g[i], frame.poses[obj], *frame.objects[obj], v);
+    }
+  }
+  // 8. Precision@k over the evaluated grasps by predicted score (stable: ties keep the
+  // per-object order the reference concatenates in).
+  std::stable_sort(evaluated.begin(), evaluated.end(),
+                   [&](std::size_t a, std::size_t b) { return g[a].score > g[b].score; });
+  for (std::size_t rank = 0; rank < evaluated.size(); ++rank)
+    r.verdicts[evaluated[rank]].rank = static_cast<int>(rank);
+  for (std::size_t j = 0; j < kEvalFrictions.size(); ++j) {
+    std::size_t good = 0;
+    for (std::size_t k = 0; k < o.topK; ++k) {
+      if (k < evaluated.size()) {
+        const double s = r.verdicts[evaluated[k]].score;
+        good += (s > 0 && s <= kEvalFrictions[j] + 1e-9) ? 1 : 0;
+      }
+      r.accuracy[k][j] = static_cast<double>(good) / static_cast<double>(k + 1);
+    }
+  }
+  summariseAccuracy(r.accuracy, r.ap, r.ap08, r.ap04);
+  return r;
+}
+
+}  // namespace graspscope

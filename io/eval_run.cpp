@@ -1,0 +1,100 @@
+// graspscope: io/eval_run.cpp
+#include "io/eval_run.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "engine/core/parallel.h"
+#include "engine/core/progress.h"
+#include "io/eval_dataset.h"
+
+namespace graspscope::io {
+namespace fs = std::filesystem;
+
+std::string verdictPath(const std::string& verdictDir, int scene, const std::string& camera,
+                        int frame) {
+  char rel[64];
+  std::snprintf(rel, sizeof rel, "scene_%04d/%s/%04d.npy", scene, camera.c_str(), frame);
+  return (fs::path(verdictDir) / rel).string();
+}
+
+EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
+  const GraspNetLayout layout(q.dataset);
+  if (!GraspNetLayout::looksLikeDataset(q.dataset))
+    throw Error(q.dataset, "is not a dataset root in the GraspNet layout (scenes/, models/)");
+  if (!fs::is_directory(q.dump))
+    throw Error(q.dump, "is not a folder of predictions (scene_XXXX/<camera>/NNNN.npy)");
+  const std::vector<int> scenes = q.scenes.empty() ? layout.scenes() : q.scenes;
+  if (scenes.empty()) throw Error(q.dataset, "has no scenes");
+  struct Job {
+    int scene, first, end;
+  };
+  std::vector<Job> jobs;
+  std::size_t total = 0;
+  for (int s : scenes) {
+    const int count = layout.frameCount(s, q.camera);
+    const int end = q.endFrame < 0 ? count : std::min(q.endFrame, count);
+    if (q.firstFrame >= end)
+      throw Error(layout.cameraDir(s, q.camera),
+                  "has " + std::to_string(count) + " frames; none in the range asked for");
+    jobs.push_back({s, q.firstFrame, end});
+    total += static_cast<std::size_t>(end - q.firstFrame);
+  }
+  EvalRun run;
+  run.dataset = q.dataset;
+  run.dump = q.dump;
+  run.camera = q.camera;
+  run.topK = q.options.topK;
+  Progress progress("eval " + q.camera, total);
+  for (const Job& job : jobs) {
+    const EvalSceneModels models(layout, job.scene, q.camera, q.options);
+    const std::size_t n = static_cast<std::size_t>(job.end - job.first);
+    std::vector<FrameScore> frames(n);
+    std::vector<std::string> errors(n);
+    std::mutex callbackMutex;
+    parallelFor(
+        n,
+        [&](std::size_t begin, std::size_t end) {
+          for (std::size_t k = begin; k < end; ++k) {
+            const int frame = job.first + static_cast<int>(k);
+            try {
+              const std::string path = dumpPath(q.dump, job.scene, q.camera, frame);
+              GraspGroup dump;
+              std::string warning;
+              if (!fs::exists(path) && q.missingAsEmpty) {
+                warning = path + " is missing: scored zero";
+              } else {
+                dump = readDump(path);
+                if (dump.empty()) warning = path + " holds no grasps: scored zero";
+              }
+              const FrameEvaluation e = evaluateFrame(dump, models.frame(frame), q.options);
+              frames[k] = frameScore(frame, e);
+              frames[k].warning = warning;
+              if (!q.verdictDir.empty())
+                writeVerdicts(verdictPath(q.verdictDir, job.scene, q.camera, frame), e.verdicts);
+              if (onFrame) {
+                std::lock_guard lock(callbackMutex);
+                onFrame(job.scene, frame, dump, e);
+              }
+            } catch (const std::exception& ex) {
+              errors[k] = ex.what();
+            }
+            progress.advance();
+          }
+        },
+        1);
+    for (const std::string& e : errors)
+      if (!e.empty()) throw Error(e);
+    for (const FrameScore& f : frames)
+      if (!f.warning.empty()) Log::warn(f.warning);
+    run.scenes.push_back({job.scene, 0, 0, 0, std::move(frames)});
+  }
+  progress.finish();
+  summariseRun(run, datasetSplits(q.dataset, scenes));
+  return run;
+}
+
+}  // namespace graspscope::io

@@ -1,0 +1,36 @@
+// graspscope: io/eval_run.h — a whole evaluation run over a dump: scenes, frames in parallel,
+// verdict files, and the summary.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/eval/grasp_evaluation.h"
+#include "io/eval_results.h"
+
+namespace graspscope::io {
+
+struct EvalRequest {
+  std::string dataset, dump, camera = "kinect";
+  std::vector<int> scenes;            ///< empty: every scene of the dataset
+  int firstFrame = 0, endFrame = -1;  ///< [first, end); −1: every frame of each scene
+  EvalOptions options;
+  bool missingAsEmpty =
+      false;               ///< score a missing dump file zero (with a warning) instead of failing
+  std::string verdictDir;  ///< write verdicts/scene_XXXX/<camera>/NNNN.npy here (empty: none)
+};
+
+/// Called once per frame (in any order, one call at a time) with what was evaluated.
+using FrameCallback =
+    std::function<void(int scene, int frame, const GraspGroup& dump, const FrameEvaluation&)>;
+
+/// Evaluates every requested frame with a progress bar; frames run in parallel. Throws
+/// graspscope::Error naming the file at fault (a malformed or missing dump, a missing model).
+EvalRun evaluateDump(const EvalRequest& request, const FrameCallback& onFrame = {});
+
+/// Where the verdicts of a frame go under a verdict folder.
+std::string verdictPath(const std::string& verdictDir, int scene, const std::string& camera,
+                        int frame);
+
+}  // namespace graspscope::io
