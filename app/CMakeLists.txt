@@ -15,6 +15,8 @@ add_library(graspscope_cli STATIC
   picture_flags.cpp
   view_verb.cpp
   eval_verb.cpp
+  report_verb.cpp
+  report_page.cpp
   viewer_controller.cpp
   viewer_requests.cpp
   viewer_inspection.cpp

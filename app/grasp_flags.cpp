@@ -40,7 +40,17 @@ void GraspFlags::add(CLI::App& verb) {
                   "Colormap of grasp scores (default graspnet: red good, blue bad)");
   verb.add_option("--grasp-range", range,
                   "Score range MIN:MAX of the grasp colormap (default 0:1), or auto");
+  verb.add_option("--verdicts", verdicts,
+                  "Verdicts of these grasps written by graspscope eval "
+                  "(verdicts/scene_XXXX/<camera>/NNNN.npy): colours grasps by verdict");
+  verb.add_option("--grasp-color", color,
+                  "score (through --grasp-colormap) or verdict (default with --verdicts)");
+  verb.add_option("--verdict-filter", verdictFilter,
+                  "With --verdicts, show only: evaluated (default: the frame's top-50), all, "
+                  "success, failed, collision, empty, no-contact, no-force-closure, removed, nms, "
+                  "object-cap, top-k, width-clipped");
   verb.add_option("--gripper", gripperPath,
+
                   "Gripper dimensions JSON (default: assets/grippers/graspnet.json)");
   collide.add(verb);
 }

@@ -26,6 +26,9 @@ struct GraspFlags {
   bool nms = false, collision = false, showCollided = false;
   double minScore = -1e300;
   std::string colormap = "graspnet", range;
+  std::string verdicts;              ///< --verdicts V.npy
+  std::string color, verdictFilter;  ///< --grasp-color, --verdict-filter (empty: defaults)
+
   CollisionFlags collide;
 
   void add(CLI::App& verb);

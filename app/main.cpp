@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   app::addGraspnessVerb(root);
   app::addViewVerb(root);
   app::addEvalVerb(root);
+  app::addReportVerb(root);
 
   try {
     root.parse(argc, argv);

@@ -16,7 +16,8 @@ struct PictureComposer::Keys {
   std::optional<bool> hideBackground;
   // Grasps.
   std::optional<std::tuple<bool, bool, bool, std::size_t, std::optional<double>, std::string,
-                           std::optional<ValueRange>, bool, double, double, double, double>>
+                           std::optional<ValueRange>, bool, double, double, double, double,
+                           std::string, std::string>>
       grasps;
   // Selection.
   std::optional<
@@ -67,7 +68,7 @@ PictureChanges PictureComposer::update(const PictureSettings& s, const ViewSpec&
   const auto graspKey =
       std::make_tuple(s.nms, s.collision, s.showCollided, s.top, s.minScore, s.graspColormap,
                       s.graspRange, s.graspAutoRange, s.collisionVoxel, co.approachDistance,
-                      co.collisionThreshold, co.emptyThreshold);
+                      co.collisionThreshold, co.emptyThreshold, s.graspColor, s.verdictFilter);
   if (keys_->grasps != graspKey) {
     composeGrasps(s);
     keys_->grasps = graspKey;
@@ -127,8 +128,32 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
   p.selection = {};
   p.shownGrasps.clear();
   p.flagged.clear();
+  p.graspValues.clear();
   p.grasps.reset();
   if (session_.grasps().empty()) return;
+  const std::vector<GraspEvalVerdict>& verdicts = session_.verdicts();
+  const bool byVerdict = s.graspColor == "verdict";
+  if (s.graspColor != "score" && !byVerdict)
+    throw Error("--grasp-color must be score or verdict, not " + s.graspColor);
+  if ((byVerdict || !s.verdictFilter.empty()) && verdicts.empty())
+    throw Error(session_.input().source,
+                "colouring or filtering grasps by verdict needs --verdicts V.npy (written by "
+                "graspscope eval)");
+  // The verdict filter picks the candidates; the usual pipeline (NMS, collision, top-K) runs on
+  // them, so "evaluated" with the defaults shows exactly the frame's evaluated top-K.
+  std::vector<std::size_t> candidates;
+  std::optional<VerdictFilter> filter;
+  if (!verdicts.empty()) {
+    filter = VerdictFilter::parse(s.verdictFilter.empty() ? "evaluated" : s.verdictFilter);
+    if (!filter) {
+      std::string all;
+      for (const auto& n : VerdictFilter::names())
+        all += (all.empty() ? "" : ", ") + n;
+      throw Error("unknown verdict filter '" + s.verdictFilter + "' (one of " + all + ")");
+    }
+    for (std::size_t i = 0; i < verdicts.size(); ++i)
+      if (filter->matches(verdicts[i])) candidates.push_back(i);
+  }
   GraspSelectionOptions o;
   o.nms = s.nms;
   o.topK = s.top;
@@ -139,13 +164,29 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
     const CollisionOptions co = s.collisionOptions;
     o.collisionCheck = [&d, co](const GraspGroup& grasps) { return d.detect(grasps, co); };
   }
-  p.selection = selectGrasps(session_.grasps(), o);
+  if (filter) {
+    p.selection = selectGrasps(subset(session_.grasps(), candidates), o);
+    for (std::size_t& i : p.selection.indices)
+      i = candidates[i];
+  } else {
+    p.selection = selectGrasps(session_.grasps(), o);
+  }
   p.shownGrasps = subset(session_.grasps(), p.selection.indices);
   p.flagged = p.selection.flagged;
   GraspStyle gs;
   gs.colormap = parseColormap(s.graspColormap);
   gs.range = s.graspRange;
   gs.autoRange = s.graspAutoRange;
+  if (byVerdict) {
+    gs.colormap = ColormapId::Verdict;
+    gs.title = "grasp verdict (" + filter->name + ")";
+    for (int c = 0; c < kVerdictCategoryCount; ++c)
+      gs.categoryNames.push_back(verdictCategoryName(static_cast<VerdictCategory>(c)));
+    for (std::size_t i : p.selection.indices)
+      p.graspValues.push_back(static_cast<float>(verdictCategory(verdicts[i])));
+    p.grasps = resolveGraspStyle(p.shownGrasps, p.flagged, gs, &p.graspValues);
+    return;
+  }
   p.grasps = resolveGraspStyle(p.shownGrasps, p.flagged, gs);
 }
 
@@ -207,7 +248,10 @@ void PictureComposer::followView(const ViewSpec& view) {
 
 void uploadPicture(PictureRenderer& r, const Picture& p, const GripperSpec& gripper,
                    const PictureChanges* changes) {
-  if (!changes || changes->grasps) r.setGrasps(p.shownGrasps, p.flagged, gripper.drawing);
+  if (!changes || changes->grasps)
+    r.setGrasps(p.shownGrasps, p.flagged, gripper.drawing,
+                p.graspValues.empty() ? nullptr : &p.graspValues);
+
   if (!changes || changes->visibility) r.setVisibility(p.visibility);
   if (!changes || changes->overlay) {
     if (p.landscape) {

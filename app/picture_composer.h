@@ -9,7 +9,9 @@
 
 #include "app/landscape_picture.h"
 #include "app/scene_session.h"
+#include "engine/eval/verdict_category.h"
 #include "engine/grasp/grasp_inspection.h"
+
 #include "engine/grasp/grasp_selection.h"
 #include "engine/grasp/gripper.h"
 #include "engine/image/image.h"
@@ -37,6 +39,7 @@ struct Picture {
   std::vector<std::uint8_t> visibility;  ///< empty = all points shown
   GraspGroup shownGrasps;
   std::vector<bool> flagged;
+  std::vector<float> graspValues;  ///< colour values replacing the scores (verdict ids), or empty
   GraspSelection selection;  ///< selection.indices: rows of the session's grasps, drawing order
   std::optional<ResolvedGraspStyle> grasps;
   std::optional<LandscapeOverlay> landscape;          ///< a selected seed

@@ -54,6 +54,12 @@ PictureSettings PictureFlags::settings(const CLI::App& verb,
   const GraspStyle gs = grasps.style();
   s.graspRange = gs.range;
   s.graspAutoRange = gs.autoRange;
+  if (!grasps.color.empty()) {
+    s.graspColor = grasps.color;
+  } else if (!grasps.verdicts.empty()) {
+    s.graspColor = "verdict";
+  }
+  if (!grasps.verdictFilter.empty()) s.verdictFilter = grasps.verdictFilter;
   s.collisionVoxel = grasps.collide.voxel;
   s.collisionOptions = grasps.collide.options();
   return s;
@@ -73,6 +79,8 @@ SessionOptions PictureFlags::session(const InputFlags& input, const CLI::App& ve
   so.bundleBatch = batch;
   so.annotations = annotations;
   so.grasps = grasps.path;
+  so.verdicts = grasps.verdicts;
+
   so.groundTruthGraspness = s.color == "graspness" || s.color == "error";
   return so;
 }

@@ -7,7 +7,9 @@
 #include "engine/core/log.h"
 #include "engine/geometry/kd_tree.h"
 #include "io/annotation/annotation_sidecar.h"
+#include "io/eval_results.h"
 #include "io/grasp_files.h"
+
 #include "io/graspnet_layout.h"
 
 namespace graspscope::app {
@@ -66,6 +68,19 @@ void SceneSession::load() {
     grasps_ = io::readGraspGroup(options_.grasps);
   } else if (bundle_ && !bundle_->grasps.empty()) {
     grasps_ = bundle_->grasps;
+  }
+  verdicts_.clear();
+  if (!options_.verdicts.empty()) {
+    if (grasps_.empty())
+      throw Error(options_.verdicts,
+                  "verdicts need the grasps they judge (--grasps DUMP.npy, the file that was "
+                  "evaluated)");
+    verdicts_ = io::readVerdicts(options_.verdicts);
+    if (verdicts_.size() != grasps_.size())
+      throw Error(options_.verdicts, "holds " + std::to_string(verdicts_.size()) +
+                                         " verdicts but " + options_.grasps + " has " +
+                                         std::to_string(grasps_.size()) +
+                                         " grasps (verdicts of another frame or dump?)");
   }
   if (input_.cloud.field("graspness") && input_.cloud.field("graspness_pred")) ensureField("error");
   // Painted labels show as a field, so `render --color annotation` draws what the window did.

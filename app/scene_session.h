@@ -9,6 +9,8 @@
 
 #include "app/cli_support.h"
 #include "engine/annotation/annotations.h"
+#include "engine/eval/grasp_evaluation.h"
+
 #include "engine/grasp/grasp.h"
 #include "io/input.h"
 #include "io/prediction_bundle.h"
@@ -19,7 +21,8 @@ struct SessionOptions {
   InputFlags input;
   std::string bundle;  ///< --bundle B.npz (a .npz INPUT is a bundle too)
   int bundleBatch = 0;
-  std::string grasps;  ///< --grasps G.npy
+  std::string grasps;    ///< --grasps G.npy
+  std::string verdicts;  ///< --verdicts V.npy: graspscope eval's verdicts of those grasps
   bool groundTruthGraspness = false;
   std::string annotations;  ///< --annotations FILE.json (for the first frame shown)
 };
@@ -44,6 +47,8 @@ class SceneSession {
   const PointCloud& cloud() const { return input_.cloud; }
   const std::optional<io::PredictionBundle>& bundle() const { return bundle_; }
   const GraspGroup& grasps() const { return grasps_; }
+  /// One evaluation verdict per grasp (empty without --verdicts).
+  const std::vector<GraspEvalVerdict>& verdicts() const { return verdicts_; }
   const SessionOptions& options() const { return options_; }
   /// Grows whenever the cloud is replaced (another frame, ground truth loaded), so a window
   /// knows to upload it again.
@@ -71,6 +76,7 @@ class SceneSession {
   io::LoadedInput input_;
   std::optional<io::PredictionBundle> bundle_;
   GraspGroup grasps_;
+  std::vector<GraspEvalVerdict> verdicts_;
   bool dataset_ = false;
   std::uint64_t generation_ = 0;
   int framesLoaded_ = 0;

@@ -115,6 +115,12 @@ void ViewerController::inspectGraspRow(std::size_t row) {
   recompose();
   if (!picture().graspContents) return;
   model_.grasp = picture().graspContents->inspection;
+  if (!session_->verdicts().empty()) {
+    // The evaluation's verdict (on the posed meshes) next to the model-free detector's.
+    for (const std::string& line : describeVerdict(session_->verdicts()[row]))
+      model_.grasp->verdicts.emplace_back("evaluation", line);
+  }
+
   refreshModel();
 }
 

@@ -219,6 +219,11 @@ void ViewerController::refreshModel() {
     if (doc)
       if (auto it = doc->grasps.find(e.index); it != doc->grasps.end())
         e.verdict = it->second.verdict;
+    if (!session_->verdicts().empty()) {
+      const VerdictCategory c = verdictCategory(session_->verdicts()[e.index]);
+      e.evalCategory = static_cast<int>(c);
+      e.evalName = verdictCategoryName(c);
+    }
     model_.graspList.push_back(e);
   }
   model_.grasps = session_->grasps().size();
@@ -247,6 +252,8 @@ void ViewerController::refreshModel() {
   model_.cameras.clear();
   if (dataset) model_.cameras = {"kinect", "realsense"};
   model_.hasBundle = bundle.has_value();
+  model_.hasVerdicts = !session_->verdicts().empty();
+
   model_.points = cloud.size();
 }
 

@@ -86,7 +86,31 @@ else()
 endif()
 
 # engine/eval: GraspNet-1Billion's evaluation with a verdict per grasp (contacts on meshes).
-add_library(graspscope_eval STATIC eval/grasp_evaluation.cpp eval/force_closure.cpp)
+add_library(graspscope_eval STATIC eval/grasp_evaluation.cpp eval/force_closure.cpp
+            eval/verdict_category.cpp)
 target_link_libraries(graspscope_eval PUBLIC graspscope_engine)
 target_compile_options(graspscope_eval PRIVATE -ffp-contract=off)
 graspscope_warnings(graspscope_eval)
+
+# engine/gsnet: GSNet's torch-free pieces (graspable FPS, cylinder grouping, decoding, training
+# labels) on Eigen and std containers.
+file(GLOB GRASPSCOPE_GSNET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gsnet/*.cpp)
+if(GRASPSCOPE_GSNET_SOURCES)
+  add_library(graspscope_gsnet STATIC ${GRASPSCOPE_GSNET_SOURCES})
+  target_link_libraries(graspscope_gsnet PUBLIC graspscope_engine PRIVATE nanoflann::nanoflann)
+  graspscope_warnings(graspscope_gsnet)
+endif()
+
+# engine/gsnet/net: the network on LibTorch (sparse convolution, backbone, heads, losses). Torch
+# stays inside these sources; compiling one TU that includes torch costs ~25 s, so keep them few.
+file(GLOB GRASPSCOPE_GSNET_NET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gsnet/net/*.cpp)
+if(GRASPSCOPE_GSNET_NET_SOURCES)
+  find_package(Torch REQUIRED GLOBAL)
+  add_library(graspscope_gsnet_net SHARED ${GRASPSCOPE_GSNET_NET_SOURCES})
+  target_link_libraries(graspscope_gsnet_net PUBLIC graspscope_engine ${TORCH_LIBRARIES})
+  if(TARGET graspscope_gsnet)
+    target_link_libraries(graspscope_gsnet_net PUBLIC graspscope_gsnet)
+  endif()
+  set_target_properties(graspscope_gsnet_net PROPERTIES POSITION_INDEPENDENT_CODE ON
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endif()

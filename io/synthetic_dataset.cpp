@@ -13,6 +13,7 @@
 #include "engine/synth/scene_collision.h"
 #include "engine/synth/scene_layout.h"
 #include "io/annotation_xml.h"
+#include "io/atomic_file.h"
 #include "io/dataset_frames.h"
 #include "io/grasp_files.h"
 #include "io/grasp_label_files.h"
@@ -191,6 +192,20 @@ void writeFrames(const GraspNetLayout& layout, int scene, const std::string& cam
   }
 }
 
+/// splits.json: the last fifth of the scenes (at least one) is held out as "test", the rest is
+/// "train"; a one-scene dataset is all "test". Evaluation reports AP per split, training
+/// reads "train".
+void writeSplits(const std::string& root, int scenes) {
+  const int test = scenes == 1 ? 1 : std::max(1, (scenes + 2) / 5);
+  std::string train = "[", held = "[";
+  for (int s = 0; s < scenes; ++s) {
+    std::string& list = s < scenes - test ? train : held;
+    list += (list.size() > 1 ? ", " : "") + std::to_string(s);
+  }
+  writeFileAtomic((fs::path(root) / "splits.json").string(),
+                  "{\"train\": " + train + "], \"test\": " + held + "]}\n");
+}
+
 }  // namespace
 
 SynthSummary generateSyntheticDataset(const SynthOptions& options) {
@@ -242,6 +257,7 @@ SynthSummary generateSyntheticDataset(const SynthOptions& options) {
     }
   }
   frames.finish();
+  writeSplits(o.out, o.scenes);
   if (!o.labelsWanted) return summary;
 
   std::vector<int> used;

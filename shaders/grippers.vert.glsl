@@ -15,6 +15,7 @@ uniform mat4 u_view_proj;
 uniform vec2 u_range;
 uniform sampler2D u_colormap;
 uniform vec3 u_flag_color;
+uniform int u_categorical;  // 1: the colour value is a palette id (verdicts)
 
 out vec3 v_world;
 flat out vec3 v_color;
@@ -28,7 +29,12 @@ void main() {
   gl_Position = u_view_proj * vec4(world, 1.0);
   if (i_params.w > 0.5) {
     v_color = u_flag_color;
+  } else if (u_categorical == 1) {
+    float id = floor(i_params.z + 0.5);
+    id -= 256.0 * floor(id / 256.0);
+    v_color = texelFetch(u_colormap, ivec2(int(id), 0), 0).rgb;
   } else {
+
     float span = u_range.y - u_range.x;
     float t = span > 0.0 ? clamp((i_params.z - u_range.x) / span, 0.0, 1.0) : 0.5;
     v_color = texture(u_colormap, vec2((t * (kTableSize - 1.0) + 0.5) / kTableSize, 0.5)).rgb;

@@ -85,3 +85,22 @@ add_executable(graspscope_viewer_tests viewer/viewer_fixture.cpp viewer/viewer_c
                viewer/replay_script_test.cpp)
 target_link_libraries(graspscope_viewer_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)
 gtest_discover_tests(graspscope_viewer_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
+
+# engine tier, one target per folder of *_test.cpp files: eval (GraspNet evaluation), gsnet
+# (GSNet's torch-free pieces), gsnet_net (the LibTorch network).
+foreach(suite eval gsnet gsnet_net)
+  file(GLOB GRASPSCOPE_${suite}_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
+  if(GRASPSCOPE_${suite}_TEST_SOURCES)
+    add_executable(graspscope_${suite}_tests ${GRASPSCOPE_${suite}_TEST_SOURCES})
+    target_link_libraries(graspscope_${suite}_tests PRIVATE graspscope_test_support GTest::gtest_main)
+    if(suite STREQUAL "eval")
+      target_link_libraries(graspscope_${suite}_tests PRIVATE graspscope_synth graspscope_eval)
+      add_dependencies(graspscope_${suite}_tests graspscope)
+    elseif(suite STREQUAL "gsnet")
+      target_link_libraries(graspscope_${suite}_tests PRIVATE graspscope_gsnet)
+    else()
+      target_link_libraries(graspscope_${suite}_tests PRIVATE graspscope_gsnet_net)
+    endif()
+    gtest_discover_tests(graspscope_${suite}_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 120)
+  endif()
+endforeach()

@@ -23,7 +23,7 @@ add_library(graspscope_ui STATIC
   ui/inspector_panel.cpp
   ui/landscape_widget.cpp
 )
-target_link_libraries(graspscope_ui PUBLIC graspscope_engine graspscope_annotation graspscope_interaction
+target_link_libraries(graspscope_ui PUBLIC graspscope_engine graspscope_annotation graspscope_interaction graspscope_eval
                       PRIVATE PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 graspscope_warnings(graspscope_ui)
 

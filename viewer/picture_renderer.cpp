@@ -38,8 +38,8 @@ void PictureRenderer::setCloud(const PointCloud& cloud) {
 }
 
 void PictureRenderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                                const DrawingGripper& gripper) {
-  renderer_->setGrasps(grasps, flagged, gripper);
+                                const DrawingGripper& gripper, const std::vector<float>* values) {
+  renderer_->setGrasps(grasps, flagged, gripper, values);
 }
 
 void PictureRenderer::setVisibility(const std::vector<std::uint8_t>& visible) {

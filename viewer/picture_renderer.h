@@ -40,7 +40,7 @@ class PictureRenderer {
   void setCloud(const PointCloud& cloud);
   /// Uploads the grippers of `grasps` (see Renderer::setGrasps).
   void setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                 const DrawingGripper& gripper);
+                 const DrawingGripper& gripper, const std::vector<float>* values = nullptr);
 
   /// Hides points whose flag is 0 (see Renderer::setVisibility).
   void setVisibility(const std::vector<std::uint8_t>& visible);

@@ -86,6 +86,22 @@ Table categoricalTable() {
   return t;
 }
 
+Table verdictTable() {
+  Table t;
+  t.fill(Eigen::Vector3f(0.6f, 0.6f, 0.6f));
+  t[0] = {0.62f, 0.62f, 0.62f};  // removed: below top-K
+  t[1] = {0.10f, 0.72f, 0.20f};  // force closure, mu <= 0.4
+  t[2] = {0.62f, 0.86f, 0.12f};  // force closure, mu 0.6-0.8
+  t[3] = {1.00f, 0.76f, 0.00f};  // force closure, mu 1.0-1.2
+  t[4] = {0.90f, 0.08f, 0.08f};  // collision
+  t[5] = {0.35f, 0.70f, 1.00f};  // empty
+  t[6] = {0.60f, 0.30f, 0.85f};  // no contact
+  t[7] = {1.00f, 0.35f, 0.72f};  // no force closure
+  t[8] = {0.36f, 0.36f, 0.36f};  // removed: NMS
+  t[9] = {0.58f, 0.46f, 0.34f};  // removed: per-object cap
+  return t;
+}
+
 struct Entry {
   ColormapId id;
   std::string_view name;
@@ -93,7 +109,8 @@ struct Entry {
 constexpr Entry kEntries[] = {
     {ColormapId::Viridis, "viridis"},   {ColormapId::Turbo, "turbo"},
     {ColormapId::GraspNet, "graspnet"}, {ColormapId::Coolwarm, "coolwarm"},
-    {ColormapId::Gray, "gray"},         {ColormapId::Categorical, "categorical"}};
+    {ColormapId::Gray, "gray"},         {ColormapId::Categorical, "categorical"},
+    {ColormapId::Verdict, "verdict"}};
 
 }  // namespace
 
@@ -121,6 +138,8 @@ const Colormap& colormap(ColormapId id) {
       {ColormapId::Gray, "gray",
        tabulate([](double s) { return Eigen::Vector3f::Constant(float(s)); })},
       {ColormapId::Categorical, "categorical", categoricalTable()},
+      {ColormapId::Verdict, "verdict", verdictTable()},
+
   };
   return maps[static_cast<int>(id)];
 }

@@ -13,7 +13,9 @@ namespace graspscope {
 
 /// The colormaps graspscope ships. `GraspNet` is graspnetAPI's score colouring (s, 0, 1−s):
 /// red = good, blue = bad. `Categorical` is a discrete palette for ids (0 = grey background).
-enum class ColormapId { Viridis, Turbo, GraspNet, Coolwarm, Gray, Categorical };
+/// `Verdict` is a discrete palette with fixed meanings: the ids of VerdictCategory
+/// (engine/eval/verdict_category.h), greens for force closure, warm colours for failures.
+enum class ColormapId { Viridis, Turbo, GraspNet, Coolwarm, Gray, Categorical, Verdict };
 
 /// A colormap as a 256-entry lookup table. The same table is uploaded to the GPU as a texture
 /// and sampled here on the CPU for legends and tests, so the two cannot drift apart.
@@ -23,7 +25,8 @@ class Colormap {
 
   ColormapId id() const { return id_; }
   std::string_view name() const { return name_; }
-  bool categorical() const { return id_ == ColormapId::Categorical; }
+  bool categorical() const { return id_ == ColormapId::Categorical || id_ == ColormapId::Verdict; }
+
   const std::array<Eigen::Vector3f, kSize>& table() const { return table_; }
 
   /// Continuous maps: t in [0, 1] (clamped), linear between table entries exactly like the

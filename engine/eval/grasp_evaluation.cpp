@@ -3,6 +3,7 @@
 #include "engine/eval/grasp_evaluation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <numeric>
 
@@ -185,7 +186,14 @@ FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
     }
   }
   // 2. NMS.
+  using Clock = std::chrono::steady_clock;
+  const auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  Clock::time_point t0 = Clock::now();
   const std::vector<std::size_t> kept = graspNms(g, o.nms);
+  Clock::time_point t1 = Clock::now();
+  r.times.nms = ms(t0, t1);
   for (auto& v : r.verdicts)
     v.stage = EvalStage::RemovedByNms;
   for (std::size_t i : kept)
@@ -194,6 +202,8 @@ FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
 
   // 3. Assignment to the object of the nearest sampled model point (first minimum on ties).
   const SceneCloud scene = poseScene(frame);
+  t0 = Clock::now();
+  r.times.setup = ms(t1, t0);
   const std::size_t modelPoints = scene.objectRange.empty() ? 0 : scene.objectRange.back().second;
   if (modelPoints == 0) throw Error("the frame's models have no sampled points");
   std::vector<std::vector<std::size_t>> perObject(frame.objects.size());
@@ -213,6 +223,8 @@ FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
     v.objectDistance = std::sqrt(best);
     perObject[static_cast<std::size_t>(v.object)].push_back(i);
   }
+  t1 = Clock::now();
+  r.times.assignment = ms(t0, t1);
   // 4. Per-object cap: each object's best 10 by score (stable, so ties keep input order).
   std::vector<std::size_t> capped;
   for (auto& list : perObject) {
@@ -241,6 +253,8 @@ FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
       }
     }
   r.evaluated = evaluated.size();
+  t0 = Clock::now();
+  r.times.cut = ms(t1, t0);
 
   // 6–7. Collision (with the empty test), then force closure on the mesh.
   std::vector<std::vector<std::size_t>> crops(frame.objects.size());
@@ -249,14 +263,21 @@ FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
     const std::size_t obj = static_cast<std::size_t>(v.object);
     if (crops[obj].empty()) crops[obj] = cropAround(scene, obj, o.cropMargin);
     checkCollision(g[i], v.object, scene, crops[obj], o, v);
+    t1 = Clock::now();
+    r.times.collision += ms(t0, t1);
+    t0 = t1;
     if (v.leftPoints || v.rightPoints || v.bottomPoints) {
       v.outcome = EvalOutcome::Collision;
     } else if (static_cast<std::size_t>(v.innerPoints) < o.emptyThreshold) {
       v.outcome = EvalOutcome::Empty;
     } else {
       scoreGrasp(g[i], frame.poses[obj], *frame.objects[obj], v);
+      t1 = Clock::now();
+      r.times.forceClosure += ms(t0, t1);
+      t0 = t1;
     }
   }
+
   // 8. Precision@k over the evaluated grasps by predicted score (stable: ties keep the
   // per-object order the reference concatenates in).
   std::stable_sort(evaluated.begin(), evaluated.end(),

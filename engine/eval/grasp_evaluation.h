@@ -85,8 +85,20 @@ struct GraspEvalVerdict {
   int rank = -1;                  ///< position among the evaluated grasps, by predicted score
 };
 
+/// Where a frame's evaluation spent its time (milliseconds), for benchmarks and --verbose.
+struct EvalStageTimes {
+  double setup = 0;  ///< posing the models and the table into the camera frame
+  double nms = 0;
+  double assignment = 0;  ///< nearest model point per grasp
+  double cut = 0;         ///< per-object cap + top-K
+  double collision = 0;
+  double forceClosure = 0;  ///< contacts on the mesh + cone test
+};
+
 /// The frame's result.
 struct FrameEvaluation {
+  EvalStageTimes times;
+
   std::vector<std::array<double, 6>> accuracy;  ///< topK rows: precision@k per friction
   double ap = 0, ap08 = 0, ap04 = 0;            ///< means of accuracy (×1, not ×100)
   std::vector<GraspEvalVerdict> verdicts;       ///< one per input grasp, input order

@@ -21,6 +21,10 @@ struct GraspStyle {
   Eigen::Vector3f flaggedColor{1.0f, 0.84f, 0.0f};
   std::string flaggedLabel = "collides";
   bool legend = true;
+  /// Categorical colouring (a categorical colormap such as "verdict"): the name of each id,
+  /// and the legend's title; the ids come with the values passed to resolveGraspStyle.
+  std::vector<std::string> categoryNames;
+  std::string title = "grasp score";
 };
 
 /// A grasp style checked against the grasps it will draw.
@@ -30,7 +34,10 @@ struct ResolvedGraspStyle {
   std::optional<LegendSpec> legend;
 };
 
+/// `values` (one per shown grasp) are the colour values when they are not the scores: palette
+/// ids for a categorical style, whose legend then lists the ids present by name.
 ResolvedGraspStyle resolveGraspStyle(const GraspGroup& shown, const std::vector<bool>& flagged,
-                                     const GraspStyle& style);
+                                     const GraspStyle& style,
+                                     const std::vector<float>* values = nullptr);
 
 }  // namespace graspscope

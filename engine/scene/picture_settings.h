@@ -28,6 +28,9 @@ struct PictureSettings {
   std::string graspColormap = "graspnet";
   std::optional<ValueRange> graspRange;
   bool graspAutoRange = false;
+  std::string graspColor = "score";  ///< "score", or "verdict" (needs evaluation verdicts)
+  std::string verdictFilter;         ///< VerdictFilter name; empty: "evaluated" with verdicts
+
   double collisionVoxel = 0.01;
   CollisionOptions collisionOptions;
   // Selection.

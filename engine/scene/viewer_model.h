@@ -44,6 +44,8 @@ struct GraspListEntry {
   int objectId = -1;
   bool flagged = false;  ///< drawn in the collided colour
   GraspVerdict verdict = GraspVerdict::Unset;
+  int evalCategory = -1;  ///< VerdictCategory of the evaluation, −1 without verdicts
+  std::string evalName;   ///< its name
 };
 
 /// A 300-view graspness landscape as a sphere of view directions.
@@ -142,6 +144,8 @@ struct ViewerModel {
   std::string title;  ///< the input
   std::size_t points = 0;
   bool hasBundle = false;
+  bool hasVerdicts = false;  ///< evaluation verdicts loaded (--verdicts)
+
   std::string status;  ///< last message (error or what was written)
   float frameMs = 0;
   bool showUi = true;

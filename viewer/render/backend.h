@@ -42,7 +42,9 @@ struct GripperDraw {
   std::size_t instanceCount = 0;
   ColormapId colormap = ColormapId::GraspNet;
   ValueRange range;
+  bool categorical = false;  ///< colour value = palette id (verdicts), not a scalar
   Eigen::Vector3f flaggedColor{1.f, 0.84f, 0.f};
+
   Eigen::Vector3f eye = Eigen::Vector3f::Zero();  ///< for the headlight
 };
 /// One draw of a plain triangle list (3 floats per vertex) in a single colour.

@@ -141,6 +141,8 @@ class GlBackend final : public Backend {
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glUniformMatrix4fv(grippers_->uniform("u_view_proj"), 1, GL_FALSE, viewProjection.data());
     glUniform2f(grippers_->uniform("u_range"), d.range.min, d.range.max);
+    glUniform1i(grippers_->uniform("u_categorical"), d.categorical ? 1 : 0);
+
     glUniform3f(grippers_->uniform("u_flag_color"), d.flaggedColor.x(), d.flaggedColor.y(),
                 d.flaggedColor.z());
     glUniform3f(grippers_->uniform("u_eye"), d.eye.x(), d.eye.y(), d.eye.z());

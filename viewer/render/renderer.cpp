@@ -35,7 +35,7 @@ void Renderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
 }
 
 void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                         const DrawingGripper& gripper) {
+                         const DrawingGripper& gripper, const std::vector<float>* values) {
   backend_.destroyBuffer(gripperTemplate_);
   backend_.destroyBuffer(gripperInstances_);
   gripperTemplate_ = gripperInstances_ = 0;
@@ -61,7 +61,7 @@ void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flag
       instances.push_back(static_cast<float>(g.translation[c]));
     instances.push_back(static_cast<float>(g.width));
     instances.push_back(static_cast<float>(g.depth));
-    instances.push_back(static_cast<float>(g.score));
+    instances.push_back(values && i < values->size() ? (*values)[i] : static_cast<float>(g.score));
     instances.push_back(i < flagged.size() && flagged[i] ? 1.f : 0.f);
   }
   gripperInstances_ = backend_.createBuffer(instances.data(), instances.size() * sizeof(float));
@@ -148,6 +148,8 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
     g.instanceCount = graspCount_;
     g.colormap = grasps->style.colormap;
     g.range = grasps->range;
+    g.categorical = colormap(g.colormap).categorical();
+
     g.flaggedColor = grasps->style.flaggedColor;
     g.eye = view.eye.cast<float>();
     backend_.drawGrippers(g, viewProjection(view));

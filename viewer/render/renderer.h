@@ -37,8 +37,10 @@ class Renderer {
 
   /// Uploads grippers for `grasps` (drawn in this order; `flagged` ones in the flagged colour),
   /// shaped like `gripper`. Replaces any previous grasps; an empty group removes them.
+  /// `values` (one per grasp) replace the scores as colour values, e.g. verdict palette ids.
   void setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                 const DrawingGripper& gripper);
+                 const DrawingGripper& gripper, const std::vector<float>* values = nullptr);
+
   std::size_t graspCount() const { return graspCount_; }
 
   /// Overlay geometry drawn over the scene: extra coloured point sprites (a view landscape's

@@ -1,10 +1,33 @@
 // graspscope: viewer/ui/grasp_panel.cpp — grasp filters and the list of shown grasps.
 #include <imgui.h>
 
+#include "engine/eval/verdict_category.h"
 #include "viewer/ui/ui_helpers.h"
 #include "viewer/ui/viewer_panels.h"
 
 namespace graspscope::ui {
+namespace {
+
+/// Colour by score or verdict, and which verdicts to show ("failed because ...").
+void drawVerdictControls(PictureSettings& s) {
+  bool byVerdict = s.graspColor == "verdict";
+  if (ImGui::Checkbox("colour by evaluation verdict", &byVerdict))
+    s.graspColor = byVerdict ? "verdict" : "score";
+  const auto& names = VerdictFilter::names();
+  const std::string current = s.verdictFilter.empty() ? "evaluated" : s.verdictFilter;
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::BeginCombo("show", current.c_str())) {
+    for (const std::string& n : names)
+      if (ImGui::Selectable(n.c_str(), n == current)) s.verdictFilter = n;
+    ImGui::EndCombo();
+  }
+  helpMarker(
+      "Which grasps of the evaluation to show: evaluated = the frame's top-50 that AP counts; "
+      "failed, collision, empty, no-contact, no-force-closure = evaluated grasps that failed "
+      "so; removed, nms, object-cap, top-k = grasps the evaluation dropped before judging");
+}
+
+}  // namespace
 
 void drawGraspSection(ViewerModel& m) {
   if (m.grasps == 0) {
@@ -33,12 +56,15 @@ void drawGraspSection(ViewerModel& m) {
     ImGui::SetNextItemWidth(140);
     if (ImGui::SliderFloat("##minscore", &v, 0.f, 1.f, "%.2f")) s.minScore = v;
   }
+  if (m.hasVerdicts) drawVerdictControls(s);
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
-  if (ImGui::BeginTable("grasps", 6, flags, ImVec2(0, 220))) {
+  const int columns = m.hasVerdicts ? 7 : 6;
+  if (ImGui::BeginTable("grasps", columns, flags, ImVec2(0, 220))) {
     ImGui::TableSetupScrollFreeze(0, 1);
     for (const char* c : {"#", "row", "score", "width", "obj", "verdict"})
       ImGui::TableSetupColumn(c);
+    if (m.hasVerdicts) ImGui::TableSetupColumn("evaluation");
     ImGui::TableHeadersRow();
     for (std::size_t k = 0; k < m.graspList.size(); ++k) {
       const GraspListEntry& e = m.graspList[k];
@@ -63,6 +89,11 @@ void drawGraspSection(ViewerModel& m) {
       if (e.verdict == GraspVerdict::Good)
         ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1.f), "good");
       if (e.verdict == GraspVerdict::Bad) ImGui::TextColored(ImVec4(0.95f, 0.4f, 0.4f, 1.f), "bad");
+      if (m.hasVerdicts) {
+        ImGui::TableNextColumn();
+        const Eigen::Vector3f c = colormap(ColormapId::Verdict).category(e.evalCategory);
+        ImGui::TextColored(ImVec4(c.x(), c.y(), c.z(), 1.f), "%s", e.evalName.c_str());
+      }
     }
     ImGui::EndTable();
   }

@@ -114,8 +114,21 @@ void drawGrasp(ViewerModel& m) {
   for (int p = 0; p < kGripperPartCount; ++p)
     ImGui::BulletText("%s: %zu voxels", gripperPartName(static_cast<GripperPart>(p)),
                       g.pointsInParts[static_cast<std::size_t>(p)].size());
-  for (const auto& [what, verdict] : g.verdicts)
+  std::string section;
+  for (const auto& [what, verdict] : g.verdicts) {
+    if (what == "evaluation") {  // the evaluation's lines, under one heading
+      if (section != what) {
+        ImGui::Separator();
+        ImGui::TextUnformatted("GraspNet evaluation (posed meshes)");
+      }
+
+      section = what;
+      ImGui::TextWrapped("%s", verdict.c_str());
+      continue;
+    }
     ImGui::TextWrapped("%s: %s", what.c_str(), verdict.c_str());
+  }
+
   ImGui::Separator();
   drawVerdictEditor(m);
 }

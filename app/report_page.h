@@ -1,0 +1,24 @@
+// graspscope: app/report_page.h — the summary page of `graspscope report`: AP tables and one
+// picture per frame, as a self-contained index.html (relative image links, inline CSS).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/eval_results.h"
+
+namespace graspscope::app {
+
+/// One frame of the report: its score and the picture beside the page.
+struct ReportFrame {
+  int scene = 0;
+  io::FrameScore score;
+  std::string image;  ///< relative to the page
+};
+
+/// The page: overall and split APs, per-scene APs, then per frame the picture, AP, AP0.8,
+/// AP0.4, the stage counts and how the evaluated grasps ended, and the verdict colours.
+std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,
+                       const std::string& resultsFile);
+
+}  // namespace graspscope::app

@@ -1,0 +1,136 @@
+// graspscope: app/report_verb.cpp — `graspscope report`: evaluate a dump, then one headless
+// picture per frame (GT graspness + the evaluated grasps coloured by verdict) and index.html.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "app/eval_flags.h"
+#include "app/picture_composer.h"
+#include "app/report_page.h"
+#include "app/scene_session.h"
+#include "app/verbs.h"
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "engine/core/progress.h"
+#include "io/atomic_file.h"
+#include "io/eval_dataset.h"
+#include "io/grasp_files.h"
+#include "io/png_io.h"
+#include "viewer/picture_renderer.h"
+
+namespace graspscope::app {
+namespace {
+namespace fs = std::filesystem;
+
+struct ReportOptions {
+  EvalFlags eval;
+  std::string output, show = "evaluated", color = "graspness";
+  int width = 640;
+};
+
+/// Draws one frame: the dataset frame from its own camera, the dump's grasps that `show`
+/// selects, coloured by their verdicts.
+void renderFrame(PictureRenderer& renderer, const ReportOptions& o, const io::EvalRequest& q,
+                 int scene, int frame, const std::string& png, std::string& color) {
+  SessionOptions so;
+  so.input.input = q.dataset;
+  so.input.scene = scene;
+  so.input.frame = frame;
+  so.input.camera = q.camera;
+  const std::string dump = io::dumpPath(q.dump, scene, q.camera, frame);
+  const std::string verdicts = io::verdictPath(q.verdictDir, scene, q.camera, frame);
+  if (fs::exists(dump) && fs::exists(verdicts) && !io::readVerdicts(verdicts).empty()) {
+    so.grasps = dump;
+    so.verdicts = verdicts;
+  }
+  so.groundTruthGraspness = color == "graspness";
+  std::optional<SceneSession> session;
+  try {
+    session.emplace(so);
+  } catch (const Error& e) {
+    if (color != "graspness") throw;
+    // A dataset without grasp labels can still be evaluated; show its colours instead.
+    Log::warn(std::string("report: no ground-truth graspness (") + e.what() +
+              "); the pictures show RGB");
+    color = "rgb";
+    so.groundTruthGraspness = false;
+    session.emplace(so);
+  }
+  PictureSettings s;
+  s.color = color;
+  s.colormap = "viridis";
+  if (color == "graspness") s.range = ValueRange{0.f, 1.f};
+  s.top = 0;  // the filter picks the grasps; "evaluated" can exceed top-K with tied scores
+  if (!so.verdicts.empty()) {
+    s.graspColor = "verdict";
+    s.verdictFilter = o.show;
+  }
+  const io::LoadedInput& in = session->input();
+  if (!in.frame) throw Error(q.dataset, "frame " + std::to_string(frame) + " has no camera");
+  const ViewSpec full = sensorView(in.frame->intrinsics);
+  const int h = static_cast<int>(std::lround(full.height * double(o.width) / full.width));
+  const ViewSpec view = resizeView(full, o.width, h);
+  PictureComposer composer(*session, io::defaultGripperSpec());
+  composer.update(s, view, true);
+  renderer.setCloud(session->cloud());
+  io::writePng(png, renderPicture(renderer, composer.picture(), view, composer.gripper()));
+}
+
+void runReport(const ReportOptions& o) {
+  io::EvalRequest q = o.eval.request();
+  if (o.width < 64 || o.width > 4096) throw Error("--width must be between 64 and 4096");
+  if (!VerdictFilter::parse(o.show)) throw Error("--show: unknown verdict filter " + o.show);
+  const fs::path dir(o.output);
+  fs::create_directories(dir / "frames");
+  q.verdictDir = (dir / "verdicts").string();
+  const io::EvalRun run = io::evaluateDump(q);
+  const std::string results = (dir / "results.json").string();
+  io::writeEvalResults(results, run);
+  printRun(run);
+
+  std::size_t total = 0;
+  for (const auto& s : run.scenes)
+    total += s.frames.size();
+  PictureRenderer renderer;
+  std::vector<ReportFrame> frames;
+  std::string color = o.color;
+  Progress progress("report pictures", total);
+  for (const auto& s : run.scenes)
+    for (const auto& f : s.frames) {
+      char name[96];
+      std::snprintf(name, sizeof name, "frames/scene_%04d_%s_%04d.png", s.scene, q.camera.c_str(),
+                    f.frame);
+      renderFrame(renderer, o, q, s.scene, f.frame, (dir / name).string(), color);
+      frames.push_back({s.scene, f, name});
+      progress.advance();
+    }
+  progress.finish();
+  const std::string page = (dir / "index.html").string();
+  io::writeFileAtomic(page, reportHtml(run, frames, "results.json"));
+  Log::info("wrote " + page + " (" + std::to_string(frames.size()) + " frames), " + results +
+            " and the verdicts under " + q.verdictDir);
+}
+
+}  // namespace
+
+void addReportVerb(CLI::App& root) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* verb = root.add_subcommand(
+      "report",
+      "Evaluate a dump and write a CI report: a picture per frame (GT graspness, grasps coloured "
+      "by verdict), index.html with the AP tables, results.json and the verdicts");
+  o->eval.add(*verb);
+  verb->add_option("-o,--output", o->output, "Report folder (created)")->required();
+  verb->add_option("--show", o->show,
+                   "Which grasps the pictures show (a --verdict-filter of render: evaluated, "
+                   "failed, all, ...)")
+      ->capture_default_str();
+  verb->add_option("--color", o->color, "Point colours (graspness = ground truth, rgb, label)")
+      ->capture_default_str();
+  verb->add_option("--width", o->width, "Picture width in pixels (height from the camera)")
+      ->capture_default_str();
+  verb->callback([o] { runReport(*o); });
+}
+
+}  // namespace graspscope::app
