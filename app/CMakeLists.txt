@@ -17,6 +17,9 @@ add_library(graspscope_cli STATIC
   eval_verb.cpp
   report_verb.cpp
   report_page.cpp
+  gsnet_plugin.cpp
+  detect_verb.cpp
+  train_verb.cpp
   viewer_controller.cpp
   viewer_requests.cpp
   viewer_inspection.cpp
@@ -29,3 +32,9 @@ graspscope_warnings(graspscope_cli)
 add_executable(graspscope main.cpp)
 target_link_libraries(graspscope PRIVATE graspscope_cli)
 graspscope_warnings(graspscope)
+# The shipped model (assets/models/) is found through the source tree.
+target_compile_definitions(graspscope_cli PRIVATE GRASPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# detect, train and --model dlopen the GSNet plugin; build it with the CLI when it exists.
+if(TARGET graspscope_gsnet_net)
+  add_dependencies(graspscope graspscope_gsnet_net)
+endif()

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   app::addViewVerb(root);
   app::addEvalVerb(root);
   app::addReportVerb(root);
+  app::addDetectVerb(root);
+  app::addTrainVerb(root);
 
   try {
     root.parse(argc, argv);

@@ -27,6 +27,9 @@ void PictureFlags::add(CLI::App& verb) {
                   "GSNet prediction bundle (.npz of end_points) shown with the input");
   verb.add_option("--batch", batch, "Sample of a bundle with a batch dimension")
       ->capture_default_str();
+  verb.add_option("--model", model,
+                  "Predict with GSNet (weights from graspscope train; 'default' = the shipped "
+                  "assets/models/gsnet_small.pt) and show the prediction like a --bundle");
   verb.add_option(
       "--annotations", annotations,
       "Annotation sidecar JSON (default: beside the input; a dataset frame's in its scene folder)");
@@ -76,6 +79,8 @@ SessionOptions PictureFlags::session(const InputFlags& input, const CLI::App& ve
     if (!verb.count("--camera")) so.input.camera = state->frame->camera;
   }
   so.bundle = bundle;
+  so.model = model;
+
   so.bundleBatch = batch;
   so.annotations = annotations;
   so.grasps = grasps.path;

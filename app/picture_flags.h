@@ -17,7 +17,8 @@ struct PictureFlags {
   std::string color = "auto", colormap = "viridis", range, background;
   float pointSize = 0.f;  ///< 0 = automatic
   bool noLegend = false, hideBackground = false;
-  std::string bundle, annotations;
+  std::string bundle, annotations, model;
+
   int batch = 0;
   GraspFlags grasps;
 

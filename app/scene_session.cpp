@@ -3,11 +3,13 @@
 
 #include <filesystem>
 
+#include "app/gsnet_plugin.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/geometry/kd_tree.h"
 #include "io/annotation/annotation_sidecar.h"
 #include "io/eval_results.h"
+
 #include "io/grasp_files.h"
 
 #include "io/graspnet_layout.h"
@@ -35,6 +37,13 @@ void SceneSession::load() {
     io::InputOptions o = options_.input.options();
     o.groundTruthGraspness = options_.groundTruthGraspness && dataset_;
     input_ = io::loadInput(path, o);
+  }
+  if (!options_.model.empty() && !bundleInput) {
+    if (!bundlePath.empty())
+      throw Error(options_.model, "--model and --bundle both give predictions; pass one");
+    // The network sees what it saw in training: a dataset frame's GraspNet-masked cloud.
+    bundle_ = predictBundle(resolveModelPath(options_.model), networkInput(input_, options_.input),
+                            gsnet::InferenceOptions{});
   }
   if (bundle_ && !bundleInput) {
     // Show the network's input points, with the frame's colours and fields carried over from

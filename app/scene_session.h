@@ -20,6 +20,8 @@ namespace graspscope::app {
 struct SessionOptions {
   InputFlags input;
   std::string bundle;  ///< --bundle B.npz (a .npz INPUT is a bundle too)
+  std::string model;   ///< --model M.pt: predict the bundle with GSNet on every frame loaded
+
   int bundleBatch = 0;
   std::string grasps;    ///< --grasps G.npy
   std::string verdicts;  ///< --verdicts V.npy: graspscope eval's verdicts of those grasps

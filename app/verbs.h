@@ -13,5 +13,7 @@ void addGraspnessVerb(CLI::App& root);
 void addViewVerb(CLI::App& root);
 void addEvalVerb(CLI::App& root);
 void addReportVerb(CLI::App& root);
+void addDetectVerb(CLI::App& root);
+void addTrainVerb(CLI::App& root);
 
 }  // namespace graspscope::app

@@ -8,6 +8,7 @@ add_library(graspscope_engine STATIC
   camera/view_spec.cpp
   frame/back_projection.cpp
   color/colormap.cpp
+  image/line_plot.cpp
   scene/point_style.cpp
   scene/grasp_style.cpp
   scene/overlay_style.cpp

@@ -28,10 +28,12 @@ add_library(graspscope_io STATIC
   annotation_xml.cpp
   mesh_files.cpp
   dataset_frames.cpp
+  gsnet_training_data.cpp
 )
 
 target_link_libraries(graspscope_io
   PUBLIC graspscope_engine graspscope_synth graspscope_graspness graspscope_annotation graspscope_interaction graspscope_eval
+         graspscope_gsnet
   PRIVATE PNG::PNG PkgConfig::MATIO PkgConfig::LIBZIP nlohmann_json::nlohmann_json graspscope_assets ${CMAKE_DL_LIBS})
 target_compile_definitions(graspscope_io PRIVATE
   GRASPSCOPE_BUILD_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")

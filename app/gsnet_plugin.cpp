@@ -1,0 +1,90 @@
+// graspscope: app/gsnet_plugin.cpp
+#include "app/gsnet_plugin.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "engine/graspness/workspace_mask.h"
+#include "io/graspness_files.h"
+#include "io/graspnet_layout.h"
+#include "io/plugin_loader.h"
+
+namespace graspscope::app {
+namespace fs = std::filesystem;
+
+const gsnet::GsnetPluginApi& gsnetPlugin() {
+  static const gsnet::GsnetPluginApi* api = [] {
+    // libgomp and OpenBLAS read these once, when they are loaded with the plugin; a user's
+    // own settings win.
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+    setenv("OPENBLAS_NUM_THREADS", "1", 0);
+    using Entry = const gsnet::GsnetPluginApi* (*)();
+    const auto entry = reinterpret_cast<Entry>(
+        io::pluginSymbol(gsnet::kGsnetPluginLibrary, gsnet::kGsnetPluginSymbol));
+    const gsnet::GsnetPluginApi* a = entry();
+    if (!a || a->abiVersion != gsnet::GsnetPluginApi{}.abiVersion)
+      throw Error(gsnet::kGsnetPluginLibrary,
+                  "was built from another version of graspscope (plugin ABI mismatch); rebuild");
+    return a;
+  }();
+  return *api;
+}
+
+std::string defaultModelPath() {
+  return (fs::path(GRASPSCOPE_SOURCE_DIR) / "assets" / "models" / "gsnet_small.pt").string();
+}
+
+std::string resolveModelPath(const std::string& path) {
+  const std::string p = path.empty() || path == "default" ? defaultModelPath() : path;
+  if (!fs::is_regular_file(p))
+    throw Error(p, path.empty() || path == "default"
+                       ? "the shipped GSNet model is missing (assets/models); train one with "
+                         "graspscope train or pass --model"
+                       : "no such model file");
+  return p;
+}
+
+std::vector<Eigen::Vector3f> networkInput(const io::LoadedInput& input, const InputFlags& flags) {
+  const PointCloud& cloud = input.cloud;
+  if (!io::GraspNetLayout::looksLikeDataset(flags.input) || !input.frame ||
+      input.pixelIndex.size() != cloud.size())
+    return cloud.positions;
+  const io::GraspNetLayout layout(flags.input);
+  const std::vector<std::uint8_t> mask = graspnetFrameMask(
+      *input.frame, io::cameraToTable(layout, flags.scene, flags.camera, flags.frame));
+  std::vector<Eigen::Vector3f> kept;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (mask[static_cast<std::size_t>(input.pixelIndex[i])]) kept.push_back(cloud.positions[i]);
+  return kept;
+}
+
+io::PredictionBundle predictBundle(const std::string& modelPath,
+                                   const std::vector<Eigen::Vector3f>& cloud,
+                                   const gsnet::InferenceOptions& options,
+                                   gsnet::GsnetOutput* raw) {
+  if (cloud.empty()) throw Error(modelPath, "GSNet needs at least one input point");
+  gsnet::GsnetOutput out;
+  try {
+    gsnetPlugin().predict(modelPath, cloud, options, out);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(e.what());
+  }
+  io::PredictionBundle b;
+  b.source = modelPath;
+  b.points = out.points;
+  b.objectness = out.objectness;
+  b.graspness = out.graspness;
+  b.seeds = out.seeds;
+  b.viewScores = out.viewScores;
+  b.topViews = out.topViews;
+  b.graspScores = out.graspScores;
+  b.graspWidths = out.graspWidths;
+  b.grasps = out.grasps;
+  if (raw) *raw = std::move(out);
+  return b;
+}
+
+}  // namespace graspscope::app
