@@ -1,6 +1,7 @@
 // graspscope: app/detect_verb.cpp — `graspscope detect`: GSNet on any input render accepts, to
 // a prediction bundle (GSNet's end_points keys) and optionally a GraspGroup.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "app/cli_support.h"
@@ -13,6 +14,7 @@
 
 namespace graspscope::app {
 namespace {
+namespace fs = std::filesystem;
 
 struct DetectOptions {
   InputFlags input;
@@ -56,6 +58,9 @@ void runDetect(const DetectOptions& o) {
     }
     bundle.grasps = std::move(kept);
   }
+  for (const std::string& file : {o.output, o.grasps})
+    if (const fs::path dir = fs::path(file).parent_path(); !file.empty() && !dir.empty())
+      fs::create_directories(dir);
   io::writePredictionBundle(o.output, bundle);
   if (!o.grasps.empty()) io::writeGraspGroup(o.grasps, bundle.grasps);
   std::printf(

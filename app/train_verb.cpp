@@ -33,17 +33,9 @@ struct TrainOptions {
   int epochs = 10, batch = 4;
   std::size_t points = 15000;
   double learningRate = 1e-3;
-  bool noResume = false, noAugment = false;
+  bool noResume = false, noAugment = false, evaluate = false;
   std::uint64_t seed = 1;
 };
-
-/// The scenes to train on: --scenes, else the dataset's "train" split, else every scene.
-std::vector<int> trainingScenes(const TrainOptions& o, const io::GraspNetLayout& layout) {
-  if (!o.scenes.empty()) return parseSelection(o.scenes, layout.scenes(), "--scenes");
-  for (const auto& s : io::datasetSplits(o.dataset, layout.scenes()))
-    if (s.name == "train" && !s.scenes.empty()) return s.scenes;
-  return layout.scenes();
-}
 
 gsnet::TrainingSample toTrainingSample(io::GsnetSample&& s) {
   gsnet::TrainingSample t;
@@ -54,6 +46,37 @@ gsnet::TrainingSample toTrainingSample(io::GsnetSample&& s) {
     t.objects.push_back({o.pose, std::move(o.points), std::move(o.scores), std::move(o.widths)});
   return t;
 }
+
+/// The scenes to train on (or, with --evaluate, to test on): --scenes, else the dataset's
+/// "train" ("test") split, else every scene.
+std::vector<int> trainingScenes(const TrainOptions& o, const io::GraspNetLayout& layout) {
+  if (!o.scenes.empty()) return parseSelection(o.scenes, layout.scenes(), "--scenes");
+  const std::string split = o.evaluate ? "test" : "train";
+  for (const auto& s : io::datasetSplits(o.dataset, layout.scenes()))
+    if (s.name == split && !s.scenes.empty()) return s.scenes;
+  return layout.scenes();
+}
+
+/// --evaluate: the model's losses and ranking errors on held-out frames, no training.
+void runEvaluate(const TrainOptions& o, io::GsnetTrainingData& data,
+                 const std::vector<int>& scenes) {
+  const std::string model = resolveModelPath((fs::path(o.out) / "model.pt").string());
+  const gsnet::SampleSource source = [&data](std::size_t i, std::uint64_t seed) {
+    return toTrainingSample(data.sample(i, seed, false));
+  };
+  gsnet::LossReport mean;
+  double viewRank = 0;
+  gsnetPlugin().evaluate(model, source, data.size(), mean, viewRank);
+  std::string ids;
+  for (int s : scenes)
+    ids += (ids.empty() ? "" : ",") + std::to_string(s);
+  std::printf(
+      "held-out scenes %s (%zu frames), %s:\n  loss %.4f (objectness %.4f, graspness %.4f, view "
+      "%.4f, score %.4f, width %.4f)\n  ranking error: point %.4f, view %.4f\n",
+      ids.c_str(), data.size(), model.c_str(), mean.total, mean.objectness, mean.graspness,
+      mean.view, mean.score, mean.width, mean.rankError, viewRank);
+}
+
 
 const char* kLossNames[] = {"total", "objectness", "graspness", "view", "score", "width", "rank"};
 
@@ -118,6 +141,7 @@ void runTrain(const TrainOptions& o) {
   io::GsnetTrainingOptions to;
   to.numPoints = o.points;
   auto data = std::make_shared<io::GsnetTrainingData>(o.dataset, o.camera, scenes, to);
+  if (o.evaluate) return runEvaluate(o, *data, scenes);
   const bool augment = !o.noAugment;
   const gsnet::SampleSource source = [data, augment](std::size_t i, std::uint64_t seed) {
     return toTrainingSample(data->sample(i, seed, augment));
@@ -201,6 +225,9 @@ void addTrainVerb(CLI::App& root) {
       ->capture_default_str();
   verb->add_flag("--no-resume", o->noResume, "Start over even when OUT/last.pt exists");
   verb->add_flag("--no-augment", o->noAugment, "No mirror / rotation augmentation");
+  verb->add_flag("--evaluate", o->evaluate,
+                 "Do not train: losses and point/view ranking errors of OUT/model.pt on the test "
+                 "split (or --scenes)");
   verb->callback([o] { runTrain(*o); });
 }
 

@@ -33,3 +33,12 @@ add_executable(bench_viewer_frames viewer_frames.cpp)
 target_link_libraries(bench_viewer_frames PRIVATE graspscope_cli)
 target_include_directories(bench_viewer_frames PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_viewer_frames PRIVATE GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}")
+
+# GSNet inference per stage (links the LibTorch plugin library directly).
+if(TARGET graspscope_gsnet_net)
+  add_executable(bench_gsnet gsnet_bench.cpp)
+  target_link_libraries(bench_gsnet PRIVATE graspscope_gsnet_net graspscope_io)
+  target_include_directories(bench_gsnet PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(bench_gsnet PRIVATE GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}"
+                             GRASPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

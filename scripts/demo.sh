@@ -22,6 +22,16 @@ $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color label -o "$OUT
 $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --view orbit --color label \
   --grasps "$OUT/synthetic_gt_grasps.npy" --nms --top 50 -o "$OUT/synthetic_top50_grasps.png"
 $GS -q render "$DATA" --scene 0 --frame 4 --camera realsense --color rgb -o "$OUT/synthetic_realsense_rgb.png"
+$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color graspness -o "$OUT/synthetic_gt_graspness.png"
+# GSNet (the small model shipped in assets/models, trained on other synthetic scenes) next to
+# the ground truth: predicted graspness, then every frame detected and evaluated with verdicts.
+$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --model default --color graspness_pred \
+  --range 0:1 -o "$OUT/synthetic_pred_graspness.png"
+for F in 0 1 2 3 4 5 6 7; do
+  $GS -q detect "$DATA" --scene 0 --frame $F --camera kinect --collision \
+    -o "$OUT/gsnet_bundles/$(printf %04d $F).npz" --grasps "$OUT/gsnet_dump/scene_0000/kinect/$(printf %04d $F).npy"
+done
+$GS -q report "$DATA" --dump "$OUT/gsnet_dump" --camera kinect -o "$OUT/gsnet_report"
 
 $GS render builtin:tabletop --color rgb -o "$OUT/tabletop_rgb.png" --save-view "$OUT/tabletop_view.json"
 $GS -q render builtin:tabletop --color height --colormap viridis -o "$OUT/tabletop_height.png"
