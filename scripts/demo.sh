@@ -26,7 +26,7 @@ $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color graspness -o "
 # GSNet (the small model shipped in assets/models, trained on other synthetic scenes) next to
 # the ground truth: predicted graspness, then every frame detected and evaluated with verdicts.
 $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --model default --color graspness_pred \
-  --range 0:1 -o "$OUT/synthetic_pred_graspness.png"
+  --range 0:1 --point-size 3 -o "$OUT/synthetic_pred_graspness.png"
 for F in 0 1 2 3 4 5 6 7; do
   $GS -q detect "$DATA" --scene 0 --frame $F --camera kinect --collision \
     -o "$OUT/gsnet_bundles/$(printf %04d $F).npz" --grasps "$OUT/gsnet_dump/scene_0000/kinect/$(printf %04d $F).npy"

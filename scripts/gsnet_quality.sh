@@ -14,9 +14,12 @@ OUT=out/gsnet_quality
 rm -rf "$OUT"
 FRAMES=$(ls "$DATA/scenes/scene_$(printf %04d "$SCENE")/kinect/depth" | wc -l)
 $GS train "$DATA" --out "$MODEL_DIR" --scenes "$SCENE" --evaluate
-for MODE in graspable uniform; do
+# AP without and with graspnet-baseline's model-free collision filter (GSNet's README reports
+# the former).
+for MODE in graspable uniform graspable_cd uniform_cd; do
   FLAG=""
-  [[ $MODE == uniform ]] && FLAG=--uniform-seeds
+  [[ $MODE == uniform* ]] && FLAG=--uniform-seeds
+  [[ $MODE == *_cd ]] && FLAG="$FLAG --collision"
   for ((F = 0; F < FRAMES; F++)); do
     $GS -q detect "$DATA" --scene "$SCENE" --frame $F --model "$MODEL_DIR/model.pt" $FLAG \
       -o "$OUT/$MODE/bundles/$(printf %04d $F).npz" \

@@ -102,10 +102,10 @@ foreach(suite eval gsnet gsnet_net)
     else()
       target_link_libraries(graspscope_${suite}_tests PRIVATE graspscope_gsnet_net)
     endif()
-    # Torch's OpenMP threads and OpenBLAS's own threads spin against each other on two cores
-    # (4–6x slower); libgomp and OpenBLAS read these only at start-up.
-    gtest_discover_tests(graspscope_${suite}_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 120
-                         ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OPENBLAS_NUM_THREADS=1")
+    # Torch's OpenMP threads spin-wait against OpenBLAS's threads on two cores (4–6x slower);
+    # libgomp reads its wait policy only when it loads.
+    gtest_discover_tests(graspscope_${suite}_tests PROPERTIES LABELS engine
+                         ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" DISCOVERY_TIMEOUT 120)
   endif()
 endforeach()
 

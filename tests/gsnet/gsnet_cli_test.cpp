@@ -78,7 +78,7 @@ TEST(GsnetCli, DetectWithTheShippedModelWritesABundleAndGrasps) {
   EXPECT_EQ(io::readGraspGroup((dir / "g.npy").string()).size(), b.grasps.size());
   for (const Grasp& g : b.grasps) {
     EXPECT_GE(g.width, 0.0);
-    EXPECT_LE(g.width, 0.1);
+    EXPECT_LE(static_cast<float>(g.width), 0.1f);  // clamped in float32, like GSNet
   }
   // The model found graspable points on the scene's objects (it was trained on other scenes).
   EXPECT_GT(b.seeds.size(), 100u) << r.output;

@@ -1,7 +1,9 @@
 // graspscope: tests/gsnet_net/gsnet_inference_test.cpp — cloud → grasps through the plugin API.
 #include <gtest/gtest.h>
+
 #include <sys/resource.h>
 #include <torch/torch.h>
+#include <cmath>
 
 #include <cstdio>
 #include <filesystem>
@@ -122,13 +124,25 @@ TEST(GsnetInference, SavedModelPredictsIdenticallyAndReloadsWhenRewritten) {
   api().predict(path, cloud, options, viaFile);
   EXPECT_EQ(direct.points, viaFile.points);
   EXPECT_EQ(direct.seeds, viaFile.seeds);
-  EXPECT_EQ(direct.viewScores, viaFile.viewScores);
+  // The weights are bit-identical after the round trip (GsnetWeights.SaveLoad...); the plugin
+  // runs with its own torch thread count, and a different split of parallel float sums moves
+  // results by an ulp, so outputs are compared to 1e-5.
+  const auto near = [](const std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (std::abs(a[i] - b[i]) > 1e-5f) return false;
+    return true;
+  };
+  EXPECT_TRUE(near(direct.viewScores, viaFile.viewScores));
   EXPECT_EQ(direct.topViews, viaFile.topViews);
-  EXPECT_EQ(direct.graspScores, viaFile.graspScores);
-  EXPECT_EQ(direct.graspWidths, viaFile.graspWidths);
+  EXPECT_TRUE(near(direct.graspScores, viaFile.graspScores));
+  EXPECT_TRUE(near(direct.graspWidths, viaFile.graspWidths));
   ASSERT_EQ(direct.grasps.size(), viaFile.grasps.size());
-  for (std::size_t i = 0; i < direct.grasps.size(); ++i)
-    EXPECT_EQ(direct.grasps[i].toRow(), viaFile.grasps[i].toRow());
+  for (std::size_t i = 0; i < direct.grasps.size(); ++i) {
+    const auto a = direct.grasps[i].toRow(), b = viaFile.grasps[i].toRow();
+    for (std::size_t k = 0; k < a.size(); ++k)
+      EXPECT_NEAR(a[k], b[k], 1e-5) << i << " column " << k;
+  }
   // Other weights at the same path: the plugin's cache notices and reloads.
   GsnetNet other = biasedNet(GsnetConfig::small(), true, 22);
   saveGsnet(other, path);
