@@ -81,8 +81,10 @@ int main(int argc, char** argv) {
   {
     torch::manual_seed(0);
     gsnet::GsnetNet paper(gsnet::GsnetConfig::paper());
-    timeModel("paper width (C = 512), random weights, graspable FPS", paper, input.cloud.positions,
-              false);
+    // Random weights predict (almost) nothing graspable; FPS over all points gives the heads
+    // their full 1024 seeds, so every stage is timed at its real size.
+    timeModel("paper width (C = 512), random weights, FPS over all points", paper,
+              input.cloud.positions, true);
   }
   const std::string model =
       argc > 1 ? argv[1]
