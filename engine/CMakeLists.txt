@@ -98,7 +98,7 @@ graspscope_warnings(graspscope_eval)
 file(GLOB GRASPSCOPE_GSNET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gsnet/*.cpp)
 if(GRASPSCOPE_GSNET_SOURCES)
   add_library(graspscope_gsnet STATIC ${GRASPSCOPE_GSNET_SOURCES})
-  target_link_libraries(graspscope_gsnet PUBLIC graspscope_engine PRIVATE nanoflann::nanoflann)
+  target_link_libraries(graspscope_gsnet PUBLIC graspscope_engine graspscope_graspness PRIVATE nanoflann::nanoflann)
   graspscope_warnings(graspscope_gsnet)
 endif()
 

@@ -8,6 +8,7 @@
 
 #include "engine/core/error.h"
 #include "engine/geometry/kd_tree.h"
+#include "engine/graspness/graspness.h"
 
 namespace graspscope::gsnet {
 namespace {
@@ -30,12 +31,8 @@ std::size_t cellOffset(int point, int view) {
 }  // namespace
 
 std::vector<int> reindexLabelViews(const Eigen::Matrix3f& poseRotation) {
-  const auto& views = templateViews();
-  std::vector<Eigen::Vector3f> rotated;
-  rotated.reserve(views.size());
-  for (const Eigen::Vector3f& v : views)
-    rotated.push_back(poseRotation * v);
-  return KdTree3(std::move(rotated)).nearest(views);
+  // The ground-truth view landscape re-indexes the same way; one implementation for both.
+  return reindexViews(poseRotation.cast<double>(), templateViews());
 }
 
 SeedGraspLabels assignSeedLabels(std::span<const ObjectGraspLabels> objects,

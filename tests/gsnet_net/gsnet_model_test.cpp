@@ -17,17 +17,6 @@
 namespace graspscope::gsnet {
 namespace {
 
-class TorchThreads : public ::testing::Environment {
- public:
-  // 2 intra-op threads (the VM's cores) unless GRASPSCOPE_TORCH_THREADS says otherwise.
-  void SetUp() override {
-    const char* n = std::getenv("GRASPSCOPE_TORCH_THREADS");
-    at::set_num_threads(n != nullptr ? std::max(1, std::atoi(n)) : 2);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kThreadsEnv =
-    ::testing::AddGlobalTestEnvironment(new TorchThreads);
-
 // Uniform points in a 30 cm box 40–70 cm in front of the camera: (B,N,3).
 torch::Tensor randomCloud(std::int64_t batch, std::int64_t n, std::uint64_t seed) {
   torch::manual_seed(seed);

@@ -12,17 +12,6 @@
 namespace graspscope::gsnet {
 namespace {
 
-class TorchThreads : public ::testing::Environment {
- public:
-  // 2 intra-op threads (the VM's cores) unless GRASPSCOPE_TORCH_THREADS says otherwise.
-  void SetUp() override {
-    const char* n = std::getenv("GRASPSCOPE_TORCH_THREADS");
-    at::set_num_threads(n != nullptr ? std::max(1, std::atoi(n)) : 2);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kThreadsEnv =
-    ::testing::AddGlobalTestEnvironment(new TorchThreads);
-
 constexpr int kBatch = 2;
 constexpr int kGrid = 8;   // dense grid per axis (even: strided cells align with the grid)
 constexpr int kShift = 4;  // sparse coordinate = (grid index − kShift)·ts, exercising floor(−x)
