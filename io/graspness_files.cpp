@@ -2,6 +2,10 @@
 #include "io/graspness_files.h"
 
 #include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <tuple>
 
 #include "engine/core/error.h"
 #include "engine/core/log.h"
@@ -116,6 +120,29 @@ std::vector<double> readGraspnessFile(const std::string& path) {
 
 namespace graspscope::io {
 
+namespace {
+
+/// The label-point graspness of the scene used last. It depends on the scene only, and
+/// computing it reads every label file of the scene, so frame after frame of one scene (render,
+/// the window's frame navigation, report) reuse it instead of paying that pass per frame.
+std::shared_ptr<const SceneGraspness> cachedSceneGraspness(const GraspNetLayout& layout, int scene,
+                                                           const GraspnessOptions& options) {
+  using Key = std::tuple<std::string, int, double, bool, int>;
+  static std::mutex mutex;
+  static std::optional<Key> key;
+  static std::shared_ptr<const SceneGraspness> value;
+  const Key k{layout.root(), scene, options.friction, options.sceneCollision,
+              static_cast<int>(options.measure)};
+  std::lock_guard lock(mutex);
+  if (key != k) {
+    value = std::make_shared<const SceneGraspness>(layout, scene, options);
+    key = k;
+  }
+  return value;
+}
+
+}  // namespace
+
 FrameGraspness loadFrameGraspness(const GraspNetLayout& layout, int scene,
                                   const std::string& camera, int frame,
                                   const GraspnessOptions& options, bool* fromFile) {
@@ -136,7 +163,8 @@ FrameGraspness loadFrameGraspness(const GraspNetLayout& layout, int scene,
     Log::warn(path + " has " + std::to_string(g.values.size()) + " rows but the masked cloud " +
               std::to_string(bp.cloud.size()) + " points; recomputing");
   }
-  return computeFrameGraspness(layout, SceneGraspness(layout, scene, options), camera, frame);
+  return computeFrameGraspness(layout, *cachedSceneGraspness(layout, scene, options), camera,
+                               frame);
 }
 
 }  // namespace graspscope::io
