@@ -209,13 +209,13 @@ void ViewerController::refreshModel() {
   const AnnotationDocument* doc = annotations_ ? &annotations_->document() : nullptr;
   for (std::size_t k = 0; k < sel.indices.size(); ++k) {
     const Grasp& g = session_->grasps()[sel.indices[k]];
-    GraspListEntry e{sel.indices[k],
-                     static_cast<float>(g.score),
-                     static_cast<float>(g.width),
-                     static_cast<float>(g.depth),
-                     static_cast<int>(g.objectId),
-                     k < sel.flagged.size() && sel.flagged[k],
-                     GraspVerdict::Unset};
+    GraspListEntry e;
+    e.index = sel.indices[k];
+    e.score = static_cast<float>(g.score);
+    e.width = static_cast<float>(g.width);
+    e.depth = static_cast<float>(g.depth);
+    e.objectId = static_cast<int>(g.objectId);
+    e.flagged = k < sel.flagged.size() && sel.flagged[k];
     if (doc)
       if (auto it = doc->grasps.find(e.index); it != doc->grasps.end())
         e.verdict = it->second.verdict;
