@@ -8,6 +8,7 @@ add_library(graspscope_test_support STATIC
   support/cli_runner.cpp
   support/frame_fixtures.cpp
   support/scene_grasps.cpp
+  support/shared_dataset.cpp
 
 )
 target_include_directories(graspscope_test_support PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@
 #include "io/grasp_files.h"
 #include "io/npy.h"
 #include "io/synthetic_dataset.h"
+#include "tests/support/shared_dataset.h"
 
 namespace graspscope::test {
 
@@ -73,18 +74,7 @@ inline const EvalTestDataset& evalTestDataset() {
     namespace fs = std::filesystem;
     Log::setLevel(LogLevel::Quiet);
     EvalTestDataset s;
-    // The same folder and options as tests/viewer/viewer_fixture.cpp: one dataset for both.
-    const fs::path base = fs::path(GRASPSCOPE_TEST_OUTPUT_DIR) / "viewer_dataset_seed5";
-    io::SynthOptions o;
-    o.out = (base / "ds").string();
-    o.frames = s.frames;
-    o.cameras = {"kinect"};
-    o.minObjects = o.maxObjects = 5;
-    o.libraryModels = 9;
-    o.labelSpacing = 0.02f;
-    o.seed = 5;
-    io::generateSyntheticDataset(o);
-    s.root = o.out;
+    s.root = sharedSyntheticDataset();  // the viewer suite's dataset: 2 frames
     const fs::path dumps = fs::path(GRASPSCOPE_TEST_OUTPUT_DIR) / "eval_dumps_seed5";
     s.gtDump = (dumps / "gt").string();
     s.randomDump = (dumps / "random").string();

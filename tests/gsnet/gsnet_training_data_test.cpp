@@ -20,26 +20,18 @@
 #include "io/grasp_label_files.h"
 #include "io/npz.h"
 #include "io/synthetic_dataset.h"
+#include "tests/support/shared_dataset.h"
 
 namespace graspscope::io {
 namespace {
 namespace fs = std::filesystem;
 constexpr std::size_t kG = kLabelGraspsPerPoint;
 
-// The same folder and options as tests/viewer/viewer_fixture.cpp: one dataset for both.
+// The dataset the viewer and eval suites share.
 const std::string& datasetRoot() {
   static const std::string root = [] {
     Log::setLevel(LogLevel::Quiet);
-    SynthOptions o;
-    o.out = (fs::path(GRASPSCOPE_TEST_OUTPUT_DIR) / "viewer_dataset_seed5" / "ds").string();
-    o.frames = 2;
-    o.cameras = {"kinect"};
-    o.minObjects = o.maxObjects = 5;
-    o.libraryModels = 9;
-    o.labelSpacing = 0.02f;
-    o.seed = 5;
-    generateSyntheticDataset(o);
-    return o.out;
+    return test::sharedSyntheticDataset();
   }();
   return root;
 }
