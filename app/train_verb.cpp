@@ -1,6 +1,7 @@
 // graspscope: app/train_verb.cpp — `graspscope train`: GSNet on a dataset's training scenes,
 // with a progress bar, loss curves (CSV + PNG) and resumable per-epoch checkpoints.
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -30,7 +31,7 @@ extern "C" void onInterrupt(int) {
 
 struct TrainOptions {
   std::string dataset, camera = "kinect", out, scenes, width = "small";
-  int epochs = 10, batch = 4;
+  int epochs = 10, batch = 4, repeat = 1;
   std::size_t points = 15000;
   double learningRate = 1e-3;
   bool noResume = false, noAugment = false, evaluate = false;
@@ -78,16 +79,22 @@ void runEvaluate(const TrainOptions& o, io::GsnetTrainingData& data,
     ids += (ids.empty() ? "" : ",") + std::to_string(s);
   std::printf(
       "held-out scenes %s (%zu frames), %s:\n  loss %.4f (objectness %.4f, graspness %.4f, view "
-      "%.4f, score %.4f, width %.4f)\n  ranking error: point %.4f, view %.4f\n",
+      "%.4f, score %.4f, width %.4f)\n  objectness accuracy %.2f %%\n  ranking error: point "
+      "%.4f, view %.4f\n",
       ids.c_str(), data.size(), model.c_str(), mean.total, mean.objectness, mean.graspness,
-      mean.view, mean.score, mean.width, mean.rankError, viewRank);
+      mean.view, mean.score, mean.width, 100.0 * mean.objectnessAccuracy, mean.rankError,
+      viewRank);
 }
 
 
-const char* kLossNames[] = {"total", "objectness", "graspness", "view", "score", "width", "rank"};
+const char* kLossNames[] = {"total", "objectness", "graspness",     "view",
+                            "score", "width",      "rank", "objectness_acc"};
+/// losses.csv written before objectness_acc was logged has one column less.
+constexpr std::size_t kOldColumns = 2 + std::size(kLossNames) - 1;
 
 std::vector<double> lossValues(const gsnet::LossReport& l) {
-  return {l.total, l.objectness, l.graspness, l.view, l.score, l.width, l.rankError};
+  return {l.total, l.objectness, l.graspness, l.view,
+          l.score, l.width,      l.rankError, l.objectnessAccuracy};
 }
 
 /// Rewrites losses.csv and losses.png (atomically) from every step so far.
@@ -130,6 +137,7 @@ std::vector<std::vector<double>> readCurves(const fs::path& file) {
       r.push_back(std::atof(line.substr(p, q - p).c_str()));
       p = q + 1;
     }
+    if (r.size() == kOldColumns) r.push_back(std::nan(""));
     if (r.size() == 2 + std::size(kLossNames)) rows.push_back(r);
     start = end;
   }
@@ -140,8 +148,8 @@ void runTrain(const TrainOptions& o) {
   if (!io::GraspNetLayout::looksLikeDataset(o.dataset))
     throw Error(o.dataset, "is not a dataset root in the GraspNet layout (scenes/, models/)");
   if (o.width != "small" && o.width != "paper") throw Error("--width must be small or paper");
-  if (o.epochs < 1 || o.batch < 1 || o.points < 1024)
-    throw Error("--epochs and --batch must be positive and --points at least 1024");
+  if (o.epochs < 1 || o.batch < 1 || o.repeat < 1 || o.points < 1024)
+    throw Error("--epochs, --batch and --repeat must be positive and --points at least 1024");
   const io::GraspNetLayout layout(o.dataset);
   const std::vector<int> scenes = trainingScenes(o, layout);
   io::GsnetTrainingOptions to;
@@ -149,13 +157,17 @@ void runTrain(const TrainOptions& o) {
   auto data = std::make_shared<io::GsnetTrainingData>(o.dataset, o.camera, scenes, to);
   if (o.evaluate) return runEvaluate(o, *data, scenes);
   const bool augment = !o.noAugment;
-  const gsnet::SampleSource source = [data, augment](std::size_t i, std::uint64_t seed) {
-    return toTrainingSample(data->sample(i, seed, augment));
+  // --repeat K: every frame K times per epoch, each time with its own draw (the index picks
+  // the frame, the seed mixes in which repetition it is).
+  const std::size_t frames = data->size();
+  const gsnet::SampleSource source = [data, augment, frames](std::size_t i, std::uint64_t seed) {
+    return toTrainingSample(data->sample(i % frames, seed + 0x9E3779B97F4A7C15ull * (i / frames),
+                                         augment));
   };
   fs::create_directories(o.out);
   gsnet::TrainRequest q;
   q.outDir = o.out;
-  q.samples = data->size();
+  q.samples = frames * static_cast<std::size_t>(o.repeat);
   q.epochs = o.epochs;
   q.batch = o.batch;
   q.learningRate = o.learningRate;
@@ -221,6 +233,10 @@ void addTrainVerb(CLI::App& root) {
   verb->add_option("--scenes", o->scenes, "Scenes A:B (default: the dataset's train split)");
   verb->add_option("--epochs", o->epochs, "Epochs (GSNet: 10)")->capture_default_str();
   verb->add_option("--batch", o->batch, "Samples per step (GSNet: 4)")->capture_default_str();
+  verb->add_option("--repeat", o->repeat,
+                   "Visit every frame this many times per epoch, each with its own point draw "
+                   "(e.g. --scenes 0:0 --repeat 300 overfits one scene to check the pipeline)")
+      ->capture_default_str();
   verb->add_option("--points", o->points, "Points per sample (GSNet: 15000)")
       ->capture_default_str();
   verb->add_option("--width", o->width, "small (widths / 4) or paper (C = 512)")

@@ -80,6 +80,7 @@ void addReport(LossReport& sum, const LossReport& r, double w) {
   sum.score += w * r.score;
   sum.width += w * r.width;
   sum.rankError += w * r.rankError;
+  sum.objectnessAccuracy += w * r.objectnessAccuracy;
 }
 
 // The format and config records of saveGsnet, read back once so checkpoints carry exactly the
@@ -167,6 +168,7 @@ LossReport toLossReport(const GsnetLosses& l) {
   r.score = l.score.item<double>();
   r.width = l.width.item<double>();
   r.rankError = l.rankError.item<double>();
+  r.objectnessAccuracy = l.objectnessAcc.item<double>();
   return r;
 }
 
