@@ -5,36 +5,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "engine/core/error.h"
+#include "engine/synth/more_shapes.h"
 #include "engine/synth/shapes.h"
 
 namespace graspscope {
 namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
-const Tessellation kTess{};  // every model uses the default density; rests below rely on it
-
-float uniformIn(SplitMix64& rng, float lo, float hi) {
-  return lo + (hi - lo) * static_cast<float>(rng.uniform());
-}
-
-/// A rotation that puts outward direction `n` (not +z) straight down.
-Eigen::Matrix3f facingDown(const Eigen::Vector3f& n) {
-  return Eigen::Quaternionf::FromTwoVectors(n.normalized(), -Eigen::Vector3f::UnitZ())
-      .toRotationMatrix();
-}
-
-Eigen::Matrix3f flipAboutX() {
-  return Eigen::AngleAxisf(kPi, Eigen::Vector3f::UnitX()).toRotationMatrix();
-}
-
-/// Outward normal of the side facet between the first two vertices of every ring of a lathe:
-/// lying with that facet down puts a flat strip on the table instead of a knife edge.
-Eigen::Vector3f firstSideFacet() {
-  const float half = kPi / static_cast<float>(kTess.segments);
-  return {std::cos(half), std::sin(half), 0.f};
-}
+// Every model uses the default density; rests below rely on it.
+constexpr const Tessellation& kTess = synth::kLibraryTess;
+using synth::facingDown;
+using synth::firstSideFacet;
+using synth::flipAboutX;
+using synth::uniformIn;
 
 /// Linear RGB from hue/saturation/value, all in [0, 1].
 Eigen::Vector3f hsv(float h, float s, float v) {
@@ -121,6 +107,10 @@ Mesh makeBanana(SplitMix64& rng) {
 /// Builds the mesh of `kind` and its rests, both in the frame before re-centring.
 void buildShape(ShapeKind kind, SplitMix64& rng, Mesh& mesh, std::vector<Eigen::Matrix3f>& rests) {
   const Eigen::Matrix3f up = Eigen::Matrix3f::Identity();
+  const auto take = [&](synth::RestingShape s) {
+    mesh = std::move(s.mesh);
+    rests = std::move(s.rests);
+  };
   switch (kind) {
     case ShapeKind::Box: {
       // One draw per statement: the order of evaluating function arguments is unspecified.
@@ -176,6 +166,20 @@ void buildShape(ShapeKind kind, SplitMix64& rng, Mesh& mesh, std::vector<Eigen::
       mesh = makeBanana(rng);
       rests = {up, flipAboutX()};
       return;
+    case ShapeKind::Wedge:
+      return take(synth::makeRandomWedge(rng));
+    case ShapeKind::HexPrism:
+      return take(synth::makeRandomHexPrism(rng));
+    case ShapeKind::Ellipsoid:
+      return take(synth::makeRandomEllipsoid(rng));
+    case ShapeKind::Bowl:
+      return take(synth::makeRandomBowl(rng));
+    case ShapeKind::Hammer:
+      return take(synth::makeRandomHammer(rng));
+    case ShapeKind::Disc:
+      return take(synth::makeRandomDisc(rng));
+    case ShapeKind::LBracket:
+      return take(synth::makeRandomLBracket(rng));
   }
   throw Error("makeObjectModel: unknown shape kind");
 }
@@ -229,6 +233,20 @@ const char* shapeKindName(ShapeKind kind) {
       return "bottle";
     case ShapeKind::Banana:
       return "banana";
+    case ShapeKind::Wedge:
+      return "wedge";
+    case ShapeKind::HexPrism:
+      return "hex_prism";
+    case ShapeKind::Ellipsoid:
+      return "ellipsoid";
+    case ShapeKind::Bowl:
+      return "bowl";
+    case ShapeKind::Hammer:
+      return "hammer";
+    case ShapeKind::Disc:
+      return "disc";
+    case ShapeKind::LBracket:
+      return "l_bracket";
   }
   return "unknown";
 }

@@ -12,14 +12,32 @@
 
 namespace graspscope {
 
-/// The kinds of object the library builds. Mug, Bottle and Banana are composites of the
-/// primitives in engine/synth/shapes.h.
-enum class ShapeKind { Box, Cylinder, Sphere, Capsule, Cone, Torus, Mug, Bottle, Banana };
+/// The kinds of object the library builds. Mug, Bottle, Banana and Hammer are composites of
+/// the primitives in engine/synth/shapes.h; the kinds after Banana are built in
+/// engine/synth/more_shapes.cpp. New kinds go at the end, so that existing ids keep their kind.
+enum class ShapeKind {
+  Box,
+  Cylinder,
+  Sphere,
+  Capsule,
+  Cone,
+  Torus,
+  Mug,
+  Bottle,
+  Banana,
+  Wedge,      ///< right-triangle prism (door stop)
+  HexPrism,   ///< hexagonal prism (pencil box, hex bar)
+  Ellipsoid,  ///< soap bar, flat stone
+  Bowl,       ///< thick-walled, open at the top
+  Hammer,     ///< box head on an oval handle
+  Disc,       ///< tin, puck or thick plate, wider than the gripper opens
+  LBracket,   ///< L-shaped prism
+};
 
-/// Number of ShapeKind values; makeObjectLibrary cycles through them in declaration order.
-inline constexpr int kShapeKindCount = 9;
+/// Number of ShapeKind values (16); makeObjectLibrary cycles through them in declaration order.
+inline constexpr int kShapeKindCount = static_cast<int>(ShapeKind::LBracket) + 1;
 
-/// Lower-case name of a kind ("box", …, "banana"), used in model names.
+/// Lower-case name of a kind ("box", …, "hex_prism", …, "l_bracket"), used in model names.
 const char* shapeKindName(ShapeKind kind);
 
 /// One object model: a closed mesh in its own frame plus how it may be placed on a table.
@@ -43,9 +61,9 @@ struct ObjectModel {
 /// parallel gripper of 0.1 m opening. Draws only from `rng`, so results repeat exactly.
 ObjectModel makeObjectModel(int id, ShapeKind kind, SplitMix64& rng);
 
-/// `count` models with ids 0..count−1; model i has kind i mod 9, so any nine consecutive ids
-/// cover every kind. Model i depends only on (seed, i), not on `count`. Throws
-/// graspscope::Error for a negative count.
+/// `count` models with ids 0..count−1; model i has kind i mod kShapeKindCount, so any
+/// kShapeKindCount consecutive ids cover every kind. Model i depends only on (seed, i), not on
+/// `count`. Throws graspscope::Error for a negative count.
 std::vector<ObjectModel> makeObjectLibrary(int count, std::uint64_t seed);
 
 /// Whether `mesh` rotated by `rotation` rests stably on the plane through its lowest vertex.

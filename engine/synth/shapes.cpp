@@ -83,6 +83,41 @@ Mesh makeBox(const Eigen::Vector3f& size) {
   return mesh;
 }
 
+Mesh makePrism(const std::vector<Eigen::Vector2f>& polygon, float length) {
+  requirePositive(length, "makePrism", "length");
+  const int n = static_cast<int>(polygon.size());
+  if (n < 3) throw Error("makePrism: the polygon needs at least three points");
+  for (const Eigen::Vector2f& p : polygon)
+    if (!p.allFinite()) throw Error("makePrism: polygon points must be finite");
+  // Fan triangles that all turn left and together sweep less than a turn about p0 cover the
+  // polygon once, which is what makes the two caps and the side walls one closed surface.
+  double sweep = 0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const Eigen::Vector2d a = (polygon[i] - polygon[0]).cast<double>();
+    const Eigen::Vector2d b = (polygon[i + 1] - polygon[0]).cast<double>();
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    if (!(cross > 0))
+      throw Error("makePrism: the polygon must be counter-clockwise and star-shaped about p0");
+    sweep += std::atan2(cross, a.dot(b));
+  }
+  if (!(sweep < 2 * kPi)) throw Error("makePrism: the polygon winds more than once about p0");
+  Mesh mesh;
+  // Vertex i is polygon point i at the bottom (z = −length/2), n + i the same point on top.
+  for (const float z : {-0.5f * length, 0.5f * length})
+    for (const Eigen::Vector2f& p : polygon)
+      mesh.vertices.emplace_back(p.x(), p.y(), z);
+  for (int i = 1; i + 1 < n; ++i) {
+    mesh.triangles.emplace_back(0, i + 1, i);
+    mesh.triangles.emplace_back(n, n + i, n + i + 1);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    mesh.triangles.emplace_back(i, j, n + j);
+    mesh.triangles.emplace_back(i, n + j, n + i);
+  }
+  return mesh;
+}
+
 Mesh makeLathe(const std::vector<Eigen::Vector2f>& profile, const Tessellation& t) {
   requireTessellation(t, "makeLathe");
   if (profile.size() < 2) throw Error("makeLathe: the profile needs at least two points");
@@ -150,6 +185,16 @@ Mesh makeSphere(float radius, const Tessellation& t) {
   requirePositive(radius, "makeSphere", "radius");
   requireTessellation(t, "makeSphere");
   return makeCapsule(radius, 0.f, Tessellation{t.segments, 2 * (t.rings / 2)});
+}
+
+Mesh makeEllipsoid(const Eigen::Vector3f& semiAxes, const Tessellation& t) {
+  for (int k = 0; k < 3; ++k)
+    requirePositive(semiAxes[k], "makeEllipsoid", "every semi-axis");
+  // A positive scale keeps every triangle's orientation, so the sphere's proof carries over.
+  Mesh mesh = makeSphere(1.f, t);
+  for (Eigen::Vector3f& v : mesh.vertices)
+    v = v.cwiseProduct(semiAxes);
+  return mesh;
 }
 
 Mesh makeTorus(float majorRadius, float minorRadius, const Tessellation& t) {

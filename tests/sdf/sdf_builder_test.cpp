@@ -183,9 +183,10 @@ double windingNumber(const Mesh& m, const Eigen::Vector3d& p) {
 }
 
 TEST(BuildSdf, EveryLibraryKindIsSignedByItsWindingNumber) {
-  // Mug, bottle and banana are unions of overlapping closed parts; the ray crossings must sign
-  // every cell as the solid-angle winding number does (checked on a sparse lattice of cells
-  // more than a cell away from the surface).
+  // Mug, bottle, banana and hammer are unions of overlapping closed parts, and a bowl's wall
+  // curls around its open inside; the ray crossings must sign every cell as the solid-angle
+  // winding number does (checked on a sparse lattice of cells more than a cell away from the
+  // surface).
   for (const auto& m : makeObjectLibrary(kShapeKindCount, 1)) {
     SdfBuildOptions o;
     o.dim = 48;

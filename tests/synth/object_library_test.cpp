@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/geometry/ray_caster.h"
 #include "engine/synth/object_library.h"
 #include "engine/synth/shapes.h"
 
@@ -37,13 +38,30 @@ void expectValidModel(const ObjectModel& m) {
     EXPECT_TRUE((r.transpose() * r).isIdentity(1e-5f));
     EXPECT_NEAR(r.determinant(), 1.f, 1e-5f);
     EXPECT_TRUE(isStableRest(m.mesh, r)) << "rest " << i;
+    // Each rest puts another side of the object down.
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GT((r.transpose() * Eigen::Vector3f::UnitZ() -
+                 m.restRotations[j].transpose() * Eigen::Vector3f::UnitZ())
+                    .norm(),
+                1e-3f)
+          << "rests " << j << " and " << i << " put the same side down";
   }
 }
 
+/// Height at which a ray straight down (just beside the z axis, off the lathe's poles) first
+/// meets the mesh.
+float firstHitDownTheAxis(const Mesh& mesh) {
+  RayCaster caster;
+  caster.addMesh(mesh);
+  caster.commit();
+  const RayHit hit = caster.cast({0.001f, 0.0007f, 1.f}, -Eigen::Vector3f::UnitZ());
+  return 1.f - hit.t;
+}
+
 TEST(ObjectLibrary, EveryModelIsClosedSizedAndRestsStably) {
-  const auto library = makeObjectLibrary(18, 7);
-  ASSERT_EQ(library.size(), 18u);
-  for (int i = 0; i < 18; ++i) {
+  const auto library = makeObjectLibrary(2 * kShapeKindCount, 7);
+  ASSERT_EQ(library.size(), 2u * kShapeKindCount);
+  for (int i = 0; i < 2 * kShapeKindCount; ++i) {
     EXPECT_EQ(library[i].id, i);
     expectValidModel(library[i]);
   }
@@ -51,32 +69,49 @@ TEST(ObjectLibrary, EveryModelIsClosedSizedAndRestsStably) {
 
 TEST(ObjectLibrary, RestsHoldAcrossManySeeds) {
   for (std::uint64_t seed = 100; seed < 112; ++seed)
-    for (const ObjectModel& m : makeObjectLibrary(9, seed))
+    for (const ObjectModel& m : makeObjectLibrary(kShapeKindCount, seed))
       expectValidModel(m);
 }
 
-TEST(ObjectLibrary, AnyNineConsecutiveIdsCoverEveryKind) {
-  const auto library = makeObjectLibrary(25, 1);
-  for (int start = 0; start + 9 <= 25; ++start) {
+TEST(ObjectLibrary, AnyKShapeKindCountConsecutiveIdsCoverEveryKind) {
+  ASSERT_EQ(kShapeKindCount, 16);
+  const auto library = makeObjectLibrary(40, 1);
+  for (int start = 0; start + kShapeKindCount <= 40; ++start) {
     std::set<ShapeKind> kinds;
-    for (int i = start; i < start + 9; ++i)
+    for (int i = start; i < start + kShapeKindCount; ++i)
       kinds.insert(library[i].kind);
-    EXPECT_EQ(kinds.size(), 9u);
+    EXPECT_EQ(kinds.size(), static_cast<std::size_t>(kShapeKindCount));
   }
+  // The first nine kinds keep their ids; the later ones follow Banana.
   EXPECT_EQ(library[3].name, "capsule_003");
-  EXPECT_EQ(library[17].name, "banana_017");
+  EXPECT_EQ(library[8].name, "banana_008");
+  EXPECT_EQ(library[9].name, "wedge_009");
+  EXPECT_EQ(library[17].name, "cylinder_017");
+  EXPECT_EQ(library[28].name, "bowl_028");
+  EXPECT_EQ(library[31].name, "l_bracket_031");
   EXPECT_STREQ(shapeKindName(ShapeKind::Mug), "mug");
+  EXPECT_STREQ(shapeKindName(ShapeKind::HexPrism), "hex_prism");
+  std::set<std::string> names;
+  for (int k = 0; k < kShapeKindCount; ++k) {
+    const std::string name = shapeKindName(static_cast<ShapeKind>(k));
+    EXPECT_NE(name, "unknown");
+    for (const char c : name)
+      EXPECT_TRUE((c >= 'a' && c <= 'z') || c == '_') << name;
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(kShapeKindCount));
 }
 
 TEST(ObjectLibrary, ColoursOfNeighboursDiffer) {
-  const auto library = makeObjectLibrary(18, 7);
+  const auto library = makeObjectLibrary(2 * kShapeKindCount, 7);
   for (std::size_t i = 0; i + 1 < library.size(); ++i)
     EXPECT_GT((library[i].color - library[i + 1].color).norm(), 0.2f) << i;
 }
 
 TEST(ObjectLibrary, SameSeedIsIdenticalAndOtherSeedsDiffer) {
-  const auto a = makeObjectLibrary(18, 7), b = makeObjectLibrary(18, 7);
-  const auto c = makeObjectLibrary(18, 8), prefix = makeObjectLibrary(5, 7);
+  const int n = 2 * kShapeKindCount;
+  const auto a = makeObjectLibrary(n, 7), b = makeObjectLibrary(n, 7);
+  const auto c = makeObjectLibrary(n, 8), prefix = makeObjectLibrary(5, 7);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].mesh.vertices, b[i].mesh.vertices);
     EXPECT_EQ(a[i].mesh.triangles, b[i].mesh.triangles);
@@ -88,13 +123,20 @@ TEST(ObjectLibrary, SameSeedIsIdenticalAndOtherSeedsDiffer) {
 }
 
 TEST(ObjectLibrary, RestRotationsPerKind) {
-  const auto library = makeObjectLibrary(9, 3);
+  const auto library = makeObjectLibrary(kShapeKindCount, 3);
   const auto rests = [&](ShapeKind k) { return library[static_cast<int>(k)].restRotations.size(); };
   EXPECT_EQ(rests(ShapeKind::Box), 6u);
   EXPECT_EQ(rests(ShapeKind::Cylinder), 2u);
   EXPECT_EQ(rests(ShapeKind::Cone), 2u);
   EXPECT_EQ(rests(ShapeKind::Bottle), 2u);
   EXPECT_EQ(rests(ShapeKind::Banana), 2u);
+  EXPECT_EQ(rests(ShapeKind::Wedge), 5u);
+  EXPECT_EQ(rests(ShapeKind::HexPrism), 2u);
+  EXPECT_EQ(rests(ShapeKind::Ellipsoid), 1u);
+  EXPECT_EQ(rests(ShapeKind::Bowl), 2u);
+  EXPECT_EQ(rests(ShapeKind::Hammer), 2u);
+  EXPECT_EQ(rests(ShapeKind::Disc), 2u);
+  EXPECT_EQ(rests(ShapeKind::LBracket), 4u);
   // A lying banana keeps its bend in the table plane: its thinnest extent is vertical.
   const ObjectModel& banana = library[static_cast<int>(ShapeKind::Banana)];
   Mesh lying = banana.mesh;
@@ -102,6 +144,41 @@ TEST(ObjectLibrary, RestRotationsPerKind) {
   const Eigen::Vector3f e = lying.bounds().extent();
   EXPECT_LT(e.z(), e.x());
   EXPECT_LT(e.z(), e.y());
+}
+
+TEST(ObjectLibrary, LaterKindsHaveTheirShapes) {
+  for (std::uint64_t seed = 20; seed < 26; ++seed) {
+    const auto library = makeObjectLibrary(kShapeKindCount, seed);
+    const auto model = [&](ShapeKind k) -> const ObjectModel& {
+      return library[static_cast<std::size_t>(k)];
+    };
+    // A bowl is open: down its axis the first surface is the floor, near the bottom.
+    const Mesh& bowl = model(ShapeKind::Bowl).mesh;
+    const Aabb box = bowl.bounds();
+    const float floor = firstHitDownTheAxis(bowl) - box.min.z();
+    EXPECT_GE(floor, 0.0099f) << seed;
+    EXPECT_LE(floor, 0.5f * box.extent().z()) << seed;
+    // A soap bar lies on its shortest axis; a disc is flat and wider than it is thick.
+    const ObjectModel& ellipsoid = model(ShapeKind::Ellipsoid);
+    Mesh lying = ellipsoid.mesh;
+    lying.transform(ellipsoid.restRotations[0], Eigen::Vector3f::Zero());
+    const Eigen::Vector3f e = lying.bounds().extent();
+    EXPECT_EQ(e.minCoeff(), e.z()) << seed;
+    const Eigen::Vector3f disc = model(ShapeKind::Disc).mesh.bounds().extent();
+    EXPECT_LE(disc.z(), 0.03f);
+    EXPECT_GT(disc.x(), 2.5f * disc.z());
+    // A lying hammer touches the table with its head's four corners and its handle's flat.
+    const ObjectModel& hammer = model(ShapeKind::Hammer);
+    for (const Eigen::Matrix3f& r : hammer.restRotations) {
+      Mesh h = hammer.mesh;
+      h.transform(r, Eigen::Vector3f::Zero());
+      const Aabb b = h.bounds();
+      int nearTable = 0;
+      for (const Eigen::Vector3f& v : h.vertices)
+        nearTable += v.z() < b.min.z() + 1e-3f;
+      EXPECT_GE(nearTable, 8) << seed;
+    }
+  }
 }
 
 TEST(ObjectLibrary, TippedPosesAreNotStable) {

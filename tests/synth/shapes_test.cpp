@@ -97,6 +97,31 @@ TEST(Shapes, LatheWithPoleAndCapMatchesFrustumVolume) {
   EXPECT_FLOAT_EQ(m.bounds().min.z(), 0.f);  // not re-centred
 }
 
+TEST(Shapes, PrismsAreClosedWithExactVolume) {
+  const Mesh wedge = makePrism({{0.f, 0.f}, {0.1f, 0.f}, {0.f, 0.05f}}, 0.04f);
+  EXPECT_EQ(wedge.vertices.size(), 6u);
+  EXPECT_EQ(wedge.size(), 8u);
+  expectClosedWithVolume(wedge, 0.5 * 0.1 * 0.05 * 0.04, 1e-5);
+  EXPECT_FLOAT_EQ(wedge.bounds().min.z(), -0.02f);
+  EXPECT_FLOAT_EQ(wedge.bounds().max.z(), 0.02f);
+  // An L is not convex, but its outer corner sees all of it.
+  const Mesh l = makePrism(
+      {{0.f, 0.f}, {0.1f, 0.f}, {0.1f, 0.02f}, {0.02f, 0.02f}, {0.02f, 0.06f}, {0.f, 0.06f}},
+      0.03f);
+  expectClosedWithVolume(l, (0.1 * 0.02 + 0.02 * 0.04) * 0.03, 1e-5);
+  std::vector<Eigen::Vector2f> hexagon;
+  for (int k = 0; k < 6; ++k)
+    hexagon.emplace_back(std::cos(kPi / 3 * k), std::sin(kPi / 3 * k));
+  expectClosedWithVolume(makePrism(hexagon, 0.5f), 1.5 * std::sqrt(3.0) * 0.5, 1e-5);
+}
+
+TEST(Shapes, EllipsoidIsAScaledSphere) {
+  const Mesh e = makeEllipsoid({0.05f, 0.03f, 0.015f});
+  expectClosedWithVolume(e, 4.0 / 3 * kPi * 0.05 * 0.03 * 0.015, 0.01);
+  EXPECT_TRUE(e.bounds().extent().isApprox(Eigen::Vector3f(0.1f, 0.06f, 0.03f), 1e-3f));
+  EXPECT_TRUE(e.bounds().center().isZero(1e-7f));
+}
+
 TEST(Shapes, BadArgumentsThrow) {
   EXPECT_THROW(makeBox({0.f, 1.f, 1.f}), Error);
   EXPECT_THROW(makeSphere(-1.f), Error);
@@ -109,6 +134,14 @@ TEST(Shapes, BadArgumentsThrow) {
   EXPECT_THROW(makeTube({{0, 0, 0}}, 0.01f), Error);
   EXPECT_THROW(makeTube({{0, 0, 0}, {0, 0, 0}}, 0.01f), Error);
   EXPECT_THROW(makeTube({{0, 0, 0}, {1, 0, 0}, {0, 0, 0}}, 0.01f), Error);
+  EXPECT_THROW(makePrism({{0.f, 0.f}, {1.f, 0.f}}, 1.f), Error);
+  EXPECT_THROW(makePrism({{0.f, 0.f}, {0.f, 1.f}, {1.f, 0.f}}, 1.f), Error);  // clockwise
+  EXPECT_THROW(makePrism({{0.f, 0.f}, {1.f, 0.f}, {0.f, 1.f}}, 0.f), Error);
+  // The L from the end of a leg, which does not see the far side of the other leg.
+  EXPECT_THROW(
+      makePrism({{2.f, 0.f}, {2.f, 1.f}, {1.f, 1.f}, {1.f, 2.f}, {0.f, 2.f}, {0.f, 0.f}}, 1.f),
+      Error);
+  EXPECT_THROW(makeEllipsoid({0.01f, 0.f, 0.01f}), Error);
 }
 
 TEST(Shapes, StraightTubeIsACapsule) {
