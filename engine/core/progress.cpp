@@ -36,7 +36,9 @@ void Progress::finish() {
   if (quiet_) return;
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (tty_) std::fprintf(stderr, "\r\033[K");
-  std::fprintf(stderr, "graspscope: %s: %zu/%zu done in %.1f s\n", task_.c_str(), done_, total_, s);
+  // A bar ended short of its total (an interrupted job, an error) must not read as complete.
+  const char* how = done_ >= total_ ? "done in" : "stopped after";
+  std::fprintf(stderr, "graspscope: %s: %zu/%zu %s %.1f s\n", task_.c_str(), done_, total_, how, s);
 }
 
 void Progress::draw(bool force) {

@@ -15,7 +15,8 @@ class Progress {
   Progress(std::string task, std::size_t total);
   ~Progress();
   void advance(std::size_t steps = 1);
-  /// Ends the bar (also done by the destructor) with the elapsed time.
+  /// Ends the bar (also done by the destructor) with the elapsed time: "N/N done in T s", or
+  /// "K/N stopped after T s" when it ends short of its total.
   void finish();
 
  private:
