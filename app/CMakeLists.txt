@@ -16,6 +16,7 @@ add_library(graspscope_cli STATIC
   picture_flags.cpp
   view_verb.cpp
   eval_verb.cpp
+  framed_picture.cpp
   report_verb.cpp
   report_page.cpp
   gsnet_plugin.cpp

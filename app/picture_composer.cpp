@@ -6,6 +6,7 @@
 #include "app/cli_support.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "io/model_names.h"
 #include "viewer/picture_renderer.h"
 
 namespace graspscope::app {
@@ -23,6 +24,8 @@ struct PictureComposer::Keys {
   std::optional<
       std::tuple<std::optional<Eigen::Vector3f>, float, std::optional<std::size_t>, double>>
       selection;
+  // The picture size the drawn gripper was thickened for.
+  std::optional<std::pair<int, int>> gripperSize;
 };
 
 const ResolvedOverlayStyle* Picture::overlayStyle() const {
@@ -72,8 +75,11 @@ PictureChanges PictureComposer::update(const PictureSettings& s, const ViewSpec&
   if (keys_->grasps != graspKey) {
     composeGrasps(s);
     keys_->grasps = graspKey;
+    keys_->gripperSize.reset();
     changes.grasps = true;
   }
+  // Thickened per picture size, not per camera move: a moving window camera re-uploads nothing.
+  if (composeGripperThickness(view)) changes.grasps = true;
   const auto selectionKey =
       std::make_tuple(s.landscapeAt, s.landscapeRadius, s.inspectGrasp, s.collisionVoxel);
   if (keys_->selection != selectionKey) {
@@ -119,8 +125,12 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
   } else {
     ps.pointSize = autoPointSize(cloud.size(), view.width, view.height);
   }
+  // Verdict colours are a few saturated hues; under them the points go grey-ish and lighter,
+  // so a purple "no contact" never sits on a viridis-purple table.
+  if (s.graspColor == "verdict" && !session_.grasps().empty()) ps.muted = 0.8f;
   p.points = resolvePointStyle(session_.cloud(), style, session_.input().source);
   p.style = style;
+  nameLabels(p.points);
 }
 
 void PictureComposer::composeGrasps(const PictureSettings& s) {
@@ -242,6 +252,36 @@ void PictureComposer::composeSelection(const PictureSettings& s, const ViewSpec&
   }
 }
 
+void PictureComposer::nameLabels(ResolvedPointStyle& points) {
+  // A frame's label values are model ids + 1 (GraspNet's label.png); other clouds' labels
+  // (builtin:tabletop, a .ply field) are just ids and keep them.
+  if (!points.legend || points.style.field != "label" || !points.legend->categoryNames.empty())
+    return;
+  if (!session_.isDataset() && !session_.input().frame) return;
+  const std::string root = session_.isDataset() ? session_.options().input.input : "";
+  LegendSpec& legend = *points.legend;
+  for (int id : legend.categories) {
+    auto it = labelNames_.find(id);
+    if (it == labelNames_.end()) it = labelNames_.emplace(id, io::labelName(root, id)).first;
+    legend.categoryNames.push_back(it->second);
+  }
+  legend.title = "object";
+}
+
+bool PictureComposer::composeGripperThickness(const ViewSpec& view) {
+  const std::pair<int, int> size{view.width, view.height};
+  if (keys_->gripperSize == size) return false;
+  keys_->gripperSize = size;
+  picture_.drawnGripper = pictureGripper(gripper_.drawing, picture_.shownGrasps, view,
+                                         gripperPixelsFor(view.width, view.height));
+  return true;
+}
+
+void PictureComposer::refitGripper(const ViewSpec& view) {
+  keys_->gripperSize.reset();
+  composeGripperThickness(view);
+}
+
 void PictureComposer::followView(const ViewSpec& view) {
   if (picture_.landscape) picture_.landscape->style.pointSize = discSize(*picture_.landscape, view);
 }
@@ -249,7 +289,7 @@ void PictureComposer::followView(const ViewSpec& view) {
 void uploadPicture(PictureRenderer& r, const Picture& p, const GripperSpec& gripper,
                    const PictureChanges* changes) {
   if (!changes || changes->grasps)
-    r.setGrasps(p.shownGrasps, p.flagged, gripper.drawing,
+    r.setGrasps(p.shownGrasps, p.flagged, p.drawnGripper ? *p.drawnGripper : gripper.drawing,
                 p.graspValues.empty() ? nullptr : &p.graspValues);
 
   if (!changes || changes->visibility) r.setVisibility(p.visibility);

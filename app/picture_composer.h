@@ -2,6 +2,7 @@
 // renderer draws. `render` and the window both go through here, so they show the same picture.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,8 @@ struct Picture {
   std::vector<float> graspValues;  ///< colour values replacing the scores (verdict ids), or empty
   GraspSelection selection;  ///< selection.indices: rows of the session's grasps, drawing order
   std::optional<ResolvedGraspStyle> grasps;
+  /// The gripper as drawn: the spec's, thickened for the picture size (pictureGripper).
+  std::optional<DrawingGripper> drawnGripper;
   std::optional<LandscapeOverlay> landscape;          ///< a selected seed
   std::optional<GraspContentsOverlay> graspContents;  ///< a selected grasp
   const ResolvedOverlayStyle* overlayStyle() const;
@@ -66,6 +69,9 @@ class PictureComposer {
   PictureChanges update(const PictureSettings& settings, const ViewSpec& view, bool sensor);
   /// Per camera move: keeps the landscape's discs touching at the new distance.
   void followView(const ViewSpec& view);
+  /// Thickens the drawn gripper for `view` now (update() does it only when the picture size
+  /// changes, so a moving window camera re-uploads nothing); for views fitted after update.
+  void refitGripper(const ViewSpec& view);
   /// Forgets cached parts (after the session loaded another frame).
   void invalidate();
 
@@ -80,12 +86,15 @@ class PictureComposer {
   void composePoints(const PictureSettings& s, const ViewSpec& view, bool sensor);
   void composeGrasps(const PictureSettings& s);
   void composeSelection(const PictureSettings& s, const ViewSpec& view);
+  bool composeGripperThickness(const ViewSpec& view);
+  void nameLabels(ResolvedPointStyle& points);
 
   SceneSession& session_;
   GripperSpec gripper_;
   Picture picture_;
   std::unique_ptr<Keys> keys_;
   std::unique_ptr<ModelFreeCollisionDetector> detector_;
+  std::map<int, std::string> labelNames_;  ///< label value → legend name, read once
   double detectorVoxel_ = 0;
   std::uint64_t detectorGeneration_ = 0;
 };

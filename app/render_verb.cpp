@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/cli_support.h"
+#include "app/framed_picture.h"
 #include "app/grasp_flags.h"
 #include "app/landscape_picture.h"
 #include "app/picture_composer.h"
@@ -36,9 +37,9 @@ ViewSpec chooseView(const RenderOptions& o, const SceneSession& session,
                     const std::optional<ViewState>& state, bool& sensor) {
   const io::LoadedInput& in = session.input();
 
-  const std::string kind = state            ? "file"
-                           : o.view.empty() ? (in.frame ? "sensor" : "orbit")
-                                            : o.view;
+  std::string kind = state ? "file" : o.view.empty() ? (in.frame ? "sensor" : "orbit") : o.view;
+  // "fit" starts from the frame's camera (or the orbit), then frames its content when drawn.
+  if (kind == "fit") kind = in.frame ? "sensor" : "orbit";
   ViewSpec view;
   sensor = false;
   if (kind == "sensor") {
@@ -86,7 +87,8 @@ std::vector<std::string> renderInputs(const RenderOptions& o, const SceneSession
   const PictureFlags& p = o.picture;
   for (const std::string& f : {o.view, p.bundle, p.annotations, p.model, p.grasps.path,
                                p.grasps.verdicts, p.grasps.gripperPath, o.input.label})
-    if (!f.empty() && f != "sensor" && f != "orbit" && f != "default") in.push_back(f);
+    if (!f.empty() && f != "sensor" && f != "orbit" && f != "fit" && f != "default")
+      in.push_back(f);
   for (const std::string& field : o.input.fields) {
     const auto eq = field.find('=');
     if (eq != std::string::npos) in.push_back(field.substr(eq + 1));
@@ -99,7 +101,9 @@ void runRender(const RenderOptions& o, const CLI::App& verb) {
   const auto platform = render::headlessPlatformFromName(o.glPlatform);
   if (!platform) throw Error("--gl-platform must be auto, device or surfaceless");
   std::optional<ViewState> state;
-  if (!o.view.empty() && o.view != "sensor" && o.view != "orbit") state = io::readViewState(o.view);
+  const bool fit = o.view == "fit";
+  if (!o.view.empty() && o.view != "sensor" && o.view != "orbit" && !fit)
+    state = io::readViewState(o.view);
   PictureSettings settings = o.picture.settings(verb, state);
   settings.landscapeRadius = o.landscape.radius;
   const SessionOptions so = o.picture.session(o.input, verb, state, settings);
@@ -117,7 +121,7 @@ void runRender(const RenderOptions& o, const CLI::App& verb) {
     }
   }
   bool sensor = false;
-  const ViewSpec view = chooseView(o, *session, state, sensor);
+  ViewSpec view = chooseView(o, *session, state, sensor);
   const GripperSpec gripper = o.picture.grasps.gripper();
   if (o.landscape
           .enabled()) {  // --landscape INDEX|x,y,z picks the point; the settings carry it as x,y,z
@@ -143,7 +147,14 @@ void runRender(const RenderOptions& o, const CLI::App& verb) {
   t.emplace("upload");
   renderer.setCloud(session->cloud());
   t.emplace("draw + read-back");
-  const ImageRgba8 image = renderPicture(renderer, picture, view, gripper);
+  ImageRgba8 image;
+  if (fit) {  // the report's framing: objects and grippers whole, legends in a column
+    FramedPicture framed = renderFramedPicture(renderer, *session, composer, settings, view);
+    image = std::move(framed.image);
+    view = framed.view;
+  } else {
+    image = renderPicture(renderer, picture, view, gripper);
+  }
   t.emplace("PNG encode + write");
   io::writePng(o.output, image);
   t.reset();
@@ -183,9 +194,10 @@ void addRenderVerb(CLI::App& root) {
   verb->add_option("-o,--output", o->output, "Output PNG")->required();
   verb->add_option(
       "--view", o->view,
-      "sensor (the frame's own camera: pixel-aligned with color.png), orbit, or a view JSON saved "
-      "by --save-view or the window (its display, grasp and selection settings apply too, "
-      "unless a flag overrides them)");
+      "sensor (the frame's own camera: pixel-aligned with color.png), orbit, fit (the sensor "
+      "camera zoomed onto the objects and the drawn grasps, legends in a column at the right, "
+      "as report pictures), or a view JSON saved by --save-view or the window (its display, "
+      "grasp and selection settings apply too, unless a flag overrides them)");
   verb->add_option("--width", o->width, "Image width (default: the frame's, or 1280)");
   verb->add_option("--height", o->height, "Image height (default: the frame's, or 720)");
   verb->add_option("--azimuth", o->azimuth,

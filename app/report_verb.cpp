@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/eval_flags.h"
+#include "app/framed_picture.h"
 #include "app/picture_composer.h"
 #include "app/report_page.h"
 #include "app/scene_session.h"
@@ -17,6 +18,7 @@
 #include "io/eval_dataset.h"
 #include "io/grasp_files.h"
 #include "io/png_io.h"
+#include "io/view_spec_json.h"
 #include "viewer/picture_renderer.h"
 
 namespace graspscope::app {
@@ -28,6 +30,21 @@ struct ReportOptions {
   std::string output, show = "evaluated", color = "graspness";
   int width = 640;
 };
+
+std::string rectJson(const PixelRect& r) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "[%.1f, %.1f, %.1f, %.1f]", r.x0, r.y0, r.x1, r.y1);
+  return buf;
+}
+
+// Beside each picture: its camera (`render --view` takes the "view" object) and its layout.
+std::string layoutJson(const FramedPicture& p) {
+  std::string legends;
+  for (const PixelRect& r : p.legends)
+    legends += (legends.empty() ? "" : ", ") + rectJson(r);
+  return "{\n\"view\": " + io::viewSpecToJson(p.view) +
+         ",\n\"scene_area\": " + rectJson(p.sceneArea) + ",\n\"legends\": [" + legends + "]\n}\n";
+}
 
 /// Draws one frame: the dataset frame from its own camera, the dump's grasps that `show`
 /// selects, coloured by their verdicts.
@@ -70,11 +87,11 @@ void renderFrame(PictureRenderer& renderer, const ReportOptions& o, const io::Ev
   if (!in.frame) throw Error(q.dataset, "frame " + std::to_string(frame) + " has no camera");
   const ViewSpec full = sensorView(in.frame->intrinsics);
   const int h = static_cast<int>(std::lround(full.height * double(o.width) / full.width));
-  const ViewSpec view = resizeView(full, o.width, h);
   PictureComposer composer(*session, io::defaultGripperSpec());
-  composer.update(s, view, true);
-  renderer.setCloud(session->cloud());
-  io::writePng(png, renderPicture(renderer, composer.picture(), view, composer.gripper()));
+  const FramedPicture picture =
+      renderFramedPicture(renderer, *session, composer, s, resizeView(full, o.width, h));
+  io::writePng(png, picture.image);
+  io::writeFileAtomic(fs::path(png).replace_extension(".json").string(), layoutJson(picture));
 }
 
 void runReport(const ReportOptions& o) {

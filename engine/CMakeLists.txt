@@ -7,6 +7,7 @@ add_library(graspscope_engine STATIC
   cloud/point_cloud.cpp
   geometry/plane_fit.cpp
   camera/view_spec.cpp
+  camera/view_fit.cpp
   frame/back_projection.cpp
   color/colormap.cpp
   image/line_plot.cpp

@@ -10,6 +10,7 @@ add_library(graspscope_io STATIC
   npy_cloud.cpp
   input.cpp
   view_spec_json.cpp
+  model_names.cpp
   plugin_loader.cpp
   npz.cpp
   npy_stream.cpp

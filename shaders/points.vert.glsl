@@ -15,6 +15,7 @@ uniform vec2 u_range;      // min, max of the colormap
 uniform sampler2D u_colormap;  // 256 x 1, linear filtering
 uniform vec3 u_uniform_color;
 uniform vec3 u_nan_color;
+uniform float u_muted;  // 0 = as coloured; towards light grey (engine mutedColor, same formula)
 
 flat out vec3 v_color;
 
@@ -43,5 +44,10 @@ void main() {
     // Centre of texel i is (i + 0.5) / 256: this maps t = 0 and t = 1 onto the end texels,
     // matching Colormap::sample on the CPU.
     v_color = texture(u_colormap, vec2((t * (kTableSize - 1.0) + 0.5) / kTableSize, 0.5)).rgb;
+  }
+  if (u_muted > 0.0) {
+    float luma = dot(v_color, vec3(0.299, 0.587, 0.114));
+    vec3 grey = mix(v_color, vec3(luma), u_muted);
+    v_color = mix(grey, vec3(1.0), 0.45 * u_muted);
   }
 }

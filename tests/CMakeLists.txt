@@ -23,6 +23,7 @@ target_compile_definitions(graspscope_test_support PUBLIC
 add_executable(graspscope_engine_tests
   engine/colormap_test.cpp
   engine/view_spec_test.cpp
+  engine/picture_framing_test.cpp
   engine/back_projection_test.cpp
   engine/point_cloud_test.cpp
   engine/renderer_mock_test.cpp
@@ -47,6 +48,7 @@ add_executable(graspscope_render_tests
   render/golden_render_test.cpp
   render/sensor_parity_test.cpp
   render/viewer_upload_test.cpp
+  render/figure_legends_test.cpp
   viewer/viewer_fixture.cpp
 )
 target_link_libraries(graspscope_render_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)

@@ -57,19 +57,38 @@ ImageRgba8 PictureRenderer::render(const ResolvedPointStyle* style, const Pictur
   return backend_->readPixels();
 }
 
+std::vector<LegendSpec> PictureRenderer::legendsOf(const ResolvedPointStyle* style,
+                                                   const PictureStyle& picture,
+                                                   const ResolvedGraspStyle* grasps,
+                                                   const ResolvedOverlayStyle* overlay) const {
+  std::vector<LegendSpec> legends;
+  if (!picture.legend) return legends;
+  if (style && style->legend) legends.push_back(*style->legend);
+  if (overlay && overlay->legend) legends.push_back(*overlay->legend);
+  if (grasps && grasps->legend && renderer_->graspCount()) legends.push_back(*grasps->legend);
+  return legends;
+}
+
+std::vector<PixelRect> PictureRenderer::layoutLegends(const ResolvedPointStyle* style,
+                                                      const PictureStyle& picture,
+                                                      const ViewSpec& view,
+                                                      const ResolvedGraspStyle* grasps,
+                                                      const ResolvedOverlayStyle* overlay) {
+  const std::vector<LegendSpec> legends = legendsOf(style, picture, grasps, overlay);
+  if (legends.empty()) return {};
+  if (!overlay_) overlay_ = std::make_unique<ui::OverlayPainter>();
+  return overlay_->layoutLegends(legends, view.width, view.height, picture.legendPlacement);
+}
+
 void PictureRenderer::draw(const ResolvedPointStyle* style, const PictureStyle& picture,
                            const ViewSpec& view, const ResolvedGraspStyle* grasps,
                            const ResolvedOverlayStyle* overlay) {
   renderer_->draw(style, view, picture.background, grasps, overlay);
-  std::vector<LegendSpec> legends;
-  if (picture.legend && style && style->legend) legends.push_back(*style->legend);
-  if (picture.legend && overlay && overlay->legend) legends.push_back(*overlay->legend);
-
-  if (picture.legend && grasps && grasps->legend && renderer_->graspCount())
-    legends.push_back(*grasps->legend);
+  const std::vector<LegendSpec> legends = legendsOf(style, picture, grasps, overlay);
+  legendRects_.clear();
   if (!legends.empty()) {
     if (!overlay_) overlay_ = std::make_unique<ui::OverlayPainter>();
-    overlay_->drawLegends(legends, view.width, view.height);
+    legendRects_ = overlay_->drawLegends(legends, view.width, view.height, picture.legendPlacement);
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/camera/view_spec.h"
 #include "engine/cloud/point_cloud.h"
@@ -57,6 +58,14 @@ class PictureRenderer {
   void draw(const ResolvedPointStyle* style, const PictureStyle& picture, const ViewSpec& view,
             const ResolvedGraspStyle* grasps = nullptr,
             const ResolvedOverlayStyle* overlay = nullptr);
+  /// Where draw() would put the legends of this picture (pixels, y down): the same legends
+  /// and layout, measured without drawing. Grasp legends count once grasps are uploaded.
+  std::vector<PixelRect> layoutLegends(const ResolvedPointStyle* style, const PictureStyle& picture,
+                                       const ViewSpec& view,
+                                       const ResolvedGraspStyle* grasps = nullptr,
+                                       const ResolvedOverlayStyle* overlay = nullptr);
+  /// The legend panels of the last draw.
+  const std::vector<PixelRect>& legendRects() const { return legendRects_; }
   /// Draws into the window's back buffer from now on (see Backend::setWindowTarget).
   void drawToWindow();
   /// The target's pixels: in a window, the back buffer as the next swap shows it.
@@ -79,7 +88,11 @@ class PictureRenderer {
   std::unique_ptr<render::Backend> backend_;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<ui::OverlayPainter> overlay_;
+  std::vector<LegendSpec> legendsOf(const ResolvedPointStyle* style, const PictureStyle& picture,
+                                    const ResolvedGraspStyle* grasps,
+                                    const ResolvedOverlayStyle* overlay) const;
   std::string glRenderer_;
+  std::vector<PixelRect> legendRects_;
 };
 
 }  // namespace graspscope

@@ -166,6 +166,14 @@ Rgb8 toRgb8(const Eigen::Vector3f& c) {
   return {q(c.x()), q(c.y()), q(c.z())};
 }
 
+Eigen::Vector3f mutedColor(const Eigen::Vector3f& c, float amount) {
+  const float a = std::clamp(amount, 0.f, 1.f);
+  // Rec. 601 luma, then a lift towards white: grey-ish and lighter, brightness order kept.
+  const float luma = 0.299f * c.x() + 0.587f * c.y() + 0.114f * c.z();
+  const Eigen::Vector3f grey = c + a * (Eigen::Vector3f::Constant(luma) - c);
+  return grey + (0.45f * a) * (Eigen::Vector3f::Ones() - grey);
+}
+
 ValueRange finiteRange(const std::vector<float>& values) {
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
   for (float v : values) {

@@ -54,6 +54,12 @@ std::vector<std::string_view> colormapNames();
 /// Rounds a linear [0, 1] colour to 8 bits the way the GPU writes an RGBA8 target.
 Rgb8 toRgb8(const Eigen::Vector3f& c);
 
+/// A colour pushed towards a light grey by `amount` (0 = unchanged, 1 = its light grey): the
+/// points under verdict-coloured grippers are drawn muted so that the few verdict colours
+/// stand out. Keeps the colour's brightness order, so a muted colormap still reads. The point
+/// shader applies the same formula (shaders/points.vert.glsl), and the legend uses this one.
+Eigen::Vector3f mutedColor(const Eigen::Vector3f& c, float amount);
+
 /// Closed range of values a colormap spans.
 struct ValueRange {
   float min = 0.f, max = 1.f;

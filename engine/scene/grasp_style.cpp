@@ -1,8 +1,10 @@
 // graspscope: engine/scene/grasp_style.cpp
 #include "engine/scene/grasp_style.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace graspscope {
 
@@ -18,12 +20,23 @@ ResolvedGraspStyle resolveGraspStyle(const GraspGroup& shown, const std::vector<
       scores.push_back(static_cast<float>(g.score));
   }
   const bool categorical = colormap(style.colormap).categorical();
-  r.range = style.range       ? *style.range
-            : style.autoRange ? finiteRange(scores)
-                              : ValueRange{0.f, 1.f};
+  r.range = style.range ? *style.range : ValueRange{0.f, 1.f};
+  std::string title = style.title;
+  if (!style.range && style.autoRange && !categorical && !scores.empty()) {
+    // The range present: top-50 ground truth spans 0.7–1.0 and would be all red on 0–1.
+    const ValueRange present = finiteRange(scores);
+    char text[64];
+    if (present.max - present.min > 1e-6f) {
+      r.range = present;
+      std::snprintf(text, sizeof text, " (shown range %.2f-%.2f)", present.min, present.max);
+    } else {  // one score: nothing to spread, keep 0–1 so its colour still means its value
+      std::snprintf(text, sizeof text, " (all %.2f)", present.min);
+    }
+    title += text;
+  }
   if (style.legend && !shown.empty()) {
     LegendSpec legend;
-    legend.title = style.title;
+    legend.title = title;
     legend.colormap = style.colormap;
     legend.range = r.range;
     if (categorical) {
@@ -51,6 +64,29 @@ ResolvedGraspStyle resolveGraspStyle(const GraspGroup& shown, const std::vector<
     r.legend = legend;
   }
   return r;
+}
+
+double gripperPixelsFor(int width, int height) {
+  return std::max(3.0, std::min(width, height) / 180.0);
+}
+
+DrawingGripper pictureGripper(const DrawingGripper& gripper, const GraspGroup& shown,
+                              const ViewSpec& view, double minPixels) {
+  if (shown.empty() || gripper.fingerWidth <= 0) return gripper;
+  const Eigen::Matrix4d toCamera = worldToCamera(view);
+  const PinholeIntrinsics k = effectiveIntrinsics(view);
+  std::vector<double> pixels;
+  for (const Grasp& g : shown) {
+    const double z = (toCamera * g.translation.homogeneous()).z();
+    if (z > view.zNear) pixels.push_back(std::min(k.fx, k.fy) * gripper.fingerWidth / z);
+  }
+  if (pixels.empty()) return gripper;
+  std::nth_element(pixels.begin(), pixels.begin() + pixels.size() / 2, pixels.end());
+  const double factor = std::max(1.0, minPixels / pixels[pixels.size() / 2]);
+  DrawingGripper thick = gripper;
+  thick.fingerWidth *= factor;
+  thick.height *= factor;
+  return thick;
 }
 
 }  // namespace graspscope

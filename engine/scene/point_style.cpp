@@ -47,6 +47,7 @@ ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle
     legend.title = style.field;
     legend.colormap = out.style.colormap;
     legend.range = out.range;
+    legend.muted = style.muted;
 
     if (out.field->categorical) {
       std::set<int> ids;

@@ -24,12 +24,28 @@ struct PointStyle {
   std::optional<ValueRange> range;  ///< Fixed range; automatic (data min–max) when empty.
   float pointSize = 2.f;            ///< Sprite diameter in pixels.
   Rgb8 uniformColor{200, 200, 200};
+  /// 0..1: every colour pushed towards light grey (mutedColor), so that grippers coloured by
+  /// verdict stand out from the points under them. The legend shows the muted colours too.
+  float muted = 0.f;
+};
+
+/// Where a picture's legends go: side by side from the bottom-left corner, or stacked down the
+/// right edge from the top (a report frames its scene left of that column).
+enum class LegendPlacement { BottomRow, RightColumn };
+
+/// A rectangle in pixels, x right and y down from the top-left corner of the picture.
+struct PixelRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool overlaps(const PixelRect& o) const {
+    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
 };
 
 /// What a picture shows besides the geometry.
 struct PictureStyle {
   PointStyle points;
   bool legend = true;  ///< Colour bar whenever points are coloured by a field.
+  LegendPlacement legendPlacement = LegendPlacement::BottomRow;
   Eigen::Vector3f background{0.11f, 0.11f, 0.13f};
 };
 
@@ -46,6 +62,7 @@ struct LegendSpec {
   /// Extra named colours shown under the bar ("collides" grippers, ...).
   std::vector<std::pair<std::string, Eigen::Vector3f>> swatches;
   std::vector<std::string> categoryNames;  ///< Shown instead of the ids when one per id.
+  float muted = 0.f;  ///< The points' PointStyle::muted: swatches and bar drawn the same way.
 };
 
 /// A style checked against a cloud: the field exists, the range is known.

@@ -4,14 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "engine/color/colormap.h"
 #include "engine/eval/verdict_category.h"
+#include "engine/grasp/gripper.h"
+#include "engine/scene/point_style.h"
 #include "io/atomic_file.h"
 #include "io/eval_dataset.h"
 #include "io/eval_results.h"
 #include "io/eval_run.h"
+#include "io/grasp_files.h"
+#include "io/view_spec_json.h"
 #include "tests/eval/eval_test_dataset.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/image_compare.h"
@@ -58,7 +63,8 @@ Evaluated evaluateRandom(const std::string& name) {
 
 TEST(RenderVerdicts, GrippersTakeTheColoursOfTheirVerdicts) {
   const auto& d = test::evalTestDataset();
-  const Evaluated e = evaluateRandom(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const Evaluated e =
+      evaluateRandom(::testing::UnitTest::GetInstance()->current_test_info()->name());
   const std::vector<GraspEvalVerdict> verdicts = io::readVerdicts(e.verdicts);
   std::set<int> expected;
   for (const auto& v : verdicts)
@@ -87,7 +93,8 @@ TEST(RenderVerdicts, GrippersTakeTheColoursOfTheirVerdicts) {
 
 TEST(RenderVerdicts, RefusesVerdictsOfOtherGraspsAndUnknownFilters) {
   const auto& d = test::evalTestDataset();
-  const Evaluated e = evaluateRandom(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const Evaluated e =
+      evaluateRandom(::testing::UnitTest::GetInstance()->current_test_info()->name());
   const fs::path out = test::freshOutputDir("render_verdicts_bad") / "v.png";
   const std::string gt = io::dumpPath(d.gtDump, 0, "kinect", 0);  // another row count
   auto r = runCli({"render", d.root, "--grasps", gt, "--verdicts", e.verdicts, "-o", out.string()});
@@ -125,6 +132,73 @@ TEST(Report, WritesPicturesPageAndResults) {
   ASSERT_EQ(run.scenes.size(), 1u);
   EXPECT_EQ(run.scenes[0].frames.size(), 2u);
   EXPECT_TRUE(fs::exists(io::verdictPath((dir / "verdicts").string(), 0, "kinect", 1)));
+}
+
+PixelRect rectFrom(const nlohmann::json& a) {
+  return {a[0].get<float>(), a[1].get<float>(), a[2].get<float>(), a[3].get<float>()};
+}
+
+TEST(Report, FramesEveryEvaluatedGripperWholeWithTheLegendsBesideThem) {
+  const auto& d = test::evalTestDataset();
+  const fs::path dir = test::freshOutputDir("report_framing") / "report";
+  const auto r = runCli({"report", d.root, "--dump", d.randomDump, "-o", dir.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (int f = 0; f < d.frames; ++f) {
+    const std::string stem = (dir / ("frames/scene_0000_kinect_000" + std::to_string(f))).string();
+    const auto bytes = io::readFileBytes(stem + ".json");
+    const nlohmann::json layout = nlohmann::json::parse(bytes.begin(), bytes.end());
+    const ViewSpec view = io::viewSpecFromJson(layout["view"].dump(), stem + ".json");
+    EXPECT_EQ(view.width, 640);
+    const PixelRect area = rectFrom(layout["scene_area"]);
+    std::vector<PixelRect> legends;
+    for (const auto& l : layout["legends"])
+      legends.push_back(rectFrom(l));
+    ASSERT_EQ(legends.size(), 2u);  // graspness and the verdicts
+
+    // Every evaluated grasp's gripper projects inside the picture, left of the legends.
+    const GraspGroup grasps = io::readGraspGroup(io::dumpPath(d.randomDump, 0, "kinect", f));
+    const auto verdicts =
+        io::readVerdicts(io::verdictPath((dir / "verdicts").string(), 0, "kinect", f));
+    ASSERT_EQ(verdicts.size(), grasps.size());
+    PixelRect box{1e9f, 1e9f, -1e9f, -1e9f};
+    std::size_t evaluated = 0;
+    for (std::size_t i = 0; i < grasps.size(); ++i) {
+      if (verdicts[i].stage != EvalStage::Evaluated) continue;
+      ++evaluated;
+      for (const auto& v : gripperMesh(grasps[i], io::defaultGripperSpec().drawing).vertices) {
+        const auto px = projectToPixel(view, v);
+        ASSERT_TRUE(px);
+        box = {std::min(box.x0, float(px->x())), std::min(box.y0, float(px->y())),
+               std::max(box.x1, float(px->x())), std::max(box.y1, float(px->y()))};
+      }
+    }
+    ASSERT_GT(evaluated, 10u);
+    EXPECT_GE(box.x0, area.x0);
+    EXPECT_GE(box.y0, area.y0);
+    EXPECT_LE(box.x1, area.x1);
+    EXPECT_LE(box.y1, area.y1);
+    EXPECT_GE(box.y0, 0.f);
+    EXPECT_LE(box.y1, 360.f);
+    for (const PixelRect& l : legends) {
+      EXPECT_FALSE(l.overlaps(box)) << "legend over the grippers in frame " << f;
+      EXPECT_LE(l.x1, 640.f);
+      EXPECT_GE(l.y0, 0.f);
+      EXPECT_LE(l.y1, 360.f);
+    }
+    // Framed, not a thumbnail: the grippers span most of the scene area on one axis.
+    EXPECT_TRUE(box.x1 - box.x0 > 0.6f * (area.x1 - area.x0) ||
+                box.y1 - box.y0 > 0.6f * (area.y1 - area.y0));
+
+    // The points under the verdict colours are muted: no viridis-purple table is left.
+    const ImageRgba8 image = test::readPngRgba(stem + ".png");
+    const Rgb8 purple = toRgb8(colormap(ColormapId::Viridis).sample(0.f));
+    std::size_t purpleLike = 0;
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
+      purpleLike += std::abs(image.pixels[i] - purple.r) < 16 &&
+                    std::abs(image.pixels[i + 1] - purple.g) < 16 &&
+                    std::abs(image.pixels[i + 2] - purple.b) < 16;
+    EXPECT_LT(purpleLike, image.pixels.size() / 4 / 1000) << "frame " << f;
+  }
 }
 
 TEST(Report, RefusesABadWidthBeforeWriting) {

@@ -30,6 +30,7 @@ struct PointDraw {
   float pointSize = 2.f;
   bool round = true;
   Eigen::Vector3f uniformColor{0.8f, 0.8f, 0.8f};
+  float muted = 0.f;  ///< 0..1: colours pushed towards light grey (mutedColor)
 };
 
 /// One instanced draw of grippers. The template holds 9 floats per vertex (base, perWidth,

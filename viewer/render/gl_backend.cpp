@@ -109,6 +109,7 @@ class GlBackend final : public Backend {
                 d.uniformColor.z());
     glUniform3f(points_->uniform("u_nan_color"), 0.5f, 0.5f, 0.5f);
     glUniform1i(points_->uniform("u_round"), d.round ? 1 : 0);
+    glUniform1f(points_->uniform("u_muted"), d.muted);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, colormapTexture(d.colormap));
     glUniform1i(points_->uniform("u_colormap"), 0);

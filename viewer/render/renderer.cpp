@@ -168,6 +168,7 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
   d.pointSize = s.pointSize;
   d.colormap = s.colormap;
   d.range = resolved.range;
+  d.muted = s.muted;
   switch (s.source) {
     case ColorSource::Rgb:
       d.mode = PointColorMode::Rgb;

@@ -72,55 +72,135 @@ void OverlayPainter::endFrame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-void OverlayPainter::drawLegends(const std::vector<LegendSpec>& legends, int width, int height) {
-  if (legends.empty()) return;
+std::vector<PixelRect> OverlayPainter::layoutLegends(const std::vector<LegendSpec>& legends,
+                                                     int width, int height,
+                                                     LegendPlacement placement) {
+  if (legends.empty()) return {};
   ImGuiContext* previous = ImGui::GetCurrentContext();
   beginFrame(width, height);
-  const float pad = 8.f * static_cast<float>(fontScale_);
-  float x = pad;
-  for (const auto& legend : legends)
-    x += drawOne(legend, x, static_cast<float>(height) - pad, width) + pad;
-  endFrame();
+  std::vector<PixelRect> rects = place(legends, width, height, placement);
+  ImGui::EndFrame();
   ImGui::SetCurrentContext(previous);
+  return rects;
 }
 
-float OverlayPainter::drawOne(const LegendSpec& legend, float x, float bottom, int width) {
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
-  const float s = static_cast<float>(fontScale_);
-  const float pad = 8.f * s, fontSize = ImGui::GetFontSize(), row = fontSize + 4.f * s,
-              swatch = fontSize;
-  const ImU32 text = IM_COL32(235, 235, 235, 255), panel = IM_COL32(20, 20, 24, 200);
-  const Colormap& map = colormap(legend.colormap);
+std::vector<PixelRect> OverlayPainter::drawLegends(const std::vector<LegendSpec>& legends,
+                                                   int width, int height,
+                                                   LegendPlacement placement) {
+  if (legends.empty()) return {};
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  beginFrame(width, height);
+  std::vector<PixelRect> rects = place(legends, width, height, placement);
+  for (std::size_t i = 0; i < legends.size(); ++i)
+    drawOne(legends[i], rects[i], width);
+  endFrame();
+  ImGui::SetCurrentContext(previous);
+  return rects;
+}
+
+std::vector<PixelRect> OverlayPainter::place(const std::vector<LegendSpec>& legends, int width,
+                                             int height, LegendPlacement placement) {
+  const float pad = 8.f * static_cast<float>(fontScale_);
+  std::vector<PixelRect> rects;
+  std::vector<ImVec2> sizes;
+  float columnW = 0;  // a column's panels share one width: a tidy edge on both sides
+  for (const auto& legend : legends) {
+    sizes.push_back(panelSize(legend, width));
+    columnW = std::max(columnW, sizes.back().x);
+  }
+  float x = pad, y = pad;
+  for (const ImVec2& size : sizes) {
+    if (placement == LegendPlacement::RightColumn) {
+      const float x1 = static_cast<float>(width) - pad;
+      rects.push_back({x1 - columnW, y, x1, y + size.y});
+      y += size.y + pad;
+    } else {
+      const float y1 = static_cast<float>(height) - pad;
+      rects.push_back({x, y1 - size.y, x + size.x, y1});
+      x += size.x + pad;
+    }
+  }
+  return rects;
+}
+
+namespace {
+
+// Sizes shared by measuring and drawing, so a measured panel is the drawn one.
+struct LegendMetrics {
+  float s, pad, fontSize, row, swatch, barW, barH, arrow;
+  LegendMetrics(int fontScale, int width) {
+    s = static_cast<float>(fontScale);
+    pad = 8.f * s;
+    fontSize = ImGui::GetFontSize();
+    row = fontSize + 4.f * s;
+    swatch = fontSize;
+    barW = std::clamp(0.3f * static_cast<float>(width), 100.f * s, 260.f * s);
+    barH = 10.f * s;
+    arrow = barH * 0.8f;  // length of the "values beyond the range" arrow ends
+  }
+};
+
+std::string categoryLabel(const LegendSpec& legend, std::size_t i) {
+  return legend.categoryNames.size() == legend.categories.size()
+             ? legend.categoryNames[i]
+             : std::to_string(legend.categories[i]);
+}
+
+constexpr std::size_t kMaxCategoryRows = 16;
+
+}  // namespace
+
+ImVec2 OverlayPainter::panelSize(const LegendSpec& legend, int width) const {
+  const LegendMetrics m(fontScale_, width);
   float swatchW = 0;
   for (const auto& [label, colour] : legend.swatches)
-    swatchW = std::max(swatchW, swatch + pad / 2 + ImGui::CalcTextSize(label.c_str()).x);
-  const float swatchH = row * static_cast<float>(legend.swatches.size());
+    swatchW = std::max(swatchW, m.swatch + m.pad / 2 + ImGui::CalcTextSize(label.c_str()).x);
+  const float swatchH = m.row * static_cast<float>(legend.swatches.size());
+  const float titleW = ImGui::CalcTextSize(legend.title.c_str()).x;
+  if (legend.categories.empty())
+    return ImVec2(std::max({m.barW + 2 * m.arrow, swatchW, titleW}) + 2 * m.pad,
+                  m.fontSize * 2 + m.barH + 2 * m.pad + m.pad / 4 + swatchH);
+  const std::size_t shown = std::min(legend.categories.size(), kMaxCategoryRows);
+  float textW = std::max(titleW, swatchW);
+  for (std::size_t i = 0; i < shown; ++i)
+    textW = std::max(
+        textW, m.swatch + m.pad / 2 + ImGui::CalcTextSize(categoryLabel(legend, i).c_str()).x);
+  const bool more = legend.categories.size() > shown;
+  return ImVec2(textW + 2 * m.pad,
+                m.pad + m.row * static_cast<float>(shown + 1 + (more ? 1 : 0)) + swatchH);
+}
+
+void OverlayPainter::drawOne(const LegendSpec& legend, const PixelRect& rect, int width) {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const LegendMetrics m(fontScale_, width);
+  const float s = m.s, pad = m.pad, fontSize = m.fontSize, row = m.row, swatch = m.swatch;
+  const ImU32 text = IM_COL32(235, 235, 235, 255), panel = IM_COL32(20, 20, 24, 200);
+  const Colormap& map = colormap(legend.colormap);
+  // The legend shows the colours the points are drawn in, muted ones included.
+  const auto shade = [&](const Eigen::Vector3f& c) {
+    return toImColor(legend.muted > 0 ? mutedColor(c, legend.muted) : c);
+  };
+  const ImVec2 p0(rect.x0, rect.y0);
+  const float bottom = rect.y1;
+  dl->AddRectFilled(p0, ImVec2(rect.x1, bottom), panel, 4.f * s);
+  dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2), text, legend.title.c_str());
 
   if (legend.categories.empty()) {
-    const float barW = std::clamp(0.3f * static_cast<float>(width), 100.f * s, 260.f * s),
-                barH = 10.f * s;
-    const float arrow = barH * 0.8f;  // length of the "values beyond the range" arrow ends
-    const float panelW = std::max(barW + 2 * arrow, swatchW) + 2 * pad;
-    const float panelH = fontSize * 2 + barH + 2 * pad + pad / 4 + swatchH;
-    const ImVec2 p0(x, bottom - panelH);
-    dl->AddRectFilled(p0, ImVec2(p0.x + panelW, bottom), panel, 4.f * s);
-    dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2), text, legend.title.c_str());
+    const float barW = m.barW, barH = m.barH, arrow = m.arrow;
     const float barY = p0.y + pad / 2 + fontSize + pad / 2, barX = p0.x + pad + arrow;
     const int segments = 64;
     for (int i = 0; i < segments; ++i) {
       const float a = static_cast<float>(i) / segments, b = static_cast<float>(i + 1) / segments;
       dl->AddRectFilledMultiColor(ImVec2(barX + a * barW, barY),
-                                  ImVec2(barX + b * barW, barY + barH), toImColor(map.sample(a)),
-                                  toImColor(map.sample(b)), toImColor(map.sample(b)),
-                                  toImColor(map.sample(a)));
+                                  ImVec2(barX + b * barW, barY + barH), shade(map.sample(a)),
+                                  shade(map.sample(b)), shade(map.sample(b)), shade(map.sample(a)));
     }
     if (legend.clippedLow)
       dl->AddTriangleFilled(ImVec2(barX, barY), ImVec2(barX, barY + barH),
-                            ImVec2(barX - arrow, barY + barH / 2), toImColor(map.sample(0.f)));
+                            ImVec2(barX - arrow, barY + barH / 2), shade(map.sample(0.f)));
     if (legend.clippedHigh)
       dl->AddTriangleFilled(ImVec2(barX + barW, barY), ImVec2(barX + barW, barY + barH),
-                            ImVec2(barX + barW + arrow, barY + barH / 2),
-                            toImColor(map.sample(1.f)));
+                            ImVec2(barX + barW + arrow, barY + barH / 2), shade(map.sample(1.f)));
     const float labelY = barY + barH + pad / 4;
     const std::string lo = formatValue(legend.range.min), hi = formatValue(legend.range.max),
                       mid = formatValue(0.5f * (legend.range.min + legend.range.max));
@@ -135,28 +215,16 @@ float OverlayPainter::drawOne(const LegendSpec& legend, float x, float bottom, i
       dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text, label.c_str());
       y += row;
     }
-    return panelW;
+    return;
   }
 
-  const std::size_t shown = std::min<std::size_t>(legend.categories.size(), 16);
-  float textW = std::max(ImGui::CalcTextSize(legend.title.c_str()).x, swatchW);
-  const bool named = legend.categoryNames.size() == legend.categories.size();
-  const auto name = [&](std::size_t i) {
-    return named ? legend.categoryNames[i] : std::to_string(legend.categories[i]);
-  };
-  for (std::size_t i = 0; i < shown; ++i)
-    textW = std::max(textW, swatch + pad / 2 + ImGui::CalcTextSize(name(i).c_str()).x);
+  const std::size_t shown = std::min(legend.categories.size(), kMaxCategoryRows);
   const bool more = legend.categories.size() > shown;
-  const float panelW = textW + 2 * pad;
-  const float panelH = pad + row * static_cast<float>(shown + 1 + (more ? 1 : 0)) + swatchH;
-  const ImVec2 p0(x, bottom - panelH);
-  dl->AddRectFilled(p0, ImVec2(p0.x + panelW, bottom), panel, 4.f * s);
-  dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2), text, legend.title.c_str());
   float y = p0.y + pad / 2 + row;
   for (std::size_t i = 0; i < shown; ++i, y += row) {
     dl->AddRectFilled(ImVec2(p0.x + pad, y), ImVec2(p0.x + pad + swatch, y + swatch),
-                      toImColor(map.category(legend.categories[i])));
-    dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text, name(i).c_str());
+                      shade(map.category(legend.categories[i])));
+    dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text, categoryLabel(legend, i).c_str());
   }
   if (more) {
     const std::string rest = "+" + std::to_string(legend.categories.size() - shown) + " more";
@@ -169,7 +237,6 @@ float OverlayPainter::drawOne(const LegendSpec& legend, float x, float bottom, i
     dl->AddText(ImVec2(p0.x + pad + swatch + pad / 2, y), text, label.c_str());
     y += row;
   }
-  return panelW;
 }
 
 }  // namespace graspscope::ui

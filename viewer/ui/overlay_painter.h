@@ -7,6 +7,7 @@
 #include "engine/scene/point_style.h"
 
 struct ImGuiContext;
+struct ImVec2;
 
 namespace graspscope::ui {
 
@@ -21,9 +22,14 @@ class OverlayPainter {
   OverlayPainter(const OverlayPainter&) = delete;
   OverlayPainter& operator=(const OverlayPainter&) = delete;
 
-  /// Draws the legends side by side from the bottom-left corner of a width×height target.
-  /// Text scales with the image height (1× up to 900 px, 2× up to 1800 px, ...).
-  void drawLegends(const std::vector<LegendSpec>& legends, int width, int height);
+  /// Where drawLegends would put each legend's panel (pixels, y down), without drawing.
+  std::vector<PixelRect> layoutLegends(const std::vector<LegendSpec>& legends, int width,
+                                       int height, LegendPlacement placement);
+  /// Draws the legends side by side from the bottom-left corner of a width×height target, or
+  /// stacked down its right edge. Text scales with the image height (1× up to 900 px, 2× up
+  /// to 1800 px, ...). Returns the panels' rectangles.
+  std::vector<PixelRect> drawLegends(const std::vector<LegendSpec>& legends, int width, int height,
+                                     LegendPlacement placement = LegendPlacement::BottomRow);
   void drawLegend(const LegendSpec& legend, int width, int height) {
     drawLegends({legend}, width, height);
   }
@@ -31,8 +37,12 @@ class OverlayPainter {
  private:
   void beginFrame(int width, int height);
   void endFrame();
-  /// Draws one legend with its bottom-left corner at (x, bottom); returns its width.
-  float drawOne(const LegendSpec& legend, float x, float bottom, int width);
+  std::vector<PixelRect> place(const std::vector<LegendSpec>& legends, int width, int height,
+                               LegendPlacement placement);
+  /// The panel size of one legend (ImGui's font must be current).
+  ImVec2 panelSize(const LegendSpec& legend, int width) const;
+  /// Draws one legend into its panel rectangle.
+  void drawOne(const LegendSpec& legend, const PixelRect& panel, int width);
   ImGuiContext* context_ = nullptr;
   int fontScale_ = 0;
 };

@@ -1,0 +1,66 @@
+// graspscope: app/framed_picture.cpp
+#include "app/framed_picture.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/camera/view_fit.h"
+#include "viewer/picture_renderer.h"
+
+namespace graspscope::app {
+
+std::vector<Eigen::Vector3d> framedContent(const SceneSession& session, const Picture& picture,
+                                           const DrawingGripper& gripper) {
+  std::vector<Eigen::Vector3d> content;
+  const PointCloud& cloud = session.cloud();
+  const std::vector<std::uint8_t> objects = session.foregroundMask();
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (objects[i]) content.push_back(cloud.positions[i].cast<double>());
+  for (const Grasp& g : picture.shownGrasps)
+    for (const auto& v : gripperMesh(g, gripper).vertices)
+      content.push_back(v);
+  return content;
+}
+
+namespace {
+
+// One depth pixel per sprite closes a sensor picture; a zoomed one needs proportionally more.
+float spriteSizeFor(const ViewSpec& view, const SceneSession& session) {
+  const auto& frame = session.input().frame;
+  if (!frame || !view.intrinsics) return 2.f;
+  const double scale = view.intrinsics->fx / frame->intrinsics.fx;
+  return static_cast<float>(std::max(1.0, std::ceil(scale - 1e-6)));
+}
+
+}  // namespace
+
+FramedPicture renderFramedPicture(PictureRenderer& renderer, SceneSession& session,
+                                  PictureComposer& composer, PictureSettings settings,
+                                  const ViewSpec& camera) {
+  const auto compose = [&](const ViewSpec& view) {
+    composer.update(settings, view, true);
+    composer.picture().style.legendPlacement = LegendPlacement::RightColumn;
+    composer.refitGripper(view);
+  };
+  compose(camera);
+  renderer.setCloud(session.cloud());
+  Picture& p = composer.picture();
+  uploadPicture(renderer, p, composer.gripper());
+  const std::vector<PixelRect> legends = renderer.layoutLegends(
+      &p.points, p.style, camera, p.grasps ? &*p.grasps : nullptr, p.overlayStyle());
+  FramedPicture out;
+  out.sceneArea = {0, 0, static_cast<float>(camera.width), static_cast<float>(camera.height)};
+  for (const PixelRect& r : legends)  // the scene ends where the legend column begins
+    out.sceneArea.x1 = std::min(out.sceneArea.x1, r.x0);
+  // The gripper as thickened for the unfitted view is at least as thick as the final one
+  // (zooming in only thins it in metres), so framing with it leaves the drawn grippers inside.
+  const DrawingGripper framing = p.drawnGripper ? *p.drawnGripper : composer.gripper().drawing;
+  out.view = fitViewToContent(camera, framedContent(session, p, framing), out.sceneArea);
+  settings.pointSize = spriteSizeFor(out.view, session);
+  compose(out.view);
+  out.image = renderPicture(renderer, composer.picture(), out.view, composer.gripper());
+  out.legends = renderer.legendRects();
+  return out;
+}
+
+}  // namespace graspscope::app
