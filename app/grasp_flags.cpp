@@ -39,7 +39,8 @@ void GraspFlags::add(CLI::App& verb) {
   verb.add_option("--grasp-colormap", colormap,
                   "Colormap of grasp scores (default graspnet: red good, blue bad)");
   verb.add_option("--grasp-range", range,
-                  "Score range MIN:MAX of the grasp colormap (default 0:1), or auto");
+                  "Score range MIN:MAX of the grasp colormap, e.g. 0:1 like graspnetAPI's figures "
+                  "(default auto: the shown grasps' min to max)");
   verb.add_option("--verdicts", verdicts,
                   "Verdicts of these grasps written by graspscope eval "
                   "(verdicts/scene_XXXX/<camera>/NNNN.npy): colours grasps by verdict");
@@ -62,9 +63,9 @@ GripperSpec GraspFlags::gripper() const {
 GraspStyle GraspFlags::style() const {
   GraspStyle s;
   s.colormap = parseColormap(colormap);
-  if (range == "auto") {
-    s.autoRange = true;
-  } else if (!range.empty()) {
+  if (range.empty() || range == "auto") {
+    s.autoRange = true;  // the scores present, stated in the legend's title
+  } else {
     s.range = parseRange(range, "--grasp-range");
   }
   return s;

@@ -27,7 +27,7 @@ struct PictureSettings {
   std::optional<double> minScore;
   std::string graspColormap = "graspnet";
   std::optional<ValueRange> graspRange;
-  bool graspAutoRange = false;
+  bool graspAutoRange = true;        ///< colour over the shown scores' range unless graspRange
   std::string graspColor = "score";  ///< "score", or "verdict" (needs evaluation verdicts)
   std::string verdictFilter;         ///< VerdictFilter name; empty: "evaluated" with verdicts
 
