@@ -24,12 +24,14 @@ std::vector<Eigen::Vector3d> framedContent(const SceneSession& session, const Pi
 
 namespace {
 
-// One depth pixel per sprite closes a sensor picture; a zoomed one needs proportionally more.
+// One depth pixel per sprite closes only the sensor's own picture: a resampled depth grid
+// leaves a regular pattern of holes at 1 px, and a zoomed one needs proportionally more.
 float spriteSizeFor(const ViewSpec& view, const SceneSession& session) {
   const auto& frame = session.input().frame;
   if (!frame || !view.intrinsics) return 2.f;
   const double scale = view.intrinsics->fx / frame->intrinsics.fx;
-  return static_cast<float>(std::max(1.0, std::ceil(scale - 1e-6)));
+  if (std::abs(scale - 1) < 1e-9) return 1.f;
+  return static_cast<float>(std::max(2.0, std::ceil(scale - 1e-6)));
 }
 
 }  // namespace

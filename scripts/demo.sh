@@ -46,6 +46,17 @@ if [[ -d $REAL ]]; then
   if [[ -f $LABEL ]]; then
     $GS -q render "$REAL" --label "$LABEL" --view sensor --color label -o "$OUT/real_sensor_label.png"
   fi
+  # Grasps on the real frame, framed on the objects and grippers: the shared collision
+  # fixture's grasps with graspnet-baseline's collision verdict (collided ones in yellow), and
+  # GSNet's own detections with the shipped model (trained on synthetic scenes only).
+  FIX=../shared/data/fixtures/collision_grasps_1024.npy
+  if [[ -f $FIX ]]; then
+    $GS -q render "$REAL" --view fit --color rgb --grasps "$FIX" --show-collided --nms --top 50 \
+      -o "$OUT/real_collision_verdicts.png"
+  fi
+  $GS -q detect "$REAL" --collision -o "$OUT/real_gsnet_bundle.npz" --grasps "$OUT/real_gsnet_grasps.npy"
+  $GS -q render "$REAL" --view fit --color rgb --grasps "$OUT/real_gsnet_grasps.npy" --nms --top 50 \
+    -o "$OUT/real_gsnet_grasps.png"
 else
   echo "demo: no real frame at $REAL (../shared is not beside the checkout); rendered the built-in scene only"
 fi

@@ -7,6 +7,7 @@
 #include "io/npz.h"
 #include "io/png_io.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/image_compare.h"
 #include "tests/support/scene_grasps.h"
 #include "tests/support/test_paths.h"
 
@@ -34,8 +35,8 @@ TEST(GraspCli, NmsVerbReproducesTheReference) {
   ASSERT_EQ(loose.exitCode, 0) << loose.output;
   EXPECT_LT(io::readGraspGroup((dir / "l.npy").string()).size(), 1238u);
   // Tied scores: grasp_nms's own output, rows and order (a stable sort would keep 1,529).
-  const auto ties = runCli({"nms", (test::fixturesDir() / "nms_ties_input_4000.npy").string(),
-                            "-o", (dir / "t.npy").string()});
+  const auto ties = runCli({"nms", (test::fixturesDir() / "nms_ties_input_4000.npy").string(), "-o",
+                            (dir / "t.npy").string()});
   ASSERT_EQ(ties.exitCode, 0) << ties.output;
   const io::NpyArray gotTies = io::readNpy((dir / "t.npy").string());
   const io::NpyArray wantTies = io::readNpy((test::fixturesDir() / "nms_ties_output.npy").string());
@@ -77,6 +78,42 @@ TEST(GraspCli, RenderDrawsTheTopGraspsAfterNmsAndCollision) {
   EXPECT_NE(filtered.output.find("2 drawn"), std::string::npos) << filtered.output;
   EXPECT_NE(io::readFileBytes((dir / "a.png").string()),
             io::readFileBytes((dir / "b.png").string()));
+}
+
+TEST(GraspCli, TheRealFrameGetsAFramedPictureOfTheCollisionFixturesVerdicts) {
+  // The demo's real-frame grasp picture: the shared collision fixture's grasps on the real
+  // Kinect frame, collided ones kept in the flagged colour, framed as report pictures are.
+  GRASPSCOPE_REQUIRE_REAL_FRAME();
+  GRASPSCOPE_REQUIRE_FIXTURES();
+  const fs::path dir = test::freshOutputDir("cli_real_collision_picture");
+  const std::string png = (dir / "real.png").string(), view = (dir / "v.json").string();
+  const auto r =
+      runCli({"render", test::realFrameDir().string(), "--view", "fit", "--grasps",
+              (test::fixturesDir() / "collision_grasps_1024.npy").string(), "--show-collided",
+              "--nms", "--top", "50", "--save-view", view, "-o", png});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("50 drawn"), std::string::npos) << r.output;
+  const ImageRgba8 image = test::readPngRgba(png);
+  EXPECT_EQ(image.width, 1280);
+  std::size_t flagged = 0, legendSwatch = 0;
+  int top = image.height, bottom = -1;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb8 c = image.rgb(x, y);
+      if (!(c.r > 150 && c.g > 110 && c.b < 60 && c.r > c.g)) continue;  // "collides" yellow
+      ++flagged;
+      top = std::min(top, y);
+      bottom = std::max(bottom, y);
+      legendSwatch += x >= 980 && y < 90;  // in the legend column at the top right
+    }
+  EXPECT_GT(flagged, 2000u);     // thick enough to read at 1280x720
+  EXPECT_GT(legendSwatch, 50u);  // the legend names the yellow: "collides"
+  // Framed: the grippers span the picture's height (4 % margins), none cut at the edges.
+  EXPECT_GT(bottom - top, 0.85 * image.height);
+  EXPECT_GT(top, 0);
+  EXPECT_LT(bottom, image.height - 1);
+  const auto saved = io::readFileBytes(view);
+  EXPECT_NE(std::string(saved.begin(), saved.end()).find("intrinsics"), std::string::npos);
 }
 
 TEST(GraspCli, BadGraspFilesAreRefusedClearly) {
