@@ -8,6 +8,7 @@
 #include "engine/core/log.h"
 #include "engine/geometry/kd_tree.h"
 #include "io/annotation/annotation_sidecar.h"
+#include "io/eval_dataset.h"
 #include "io/eval_results.h"
 
 #include "io/grasp_files.h"
@@ -72,25 +73,7 @@ void SceneSession::load() {
     if (bundle_->objectness.size() == input_.cloud.size())
       input_.cloud.setField({"objectness", bundle_->objectness, false});
   }
-  grasps_.clear();
-  if (!options_.grasps.empty()) {
-    grasps_ = io::readGraspGroup(options_.grasps);
-  } else if (bundle_ && !bundle_->grasps.empty()) {
-    grasps_ = bundle_->grasps;
-  }
-  verdicts_.clear();
-  if (!options_.verdicts.empty()) {
-    if (grasps_.empty())
-      throw Error(options_.verdicts,
-                  "verdicts need the grasps they judge (--grasps DUMP.npy, the file that was "
-                  "evaluated)");
-    verdicts_ = io::readVerdicts(options_.verdicts);
-    if (verdicts_.size() != grasps_.size())
-      throw Error(options_.verdicts, "holds " + std::to_string(verdicts_.size()) +
-                                         " verdicts but " + options_.grasps + " has " +
-                                         std::to_string(grasps_.size()) +
-                                         " grasps (verdicts of another frame or dump?)");
-  }
+  loadGrasps();
   if (input_.cloud.field("graspness") && input_.cloud.field("graspness_pred")) ensureField("error");
   // Painted labels show as a field, so `render --color annotation` draws what the window did.
   const std::string sidecar = annotationPath();
@@ -107,6 +90,66 @@ void SceneSession::load() {
     setAnnotationField(labels);
   }
   ++generation_;
+}
+
+std::string SceneSession::frameFile(const std::string& option, const char* what) {
+  const auto& in = options_.input;
+  if (fs::is_directory(option)) {
+    if (!dataset_)
+      throw Error(option, std::string("is a folder: ") + what +
+                              " folders (scene_XXXX/<camera>/NNNN.npy) need a dataset root input");
+    const std::string file = io::dumpPath(option, in.scene, in.camera, in.frame);
+    if (fs::exists(file)) return file;
+    graspsNotice_ = std::string("no ") + what + " for this frame: " + file + " does not exist";
+    return "";
+  }
+  // A single file belongs to the frame it was opened with; another frame never shows it.
+  if (!dataset_ || sameFrame(graspsFrame_)) return option;
+  graspsNotice_ = std::string(what) + " of " + option + " belong to frame " +
+                  std::to_string(graspsFrame_.frame) + " (" + graspsFrame_.camera +
+                  "): not shown on frame " + std::to_string(in.frame) + " (" + in.camera +
+                  "); pass a dump folder to follow the frame";
+  return "";
+}
+
+bool SceneSession::sameFrame(const FrameRef& f) const {
+  const auto& in = options_.input;
+  return f == FrameRef{in.scene, in.frame, in.camera};
+}
+
+void SceneSession::loadGrasps() {
+  grasps_.clear();
+  verdicts_.clear();
+  graspsNotice_.clear();
+  const auto& in = options_.input;
+  if (framesLoaded_ == 0) graspsFrame_ = FrameRef{in.scene, in.frame, in.camera};
+  std::string graspFile;
+  if (!options_.grasps.empty()) {
+    graspFile = frameFile(options_.grasps, "grasps");
+    if (graspFile.empty()) return;
+    grasps_ =
+        fs::is_directory(options_.grasps) ? io::readDump(graspFile) : io::readGraspGroup(graspFile);
+  } else if (bundle_ && !bundle_->grasps.empty()) {
+    grasps_ = bundle_->grasps;
+  }
+  if (options_.verdicts.empty()) return;
+  if (grasps_.empty()) {
+    if (options_.grasps.empty() || !fs::is_directory(options_.grasps))
+      throw Error(options_.verdicts,
+                  "verdicts need the grasps they judge (--grasps DUMP.npy, the file that was "
+                  "evaluated)");
+    return;  // an empty dump file: nothing to judge
+  }
+  const std::string verdictFile = frameFile(options_.verdicts, "verdicts");
+  if (verdictFile.empty()) {  // grasps coloured by verdicts they lack would mislead: show none
+    grasps_.clear();
+    return;
+  }
+  verdicts_ = io::readVerdicts(verdictFile);
+  if (verdicts_.size() != grasps_.size())
+    throw Error(verdictFile, "holds " + std::to_string(verdicts_.size()) + " verdicts but " +
+                                 graspFile + " has " + std::to_string(grasps_.size()) +
+                                 " grasps (verdicts of another frame or dump?)");
 }
 
 std::string SceneSession::annotationPath() const {

@@ -12,6 +12,7 @@
 #include "engine/eval/grasp_evaluation.h"
 
 #include "engine/grasp/grasp.h"
+#include "engine/scene/view_state.h"
 #include "io/input.h"
 #include "io/prediction_bundle.h"
 
@@ -23,8 +24,11 @@ struct SessionOptions {
   std::string model;   ///< --model M.pt: predict the bundle with GSNet on every frame loaded
 
   int bundleBatch = 0;
-  std::string grasps;    ///< --grasps G.npy
-  std::string verdicts;  ///< --verdicts V.npy: graspscope eval's verdicts of those grasps
+  /// --grasps G.npy (belongs to the first frame shown), or a dump folder in graspscope eval's
+  /// layout (scene_XXXX/<camera>/NNNN.npy) whose file follows the frame shown.
+  std::string grasps;
+  /// --verdicts V.npy or a verdicts folder in the same layout: eval's verdicts of those grasps.
+  std::string verdicts;
   bool groundTruthGraspness = false;
   std::string annotations;  ///< --annotations FILE.json (for the first frame shown)
 };
@@ -51,6 +55,9 @@ class SceneSession {
   const GraspGroup& grasps() const { return grasps_; }
   /// One evaluation verdict per grasp (empty without --verdicts).
   const std::vector<GraspEvalVerdict>& verdicts() const { return verdicts_; }
+  /// Why no grasps are shown although --grasps was given (another frame's file, a frame the
+  /// dump folder lacks); empty when they are shown.
+  const std::string& graspsNotice() const { return graspsNotice_; }
   const SessionOptions& options() const { return options_; }
   /// Grows whenever the cloud is replaced (another frame, ground truth loaded), so a window
   /// knows to upload it again.
@@ -74,11 +81,17 @@ class SceneSession {
 
  private:
   void load();
+  void loadGrasps();
+  /// The file of a --grasps/--verdicts option for the frame shown, or "" (graspsNotice_ says why).
+  std::string frameFile(const std::string& option, const char* what);
+  bool sameFrame(const FrameRef& frame) const;
   SessionOptions options_;
   io::LoadedInput input_;
   std::optional<io::PredictionBundle> bundle_;
   GraspGroup grasps_;
   std::vector<GraspEvalVerdict> verdicts_;
+  std::string graspsNotice_;
+  FrameRef graspsFrame_;  ///< the frame a single --grasps file belongs to
   bool dataset_ = false;
   std::uint64_t generation_ = 0;
   int framesLoaded_ = 0;

@@ -21,7 +21,7 @@ struct ViewOptions {
   PictureFlags picture;
   std::string view, replay;
   int width = 1280, height = 720;
-  bool zUp = false, hidden = false, stats = false;
+  bool zUp = false, hidden = false, stats = false, noNms = false;
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -43,6 +43,9 @@ void runView(const ViewOptions& o, const CLI::App& verb) {
   ViewerOptions vo;
   if (!o.view.empty()) vo.view = io::readViewState(o.view);
   vo.settings = o.picture.settings(verb, vo.view);
+  // The window opens on the README's overlay: NMS on, so the top-50 list holds 50 distinct
+  // grasps and not 50 copies of one. A saved view keeps its own choice; --no-nms turns it off.
+  if (!verb.count("--nms") && !(vo.view && vo.view->display.nms)) vo.settings.nms = !o.noNms;
   vo.session = o.picture.session(o.input, verb, vo.view, vo.settings);
   vo.width = o.width;
   vo.height = o.height;
@@ -98,6 +101,9 @@ void addViewVerb(CLI::App& root) {
   verb->add_option("--replay", o->replay,
                    "Play a replay JSON of mouse, key and panel actions (see io/replay_script.h), "
                    "e.g. for tests");
+  verb->add_flag("--no-nms", o->noNms,
+                 "Open with grasp NMS off (the window applies it by default, as the README's "
+                 "overlay does)");
   verb->add_flag("--hidden", o->hidden, "Do not show the window (replays and benchmarks)");
   verb->add_flag("--stats", o->stats,
                  "Redraw continuously and print frame-time statistics on exit");

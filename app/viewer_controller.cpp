@@ -40,13 +40,16 @@ ViewerController::ViewerController(ViewerOptions options) : options_(std::move(o
   } else if (session_->input().frame) {
     sensorCamera();
   } else {
-    resetCamera();
+    orbitCamera();
   }
   camera_ = camera_.resize(options_.width, options_.height);
+  openingCamera_ = camera_;
+  openedInSensorView_ = sensorView();
   replay_.assign(options_.replay.begin(), options_.replay.end());
   model_.title = options_.session.input.input;
   loadAnnotations();
   recompose();
+  if (!session_->graspsNotice().empty()) model_.status = session_->graspsNotice();
 }
 
 ViewerController::~ViewerController() {
@@ -64,6 +67,12 @@ void ViewerController::update() {
   carryOutRequests();
   if (!(model_.settings == composed_)) recompose();
   composer_->followView(view());
+  // Level of detail while the camera moves: the frame after it stops (and every screenshot)
+  // draws every point again.
+  const bool moving = previousView_ && !(*previousView_ == view());
+  previousView_ = view();
+  const std::size_t budget = options_.interactivePointBudget, n = session_->cloud().size();
+  pointStride_ = moving && budget > 0 && n > budget && !screenshot_ ? (n + budget - 1) / budget : 1;
   model_.cameraRotation = camera_.orientation.toRotationMatrix();
   model_.viewWidth = camera_.width;
   model_.viewHeight = camera_.height;
@@ -97,6 +106,7 @@ void ViewerController::draw(PictureRenderer& renderer) {
   }
   uploadPicture(renderer, picture(), options_.gripper, &pending_);
   pending_ = {};
+  renderer.renderer().setPointStride(pointStride_);
   drawPicture(renderer, picture(), view());
 }
 
@@ -153,10 +163,38 @@ void ViewerController::sensorCamera() {
   camera_ = CameraController::sensor(frame->intrinsics, worldUp(), pivot).resize(w, h);
 }
 
-void ViewerController::resetCamera() {
+void ViewerController::orbitCamera() {
   CameraController c = camera_;
   c.worldUp = worldUp();
   camera_ = c.reset(session_->sceneBox());
+}
+
+void ViewerController::restoreOpeningView() {
+  if (openedInSensorView_ && session_->input().frame) {
+    sensorCamera();  // this frame's own sensor (the camera may have been switched since)
+    return;
+  }
+  CameraController c = openingCamera_.resize(camera_.width, camera_.height);
+  c.worldUp = worldUp();
+  camera_ = c;
+}
+
+void ViewerController::zoom(double steps, const Eigen::Vector2d& pixel) {
+  const OrientedBox box = session_->sceneBox();
+  const double radius = std::max(1e-3, double(box.radius()));
+  const ViewSpec v = view();
+  const double tanHalfFov =
+      v.intrinsics ? 0.5 * v.height / v.intrinsics->fy : std::tan(0.5 * v.fovYDeg * M_PI / 180);
+  // Far limit: the scene's sphere still spans a third of the picture's height; never closer
+  // than the opening view, which must stay reachable.
+  const double far =
+      std::max(3.0 * radius / std::max(tanHalfFov, 1e-3), openingCamera_.distance * 1.05);
+  const double near = 0.01 * radius;
+  const double wanted = camera_.distance * std::pow(kZoomFactorPerStep, steps);
+  const double reached =
+      std::clamp(wanted, std::min(near, camera_.distance), std::max(far, camera_.distance));
+  const double allowed = std::log(reached / camera_.distance) / std::log(kZoomFactorPerStep);
+  if (std::abs(allowed) > 1e-9) camera_ = camera_.zoomToCursor(allowed, pixel);
 }
 
 ViewState ViewerController::viewState() const {
@@ -225,7 +263,11 @@ void ViewerController::handle(const InputEvent& e) {
       }
       break;
     case K::Scroll:
-      camera_ = camera_.zoomToCursor(e.scrollSteps, e.pixel);
+      zoom(e.scrollSteps, e.pixel);
+      break;
+    case K::Leave:
+      model_.hover.reset();
+      model_.cursor.reset();
       break;
     case K::Key:
       key(e.key);
@@ -290,7 +332,7 @@ void ViewerController::key(ViewerKey k) {
       model_.requests.frame = session_->frame() - 1;
       break;
     case ViewerKey::ResetCamera:
-      resetCamera();
+      restoreOpeningView();
       break;
     case ViewerKey::SensorView:
       sensorCamera();

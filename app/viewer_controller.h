@@ -26,6 +26,9 @@ struct ViewerOptions {
   PictureSettings settings;
   std::optional<ViewState> view;  ///< --view FILE.json: camera, display and frame
   int width = 1280, height = 720;
+  /// While the camera moves the window draws at most about this many points (every k-th
+  /// point, a deterministic subset); the frame after it stops is exact again. 0: always exact.
+  std::size_t interactivePointBudget = 60000;
   GripperSpec gripper;
   std::string annotations;  ///< sidecar path (default: beside the input)
   bool zUp = false;
@@ -41,6 +44,7 @@ class ViewerController final : public ViewerClient {
   // ViewerClient.
   ViewerModel& model() override { return model_; }
   void handle(const InputEvent& event) override;
+  std::optional<InputEvent> scriptedInput() override;
   void resize(int width, int height) override;
   void update() override;
   void draw(PictureRenderer& renderer) override;
@@ -57,6 +61,8 @@ class ViewerController final : public ViewerClient {
   SceneSession& session() { return *session_; }
   const Picture& picture() const { return composer_->picture(); }
   const AnnotationSession* annotations() const { return annotations_.get(); }
+  /// The point stride of the next draw: > 1 (level of detail) only while the camera moves.
+  std::size_t pointStride() const { return pointStride_; }
   /// Saves the annotations now if they changed (also done after every edit).
   void flushAnnotations();
 
@@ -66,6 +72,8 @@ class ViewerController final : public ViewerClient {
   void recompose();
   void carryOutRequests();
   void playReplay();
+  /// Writes the panels' and named buttons' rectangles as JSON (replay "save_layout").
+  void saveLayout(const std::string& path);
   void inspectPoint(std::size_t index);
   void inspectGraspRow(std::size_t row);
   void chooseView(int view);
@@ -77,7 +85,11 @@ class ViewerController final : public ViewerClient {
   void hover(const Eigen::Vector2d& pixel);
   void key(ViewerKey key);
   void switchFrame(int frame, const std::string& camera);
-  void resetCamera();
+  void orbitCamera();
+  void restoreOpeningView();
+  /// Wheel zoom that keeps the scene between filling the view many times over and a third of
+  /// its height, so no number of wheel steps makes it a thumbnail or flies through it.
+  void zoom(double steps, const Eigen::Vector2d& pixel);
   void sensorCamera();
   bool sensorView() const;
   Eigen::Vector3d worldUp() const;
@@ -89,10 +101,14 @@ class ViewerController final : public ViewerClient {
   std::unique_ptr<SceneSession> session_;
   std::unique_ptr<PictureComposer> composer_;
   CameraController camera_;
-  PictureSettings composed_;  ///< the settings the current picture shows
+  CameraController openingCamera_;   ///< what R restores
+  bool openedInSensorView_ = false;  ///< then R gives the frame's own sensor view
+  PictureSettings composed_;         ///< the settings the current picture shows
   bool composedOnce_ = false;
   PictureChanges pending_{true, true, true};
   std::uint64_t uploadedGeneration_ = ~0ull;
+  std::optional<ViewSpec> previousView_;  ///< the camera of the previous frame
+  std::size_t pointStride_ = 1;
   // Annotations.
   std::unique_ptr<AnnotationSession> annotations_;
   std::unique_ptr<io::Autosaver> autosaver_;

@@ -2,9 +2,12 @@
 // navigation, and the model the panels show.
 #include <algorithm>
 
+#include <nlohmann/json.hpp>
+
 #include "app/viewer_controller.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "io/atomic_file.h"
 #include "io/graspnet_layout.h"
 
 namespace graspscope::app {
@@ -12,8 +15,9 @@ namespace graspscope::app {
 void ViewerController::carryOutRequests() {
   ViewerRequests r = std::move(model_.requests);
   model_.requests = {};
-  if (r.resetCamera) resetCamera();
+  if (r.resetCamera) restoreOpeningView();
   if (r.sensorView) sensorCamera();
+  if (r.orbitView) orbitCamera();
   if (r.saveView) {
     const std::string name = model_.savedViews.unusedName();
     model_.savedViews.add(name, view());
@@ -82,6 +86,32 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
   }
   composed_.pointSize = -1;  // recompose on the new cloud
   model_.status = "frame " + std::to_string(session_->frame()) + " (" + session_->camera() + ")";
+  // Grasps belong to a frame: say so when this frame shows none although --grasps was given.
+  if (!session_->graspsNotice().empty()) model_.status += ": " + session_->graspsNotice();
+}
+
+void ViewerController::saveLayout(const std::string& path) {
+  nlohmann::json j;
+  const auto rect = [](const PixelRect& r) { return nlohmann::json{r.x, r.y, r.width, r.height}; };
+  j["panels"] = nlohmann::json::array();
+  for (const PixelRect& r : model_.panels)
+    j["panels"].push_back(rect(r));
+  j["buttons"] = nlohmann::json::object();
+  for (const auto& [name, r] : model_.buttons)
+    j["buttons"][name] = rect(r);
+  try {
+    io::writeFileAtomic(path, j.dump(1));
+    Log::info("wrote the panel layout to " + path);
+  } catch (const Error& e) {
+    fail(e.what());
+  }
+}
+
+std::optional<InputEvent> ViewerController::scriptedInput() {
+  if (replayEvents_.empty() || screenshot_) return std::nullopt;
+  InputEvent e = replayEvents_.front();
+  replayEvents_.pop_front();
+  return e;
 }
 
 void ViewerController::playReplay() {
@@ -90,11 +120,7 @@ void ViewerController::playReplay() {
     --waitFrames_;
     return;
   }
-  if (!replayEvents_.empty()) {
-    handle(replayEvents_.front());
-    replayEvents_.pop_front();
-    return;
-  }
+  if (!replayEvents_.empty()) return;  // the window is still feeding them (scriptedInput)
   if (replay_.empty()) return;
   const io::ReplayAction a = std::move(replay_.front());
   replay_.pop_front();
@@ -145,6 +171,9 @@ void ViewerController::playReplay() {
       model_.requests.screenshot = true;
       model_.requests.screenshotFile = a.text;
       waitFrames_ = 1;  // let the settings of earlier actions reach the picture first
+      break;
+    case K::SaveLayout:
+      saveLayout(a.text);
       break;
     case K::ExportGrasps:
       model_.requests.exportGrasps = true;
@@ -227,6 +256,7 @@ void ViewerController::refreshModel() {
     model_.graspList.push_back(e);
   }
   model_.grasps = session_->grasps().size();
+  model_.graspsNotice = session_->graspsNotice();
 
   AnnotationStatus& a = model_.annotation;
   a.current.reset();

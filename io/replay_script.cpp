@@ -186,9 +186,12 @@ ReplayAction parseAction(const json& a, const Reader& r, double& clock) {
     out.kind = key == "choose_view" ? K::ChooseView : key == "frame" ? K::Frame : K::Wait;
     out.number = v.get<int>();
     if (out.number < 0) r.fail(key + " must not be negative");
-  } else if (key == "camera" || key == "save_view" || key == "screenshot") {
+  } else if (key == "camera" || key == "save_view" || key == "screenshot" || key == "save_layout") {
     if (!v.is_string() || v.get<std::string>().empty()) r.fail(key + " needs a non-empty string");
-    out.kind = key == "camera" ? K::Camera : key == "save_view" ? K::SaveView : K::Screenshot;
+    out.kind = key == "camera"       ? K::Camera
+               : key == "save_view"  ? K::SaveView
+               : key == "screenshot" ? K::Screenshot
+                                     : K::SaveLayout;
     out.text = v.get<std::string>();
   } else if (key == "navigation") {
     out.kind = K::Navigation;

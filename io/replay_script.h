@@ -17,6 +17,8 @@
 //     {"navigation": "arcball"},                         or "turntable"
 //     {"ui": false},                                     hide (or show) the panels
 //     {"save_view": "out/view.json"}, {"screenshot": "out/window.png"},
+//     {"save_layout": "out/ui.json"},                    where the panels and named buttons are
+//                                                        (window coordinates), for X-event tests
 //     {"export_grasps": true}, {"export_labels": true}, {"undo": true}, {"redo": true},
 //     {"wait": 3},                                       frames to let pass
 //     {"quit": true}]}
@@ -45,6 +47,7 @@ struct ReplayAction {
     Ui,
     SaveView,
     Screenshot,
+    SaveLayout,
     ExportGrasps,
     ExportLabels,
     Wait,

@@ -32,7 +32,9 @@ enum class ViewerKey {
 };
 
 struct InputEvent {
-  enum class Kind { Move, Press, Release, Scroll, Key };
+  /// Leave: the cursor left the picture (onto a panel, or out of the window), so nothing in
+  /// the scene is under it any more.
+  enum class Kind { Move, Press, Release, Scroll, Key, Leave };
   Kind kind = Kind::Move;
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  ///< framebuffer pixels, origin top-left
   MouseButton button = MouseButton::Left;

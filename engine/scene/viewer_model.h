@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,7 +92,8 @@ enum class ClickTool { Inspect, Paint };
 
 /// Asks from the panels, carried out by the controller after the frame.
 struct ViewerRequests {
-  bool resetCamera = false, sensorView = false;
+  /// resetCamera: back to the opening view (R); orbitView: the framed orbit of the scene.
+  bool resetCamera = false, sensorView = false, orbitView = false;
   bool saveView = false;                    ///< bookmark the camera (a saved view)
   std::optional<std::string> saveViewFile;  ///< write the view state JSON for `render --view`
   bool screenshot = false;
@@ -110,6 +112,15 @@ struct ViewerRequests {
   bool quit = false;
 };
 
+/// An axis-aligned rectangle in pixels, origin top-left.
+struct PixelRect {
+  float x = 0, y = 0, width = 0, height = 0;
+  bool contains(float px, float py) const {
+    return px >= x && py >= y && px < x + width && py < y + height;
+  }
+  friend bool operator==(const PixelRect&, const PixelRect&) = default;
+};
+
 /// The window's whole state besides the picture itself.
 struct ViewerModel {
   PictureSettings settings;
@@ -126,6 +137,8 @@ struct ViewerModel {
   std::optional<Histogram> histogram;
   std::optional<ValueRange> dataRange;
   std::size_t grasps = 0;  ///< all grasps of the input
+  /// Why --grasps shows nothing on this frame (another frame's file, a frame the dump lacks).
+  std::string graspsNotice;
   std::vector<GraspListEntry> graspList;
   std::size_t graspsInput = 0, graspsAfterNms = 0, graspsAfterCollision = 0;
   std::optional<HoverInfo> hover;
@@ -149,6 +162,12 @@ struct ViewerModel {
   std::string status;  ///< last message (error or what was written)
   float frameMs = 0;
   bool showUi = true;
+  /// The panels drawn last frame, in framebuffer pixels (empty with the panels hidden): the
+  /// picture keeps its legends out from under them.
+  std::vector<PixelRect> panels;
+  /// Named buttons as drawn last frame, in window coordinates (what X events use), so a test
+  /// can press one with real input; written by the panels.
+  std::map<std::string, PixelRect> buttons;
   ViewerRequests requests;
 };
 

@@ -150,8 +150,11 @@ TEST_F(ReplayThroughController, AScriptDrivesTheControllerLikeAPerson) {
           view + R"("}, {"quit": true}]})",
       "t.json");
   app::ViewerController c(o);
-  for (int frame = 0; frame < 40 && !c.wantsQuit(); ++frame)
+  // A window without panels: each frame feeds the scripted event it is given, then updates.
+  for (int frame = 0; frame < 40 && !c.wantsQuit(); ++frame) {
+    if (const auto e = c.scriptedInput()) c.handle(*e);
     c.update();
+  }
   EXPECT_TRUE(c.wantsQuit());
   EXPECT_TRUE(c.model().seed.has_value() || c.model().grasp.has_value());
   const ViewState s = io::readViewState(view);

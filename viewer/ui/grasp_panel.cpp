@@ -30,8 +30,14 @@ void drawVerdictControls(PictureSettings& s) {
 }  // namespace
 
 void drawGraspSection(ViewerModel& m) {
+  if (!m.graspsNotice.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.75f, 0.3f, 1.f));
+    ImGui::TextWrapped("%s", m.graspsNotice.c_str());
+    ImGui::PopStyleColor();
+  }
   if (m.grasps == 0) {
-    ImGui::TextDisabled("no grasps (--grasps G.npy, or a bundle with grasps)");
+    if (m.graspsNotice.empty())
+      ImGui::TextDisabled("no grasps (--grasps G.npy or DUMP_DIR, or a bundle with grasps)");
     return;
   }
   PictureSettings& s = m.settings;
