@@ -1,7 +1,8 @@
 // graspscope: bench/viewer_frames.cpp — interactive frame time of the window: a scripted
 // orbit drag (one mouse move per frame) with the panels shown, on the real frame (513,688
 // points) and on the network's input size (20,000 points of it in a prediction bundle), with
-// and without 50 grasps, and while the colouring switches field every frame.
+// and without 50 grasps, and while the colouring switches field every frame. The full frame
+// runs twice: with the window's level-of-detail draw while the camera moves, and without it.
 //
 // usage: xvfb-run -a -s "-screen 0 1400x900x24" bench_viewer_frames [FRAME_DIR] [STEPS]
 #include <cstdio>
@@ -27,12 +28,13 @@ namespace {
 std::string script(int steps, const std::string& fieldA = "", const std::string& fieldB = "") {
   std::string actions;
   if (fieldA.empty()) {
-    actions += "{\"drag\": {\"from\": [300, 360], \"to\": [900, 300], \"steps\": " +
+    // Right of the left panel: replayed input goes through the panels as a person's does.
+    actions += "{\"drag\": {\"from\": [450, 400], \"to\": [1050, 330], \"steps\": " +
                std::to_string(steps) + "}},";
   } else {
     for (int i = 0; i < steps; ++i) {
       actions += "{\"set\": {\"color\": \"" + (i % 2 ? fieldA : fieldB) + "\"}},";
-      actions += "{\"move\": [" + std::to_string(300 + 600 * i / steps) + ", 360]},";
+      actions += "{\"move\": [" + std::to_string(450 + 600 * i / steps) + ", 360]},";
     }
   }
   return "{\"version\": 1, \"actions\": [" + actions + "{\"quit\": true}]}";
@@ -98,7 +100,10 @@ int main(int argc, char** argv) {
   full.session.input.input = frame;
   full.settings.color = "rgb";
   full.gripper = io::defaultGripperSpec();
-  run("real frame, RGB, panels", full, script(steps));
+  run("real frame, RGB, panels, camera moving (level of detail)", full, script(steps));
+  app::ViewerOptions exact = full;
+  exact.interactivePointBudget = 0;  // every point in every frame, as before the LOD draw
+  run("real frame, RGB, panels, camera moving, every point", exact, script(steps));
   app::ViewerOptions small = full;
   small.session.bundle = bundlePath;
   small.settings.color = "graspness_pred";

@@ -53,7 +53,11 @@ void PictureRenderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) 
 ImageRgba8 PictureRenderer::render(const ResolvedPointStyle* style, const PictureStyle& picture,
                                    const ViewSpec& view, const ResolvedGraspStyle* grasps,
                                    const ResolvedOverlayStyle* overlay) {
+  // A picture that is read back (a PNG, a report) is never a level-of-detail draw.
+  const std::size_t stride = renderer_->pointStride();
+  renderer_->setPointStride(1);
   draw(style, picture, view, grasps, overlay);
+  renderer_->setPointStride(stride);
   return backend_->readPixels();
 }
 

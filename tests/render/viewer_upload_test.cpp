@@ -6,6 +6,7 @@
 #include "tests/viewer/viewer_fixture.h"
 #include "viewer/picture_renderer.h"
 #include "viewer/render/backend.h"
+#include "viewer/render/renderer.h"
 
 namespace graspscope {
 namespace {
@@ -67,6 +68,39 @@ TEST_F(ViewerDraw, ControllerPictureEqualsTheHeadlessRenderOfItsViewState) {
   headless.draw(r2);
   EXPECT_TRUE(test::imagesMatch(window, r2.readPixels(), "controller_parity",
                                 "the controller's own picture"));
+}
+
+TEST_F(ViewerDraw, LevelOfDetailOnlyWhileTheCameraMovesAndNeverHeadless) {
+  app::ViewerOptions o = options(freshRoot("lod"));
+  o.interactivePointBudget = 2000;  // far below the frame's points, so a move uses it
+  app::ViewerController c(o);
+  ASSERT_GT(c.session().cloud().size(), 4 * o.interactivePointBudget);
+  PictureRenderer r;
+  const auto frame = [&] {
+    c.update();
+    c.draw(r);
+    return r.readPixels();
+  };
+  frame();
+  EXPECT_EQ(c.pointStride(), 1u);  // a still camera draws every point
+  InputEvent wheel;
+  wheel.kind = InputEvent::Kind::Scroll;
+  wheel.pixel = {320, 180};
+  wheel.scrollSteps = 1;
+  c.handle(wheel);
+  const ImageRgba8 moving = frame();
+  EXPECT_GT(c.pointStride(), 1u);
+  const ImageRgba8 stopped = frame();  // the frame after the camera stopped is exact again
+  EXPECT_EQ(c.pointStride(), 1u);
+  EXPECT_FALSE(test::compareImages(moving, stopped, 0).failedPixels == 0)
+      << "the moving frame drew every point";
+  // The exact picture is the headless one, and a headless render ignores any stride set.
+  PictureRenderer headless;
+  headless.setCloud(c.session().cloud());
+  headless.renderer().setPointStride(16);
+  const ImageRgba8 png = app::renderPicture(headless, c.picture(), c.view(), o.gripper);
+  EXPECT_EQ(headless.renderer().pointStride(), 16u);
+  EXPECT_TRUE(test::imagesMatch(png, stopped, "lod_exact_after_stop", "the headless render"));
 }
 
 }  // namespace

@@ -24,6 +24,9 @@ struct PointDraw {
   BufferHandle scalars = 0;     ///< 1 float per point (Scalar and Categorical modes).
   BufferHandle visibility = 0;  ///< 1 float per point, 0 = hidden; none = all visible.
   std::size_t count = 0;
+  /// Draw every stride-th point only (points 0, stride, 2·stride, …): the window's
+  /// level of detail while the camera moves. 1 draws them all.
+  std::size_t stride = 1;
   PointColorMode mode = PointColorMode::Uniform;
   ColormapId colormap = ColormapId::Viridis;
   ValueRange range;

@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -81,21 +82,24 @@ class GlBackend final : public Backend {
     if (d.count == 0 || !d.positions) return;
     glUseProgram(points_->id());
     glBindVertexArray(vao_);
-    bindAttribute(0, d.positions, 3, GL_FLOAT, GL_FALSE);
+    // Mesa caps attribute strides at 2048 bytes: 12-byte positions allow up to 170.
+    const std::size_t every = std::clamp<std::size_t>(d.stride, 1, 128);
+    const std::size_t count = (d.count + every - 1) / every;
+    bindAttribute(0, d.positions, 3, GL_FLOAT, GL_FALSE, every);
     if (d.colors) {
-      bindAttribute(1, d.colors, 3, GL_UNSIGNED_BYTE, GL_TRUE);
+      bindAttribute(1, d.colors, 3, GL_UNSIGNED_BYTE, GL_TRUE, every);
     } else {
       glDisableVertexAttribArray(1);
       glVertexAttrib3f(1, 0.8f, 0.8f, 0.8f);
     }
     if (d.scalars) {
-      bindAttribute(2, d.scalars, 1, GL_FLOAT, GL_FALSE);
+      bindAttribute(2, d.scalars, 1, GL_FLOAT, GL_FALSE, every);
     } else {
       glDisableVertexAttribArray(2);
       glVertexAttrib1f(2, 0.f);
     }
     if (d.visibility) {
-      bindAttribute(3, d.visibility, 1, GL_FLOAT, GL_FALSE);
+      bindAttribute(3, d.visibility, 1, GL_FLOAT, GL_FALSE, every);
     } else {
       glDisableVertexAttribArray(3);
       glVertexAttrib1f(3, 1.f);
@@ -112,7 +116,7 @@ class GlBackend final : public Backend {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, colormapTexture(d.colormap));
     glUniform1i(points_->uniform("u_colormap"), 0);
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(d.count));
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
     glBindVertexArray(0);
     ++counters_.pointDraws;
   }
@@ -196,10 +200,15 @@ class GlBackend final : public Backend {
   BackendCounters counters() const override { return counters_; }
 
  private:
-  void bindAttribute(GLuint index, BufferHandle buffer, GLint size, GLenum type, GLboolean norm) {
+  // `every` > 1 reads every every-th element only (a level-of-detail subset without uploads).
+  void bindAttribute(GLuint index, BufferHandle buffer, GLint size, GLenum type, GLboolean norm,
+                     std::size_t every = 1) {
     glBindBuffer(GL_ARRAY_BUFFER, buffer);
     glEnableVertexAttribArray(index);
-    glVertexAttribPointer(index, size, type, norm, 0, nullptr);
+    const std::size_t element = static_cast<std::size_t>(size) *
+                                (type == GL_UNSIGNED_BYTE ? sizeof(GLubyte) : sizeof(GLfloat));
+    const GLsizei stride = every > 1 ? static_cast<GLsizei>(every * element) : 0;
+    glVertexAttribPointer(index, size, type, norm, stride, nullptr);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
   }
 

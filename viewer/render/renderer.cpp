@@ -164,6 +164,7 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
   d.positions = positions_;
   d.visibility = visibility_;
   d.count = cloud_->size();
+  d.stride = pointStride_;
 
   d.pointSize = s.pointSize;
   d.colormap = s.colormap;

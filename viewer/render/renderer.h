@@ -1,6 +1,7 @@
 // graspscope: viewer/render/renderer.h
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -58,6 +59,12 @@ class Renderer {
     draw(&style, view, background, grasps, overlay);
   }
 
+  /// Level of detail: the cloud's draws show every stride-th point only (1 = all points, the
+  /// default). The window sets it while the camera moves; pictures read back headless always
+  /// draw every point (PictureRenderer::render resets it).
+  void setPointStride(std::size_t stride) { pointStride_ = std::max<std::size_t>(1, stride); }
+  std::size_t pointStride() const { return pointStride_; }
+
   Backend& backend() { return backend_; }
 
  private:
@@ -73,6 +80,7 @@ class Renderer {
   std::size_t overlayPointCount_ = 0, overlayMeshVertices_ = 0;
   std::size_t gripperTemplateVertices_ = 0, graspCount_ = 0;
   std::map<std::string, BufferHandle> fields_;
+  std::size_t pointStride_ = 1;
 };
 
 }  // namespace graspscope::render

@@ -1,13 +1,15 @@
 // graspscope: viewer/ui/imgui_frontend.cpp
 #include "viewer/ui/imgui_frontend.h"
 
+#include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 namespace graspscope::ui {
 
-ImGuiFrontend::ImGuiFrontend(GLFWwindow* window) {
+ImGuiFrontend::ImGuiFrontend(GLFWwindow* window) : window_(window) {
   context_ = ImGui::CreateContext();
   ImGui::SetCurrentContext(context_);
   ImGuiIO& io = ImGui::GetIO();
@@ -30,13 +32,60 @@ void ImGuiFrontend::beginFrame() {
   ImGui::SetCurrentContext(context_);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  if (scripted_) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(static_cast<float>(scriptX_), static_cast<float>(scriptY_));
+    for (std::size_t b = 0; b < scriptDown_.size(); ++b)
+      io.MouseDown[b] = io.MouseDown[b] || scriptDown_[b];
+  }
   ImGui::NewFrame();
 }
 
 void ImGuiFrontend::endFrame() {
   ImGui::SetCurrentContext(context_);
+  // Where the panels are, for the window's input routing and the picture's legend layout.
+  // Tooltips and the status toast have NoInputs: the scene under them stays reachable.
+  panels_.clear();
+  for (const ImGuiWindow* w : GImGui->Windows)
+    if (w->Active && !w->Hidden && !(w->Flags & ImGuiWindowFlags_NoInputs))
+      panels_.push_back({w->Pos.x, w->Pos.y, w->Size.x, w->Size.y});
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+bool ImGuiFrontend::coversPoint(double x, double y) const {
+  for (const PixelRect& r : panels_)
+    if (r.contains(static_cast<float>(x), static_cast<float>(y))) return true;
+  return false;
+}
+
+bool ImGuiFrontend::widgetActive() const {
+  ImGui::SetCurrentContext(context_);
+  return ImGui::IsAnyItemActive();
+}
+
+void ImGuiFrontend::scriptCursor(double x, double y) {
+  scripted_ = true;
+  scriptX_ = x;
+  scriptY_ = y;
+}
+
+void ImGuiFrontend::scriptButton(int button, int action, int mods) {
+  scripted_ = true;
+  ImGui::SetCurrentContext(context_);
+  if (button >= 0 && button < static_cast<int>(scriptDown_.size()))
+    scriptDown_[static_cast<std::size_t>(button)] = action == GLFW_PRESS;
+  ImGui_ImplGlfw_MouseButtonCallback(window_, button, action, mods);
+}
+
+void ImGuiFrontend::scriptScroll(double dy) {
+  ImGui::SetCurrentContext(context_);
+  ImGui_ImplGlfw_ScrollCallback(window_, 0.0, dy);
+}
+
+void ImGuiFrontend::scriptKey(int key, int action, int mods) {
+  ImGui::SetCurrentContext(context_);
+  ImGui_ImplGlfw_KeyCallback(window_, key, 0, action, mods);
 }
 
 bool ImGuiFrontend::wantsMouse() const {

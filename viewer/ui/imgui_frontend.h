@@ -1,6 +1,11 @@
 // graspscope: viewer/ui/imgui_frontend.h — the window's Dear ImGui context on GLFW + OpenGL 3.
 #pragma once
 
+#include <array>
+#include <vector>
+
+#include "engine/scene/viewer_model.h"
+
 struct GLFWwindow;
 struct ImGuiContext;
 
@@ -22,9 +27,29 @@ class ImGuiFrontend {
   /// The UI wants the mouse or keyboard (a panel is under the cursor, a text field is active).
   bool wantsMouse() const;
   bool wantsKeyboard() const;
+  /// A widget is being used (a slider dragged, a text field typed in): it keeps the mouse even
+  /// when the cursor leaves its panel.
+  bool widgetActive() const;
+  /// The panels drawn last frame that take mouse input (popups included, the status toast and
+  /// tooltips not), in window coordinates.
+  const std::vector<PixelRect>& panels() const { return panels_; }
+  bool coversPoint(double x, double y) const;
+
+  /// Scripted input (a replay), fed through the same GLFW callbacks a person's input goes
+  /// through (ImGui's, which chain to the window's). ImGui 1.86 polls the cursor and buttons
+  /// from GLFW each frame, so while a script runs its pointer replaces GLFW's in beginFrame().
+  void scriptCursor(double x, double y);
+  void scriptButton(int glfwButton, int action, int mods);
+  void scriptScroll(double dy);
+  void scriptKey(int glfwKey, int action, int mods);
 
  private:
   ImGuiContext* context_ = nullptr;
+  GLFWwindow* window_ = nullptr;
+  std::vector<PixelRect> panels_;
+  bool scripted_ = false;
+  double scriptX_ = 0, scriptY_ = 0;
+  std::array<bool, 3> scriptDown_{};
 };
 
 }  // namespace graspscope::ui

@@ -8,6 +8,7 @@
 #include "engine/annotation/annotations.h"
 #include "engine/color/colormap.h"
 #include "engine/scene/histogram.h"
+#include "engine/scene/viewer_model.h"
 
 namespace graspscope::ui {
 
@@ -20,6 +21,9 @@ inline ImU32 toImColor(const Eigen::Vector3f& c, float alpha = 1.f) {
 inline Eigen::Vector3f labelColour(PointLabel label) {
   return colormap(ColormapId::Categorical).category(static_cast<int>(label));
 }
+
+/// Keeps where the last item (a button) was drawn, under `name`, in model.buttons.
+void recordItem(ViewerModel& model, const char* name);
 
 /// A "(?)" that explains the item before it.
 void helpMarker(const char* text);

@@ -58,10 +58,13 @@ void drawViewSection(ViewerModel& m) {
   ImGui::RadioButton("arcball", &nav, 1);
   m.navigation = nav ? NavigationStyle::Arcball : NavigationStyle::Turntable;
   ImGui::SameLine();
-  if (ImGui::Checkbox("Z up", &m.zUp)) m.requests.resetCamera = true;
+  if (ImGui::Checkbox("Z up", &m.zUp)) m.requests.orbitView = true;
   if (ImGui::Button("reset (R)")) m.requests.resetCamera = true;
+  recordItem(m, "reset (R)");
   ImGui::SameLine();
   if (ImGui::Button("sensor (S)")) m.requests.sensorView = true;
+  ImGui::SameLine();
+  if (ImGui::Button("orbit")) m.requests.orbitView = true;
   ImGui::SameLine();
   if (ImGui::Button("bookmark")) m.requests.saveView = true;
   for (const auto& [name, view] : m.savedViews.views) {
@@ -73,6 +76,7 @@ void drawViewSection(ViewerModel& m) {
   ImGui::InputText("##viewpath", path, sizeof path);
   ImGui::SameLine();
   if (ImGui::Button("save view JSON")) m.requests.saveViewFile = std::string(path);
+  recordItem(m, "save view JSON");
   helpMarker(
       "Camera, colours, grasp filters and the selection: `graspscope render INPUT --view "
       "FILE.json` draws "

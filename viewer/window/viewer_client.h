@@ -20,6 +20,10 @@ class ViewerClient {
   virtual ViewerModel& model() = 0;
   /// Mouse and keys the UI did not take.
   virtual void handle(const InputEvent& event) = 0;
+  /// The next scripted input event (a replay), at most one per frame. The window feeds it
+  /// through its own input path, panels first, exactly as it feeds a person's input, so a
+  /// replayed click on a button presses the button.
+  virtual std::optional<InputEvent> scriptedInput() { return std::nullopt; }
   /// The framebuffer has a new size (also called once before the first frame).
   virtual void resize(int width, int height) = 0;
   /// Once per frame before drawing: carries out requests and recomposes what changed.
