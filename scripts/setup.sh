@@ -11,7 +11,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libeigen3-dev libopen3d-dev libpcl-dev libembree-dev
   libimgui-dev libglfw3-dev
-  libegl-dev libgl-dev libgles-dev libegl1-mesa-dev libgbm-dev libgl1-mesa-dri mesa-utils xvfb xauth
+  libegl-dev libgl-dev libgles-dev libegl1-mesa-dev libgbm-dev libgl1-mesa-dri mesa-utils xvfb xauth xdotool
   libpng-dev libstb-dev libmatio-dev libzip-dev
   libtorch-dev libopenblas0-pthread
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev

@@ -51,10 +51,13 @@ TEST(ViewWindow, ScreenshotEqualsTheHeadlessRenderOfTheSavedView) {
   const Eigen::Vector2d at = objectPixel(root);
   const std::string view = (dir / "view.json").string(), shot = (dir / "window.png").string(),
                     ui = (dir / "ui.png").string(), replay = (dir / "replay.json").string();
+  // The click goes through the panels as a person's would: hide them so the scene takes it.
   std::ofstream(replay) << R"({"version": 1, "actions": [
     {"set": {"color": "label"}},
+    {"ui": false},
     {"click": [)" << at.x()
                         << ", " << at.y() << R"(]},
+    {"ui": true},
     {"set": {"color": "graspness", "colormap": "turbo"}},
     {"wait": 1},
     {"screenshot": ")" << ui

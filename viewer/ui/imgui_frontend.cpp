@@ -43,13 +43,14 @@ void ImGuiFrontend::beginFrame() {
 
 void ImGuiFrontend::endFrame() {
   ImGui::SetCurrentContext(context_);
+  ImGui::Render();
   // Where the panels are, for the window's input routing and the picture's legend layout.
-  // Tooltips and the status toast have NoInputs: the scene under them stays reachable.
+  // After Render: it retires ImGui's unused implicit "Debug" window. Tooltips and the status
+  // toast have NoInputs: the scene under them stays reachable.
   panels_.clear();
   for (const ImGuiWindow* w : GImGui->Windows)
     if (w->Active && !w->Hidden && !(w->Flags & ImGuiWindowFlags_NoInputs))
       panels_.push_back({w->Pos.x, w->Pos.y, w->Size.x, w->Size.y});
-  ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
