@@ -92,9 +92,9 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
 
 void ViewerController::saveLayout(const std::string& path) {
   nlohmann::json j;
-  const auto rect = [](const PixelRect& r) { return nlohmann::json{r.x, r.y, r.width, r.height}; };
+  const auto rect = [](const PanelRect& r) { return nlohmann::json{r.x, r.y, r.width, r.height}; };
   j["panels"] = nlohmann::json::array();
-  for (const PixelRect& r : model_.panels)
+  for (const PanelRect& r : model_.panels)
     j["panels"].push_back(rect(r));
   j["buttons"] = nlohmann::json::object();
   for (const auto& [name, r] : model_.buttons)

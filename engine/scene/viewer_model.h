@@ -112,13 +112,14 @@ struct ViewerRequests {
   bool quit = false;
 };
 
-/// An axis-aligned rectangle in pixels, origin top-left.
-struct PixelRect {
+/// Where a window panel or button was drawn: pixels, origin top-left (point_style.h's
+/// PixelRect is the corner form that picture legends use).
+struct PanelRect {
   float x = 0, y = 0, width = 0, height = 0;
   bool contains(float px, float py) const {
     return px >= x && py >= y && px < x + width && py < y + height;
   }
-  friend bool operator==(const PixelRect&, const PixelRect&) = default;
+  friend bool operator==(const PanelRect&, const PanelRect&) = default;
 };
 
 /// The window's whole state besides the picture itself.
@@ -164,10 +165,10 @@ struct ViewerModel {
   bool showUi = true;
   /// The panels drawn last frame, in framebuffer pixels (empty with the panels hidden): the
   /// picture keeps its legends out from under them.
-  std::vector<PixelRect> panels;
+  std::vector<PanelRect> panels;
   /// Named buttons as drawn last frame, in window coordinates (what X events use), so a test
   /// can press one with real input; written by the panels.
-  std::map<std::string, PixelRect> buttons;
+  std::map<std::string, PanelRect> buttons;
   ViewerRequests requests;
 };
 

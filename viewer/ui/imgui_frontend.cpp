@@ -55,7 +55,7 @@ void ImGuiFrontend::endFrame() {
 }
 
 bool ImGuiFrontend::coversPoint(double x, double y) const {
-  for (const PixelRect& r : panels_)
+  for (const PanelRect& r : panels_)
     if (r.contains(static_cast<float>(x), static_cast<float>(y))) return true;
   return false;
 }

@@ -32,7 +32,7 @@ class ImGuiFrontend {
   bool widgetActive() const;
   /// The panels drawn last frame that take mouse input (popups included, the status toast and
   /// tooltips not), in window coordinates.
-  const std::vector<PixelRect>& panels() const { return panels_; }
+  const std::vector<PanelRect>& panels() const { return panels_; }
   bool coversPoint(double x, double y) const;
 
   /// Scripted input (a replay), fed through the same GLFW callbacks a person's input goes
@@ -46,7 +46,7 @@ class ImGuiFrontend {
  private:
   ImGuiContext* context_ = nullptr;
   GLFWwindow* window_ = nullptr;
-  std::vector<PixelRect> panels_;
+  std::vector<PanelRect> panels_;
   bool scripted_ = false;
   double scriptX_ = 0, scriptY_ = 0;
   std::array<bool, 3> scriptDown_{};

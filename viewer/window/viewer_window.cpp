@@ -246,11 +246,11 @@ WindowStats runViewerWindow(ViewerClient& client, const WindowOptions& options) 
       frontend.endFrame();
     }
     // Where the panels are, in framebuffer pixels: the picture keeps its legends clear of them.
-    std::vector<PixelRect>& panels = client.model().panels;
+    std::vector<PanelRect>& panels = client.model().panels;
     panels.clear();
     if (client.model().showUi) {
       const double sx = double(fw) / std::max(1, ww), sy = double(fh) / std::max(1, wh);
-      for (const PixelRect& r : frontend.panels())
+      for (const PanelRect& r : frontend.panels())
         panels.push_back(
             {float(r.x * sx), float(r.y * sy), float(r.width * sx), float(r.height * sy)});
     }
