@@ -108,6 +108,7 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
   ps.field = color == "rgb" ? "" : color;
   ps.colormap = parseColormap(s.colormap);
   ps.range = s.range;
+  ps.centredAtZero = isSignedDifference(color);
   style.legend = s.legend;
   if (s.background) style.background = *s.background;
   if (s.pointSize > 0) {
@@ -120,6 +121,8 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
     ps.pointSize = autoPointSize(cloud.size(), view.width, view.height);
   }
   p.points = resolvePointStyle(session_.cloud(), style, session_.input().source);
+  if (p.points.legend && color == "error")
+    p.points.legend->title = s.range ? "error = pred - GT" : "error = pred - GT (0 at centre)";
   p.style = style;
 }
 

@@ -13,8 +13,10 @@ void PictureFlags::add(CLI::App& verb) {
       "(pred - GT), annotation (painted labels) or any field of the input (auto: rgb when the "
       "input "
       "has colours, else height)");
-  verb.add_option("--colormap", colormap,
-                  "viridis, turbo, graspnet (s,0,1-s), coolwarm, gray, categorical");
+  verb.add_option(
+      "--colormap", colormap,
+      "viridis, turbo, graspnet (s,0,1-s), coolwarm, gray, categorical (default: viridis; "
+      "coolwarm, centred at 0, for --color error)");
   verb.add_option("--range", range, "Fixed colormap range MIN:MAX (default: the field's min:max)");
   verb.add_option(
       "--point-size", pointSize,
@@ -44,7 +46,10 @@ PictureSettings PictureFlags::settings(const CLI::App& verb,
   if (state) s.apply(state->display);
   const auto given = [&](const char* flag) { return verb.count(flag) > 0; };
   if (given("--color") || !state) s.color = color;
-  if (given("--colormap") || !state) s.colormap = colormap;
+  if (given("--colormap"))
+    s.colormap = colormap;
+  else if (!state || given("--color"))
+    s.colormap = defaultColormapFor(s.color);
   if (!range.empty()) s.range = parseRange(range, "--range");
   if (given("--point-size")) {
     if (!(pointSize > 0) || !(pointSize <= 256))

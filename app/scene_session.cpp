@@ -1,11 +1,13 @@
 // graspscope: app/scene_session.cpp
 #include "app/scene_session.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "app/gsnet_plugin.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "engine/geometry/cloud_distance.h"
 #include "engine/geometry/kd_tree.h"
 #include "io/annotation/annotation_sidecar.h"
 #include "io/eval_results.h"
@@ -16,6 +18,52 @@
 
 namespace graspscope::app {
 namespace fs = std::filesystem;
+
+namespace {
+
+std::string millimetres(double metres) {
+  char text[32];
+  if (metres < 1e-4)  // float rounding of a sampled point: micrometres say more than "0.0 mm"
+    std::snprintf(text, sizeof text, "%.2f um", metres * 1e6);
+  else
+    std::snprintf(text, sizeof text, "%.1f mm", metres * 1000.0);
+  return text;
+}
+
+std::string describeFrame(const InputFlags& in, bool dataset) {
+  if (!dataset) return in.input;
+  return in.input + " (scene " + std::to_string(in.scene) + ", " + in.camera + ", frame " +
+         std::to_string(in.frame) + ")";
+}
+
+/// A bundle's points (and seeds) are samples of its frame's cloud; anything else would make
+/// `error` subtract unrelated clouds, so it is refused with how far off it is.
+void requireBundleOfFrame(const std::string& bundlePath, const io::PredictionBundle& bundle,
+                          const KdTree3& frameTree, const std::vector<int>& nearestToPoints,
+                          const std::string& frameName, const std::string& cloudNote) {
+  std::vector<Eigen::Vector3f> queries = bundle.points;
+  std::vector<int> nearest = nearestToPoints;
+  const std::vector<int> nearestSeeds = frameTree.nearest(bundle.seeds);
+  queries.insert(queries.end(), bundle.seeds.begin(), bundle.seeds.end());
+  nearest.insert(nearest.end(), nearestSeeds.begin(), nearestSeeds.end());
+  const CloudDistance d =
+      summariseNearestDistances(queries, frameTree.points(), nearest, kSampledPointTolerance);
+  if (d.count == 0) return;
+  char share[32];
+  std::snprintf(share, sizeof share, "%.1f %%", 100.0 * d.withinTolerance);
+  const std::string how = std::string(share) + " of its " + std::to_string(d.count) +
+                          " points lie within " + millimetres(kSampledPointTolerance) +
+                          " of the frame's cloud (median distance " + millimetres(d.median) +
+                          ", max " + millimetres(d.max) + ")";
+  if (looksSampledFrom(d)) {
+    Log::info(bundlePath + ": " + how);
+    return;
+  }
+  throw Error(bundlePath, "its points are not those of " + frameName + ": only " + how +
+                              "; a bundle of another frame, camera or cloud?" + cloudNote);
+}
+
+}  // namespace
 
 SceneSession::SceneSession(SessionOptions options) : options_(std::move(options)) {
   load();
@@ -51,6 +99,13 @@ void SceneSession::load() {
     const PointCloud frameCloud = input_.cloud;
     const KdTree3 tree(frameCloud.positions);
     const std::vector<int> nearest = tree.nearest(bundle_->points);
+    if (options_.model.empty())
+      requireBundleOfFrame(bundlePath, *bundle_, tree, nearest,
+                           describeFrame(options_.input, dataset_),
+                           options_.groundTruthGraspness && dataset_
+                               ? " (with ground-truth graspness the frame's cloud is GraspNet's "
+                                 "masked cloud, the one GSNet samples from)"
+                               : "");
     PointCloud c;
     c.positions = bundle_->points;
     c.frame = frameCloud.frame;

@@ -62,11 +62,21 @@ ViewerController::~ViewerController() {
 void ViewerController::update() {
   playReplay();
   carryOutRequests();
+  followDefaultColormap();
   if (!(model_.settings == composed_)) recompose();
   composer_->followView(view());
   model_.cameraRotation = camera_.orientation.toRotationMatrix();
   model_.viewWidth = camera_.width;
   model_.viewHeight = camera_.height;
+}
+
+void ViewerController::followDefaultColormap() {
+  // A colormap nobody chose follows the colouring (coolwarm for error, viridis back after it);
+  // one the user picked stays.
+  PictureSettings& s = model_.settings;
+  if (s.color != composed_.color && s.colormap == composed_.colormap &&
+      composed_.colormap == defaultColormapFor(composed_.color))
+    s.colormap = defaultColormapFor(s.color);
 }
 
 void ViewerController::recompose() {

@@ -64,6 +64,8 @@ class ViewerController final : public ViewerClient {
   void loadAnnotations();
   void refreshModel();
   void recompose();
+  /// Moves an unchosen colormap along with a change of colouring (see defaultColormapFor).
+  void followDefaultColormap();
   void carryOutRequests();
   void playReplay();
   void inspectPoint(std::size_t index);

@@ -24,6 +24,7 @@ add_library(graspscope_engine STATIC
   geometry/sdf_builder.cpp
   geometry/mesh_sampling.cpp
   geometry/kd_tree.cpp
+  geometry/cloud_distance.cpp
 
 
 

@@ -3,6 +3,14 @@
 
 namespace graspscope {
 
+bool isSignedDifference(const std::string& color) {
+  return color == "error";
+}
+
+std::string defaultColormapFor(const std::string& color) {
+  return isSignedDifference(color) ? "coolwarm" : "viridis";
+}
+
 DisplayState PictureSettings::toDisplayState() const {
   DisplayState d;
   d.color = color;

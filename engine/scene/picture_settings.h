@@ -47,4 +47,12 @@ struct PictureSettings {
   void apply(const DisplayState& state);
 };
 
+/// True for colourings that are signed differences ("error" = predicted − ground-truth
+/// graspness): they are drawn with a diverging map centred at 0 over a symmetric range.
+bool isSignedDifference(const std::string& color);
+
+/// The colormap a colouring opens with when none was chosen: "coolwarm" (diverging, blue below
+/// 0, grey at 0, red above) for signed differences, "viridis" otherwise.
+std::string defaultColormapFor(const std::string& color);
+
 }  // namespace graspscope

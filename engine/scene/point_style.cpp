@@ -40,6 +40,11 @@ ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle
   }
   if (out.field->categorical) out.style.colormap = ColormapId::Categorical;
   out.range = style.range ? *style.range : finiteRange(out.field->values);
+  if (!style.range && style.centredAtZero && !out.field->categorical) {
+    const float reach = std::max(std::fabs(out.range.min), std::fabs(out.range.max));
+    const float half = reach > 0.f ? reach : 1.f;  // all zeros: 0 still at the centre
+    out.range = {-half, half};
+  }
   if (out.range.max < out.range.min) std::swap(out.range.min, out.range.max);
 
   if (picture.legend) {

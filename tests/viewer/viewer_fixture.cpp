@@ -26,13 +26,15 @@ void ViewerDataset::SetUpTestSuite() {
   dir_ = new fs::path(fs::path(ds).parent_path());
   const io::GraspNetLayout layout(ds);
   grasps_ = (*dir_ / "gt.npy").string();
-  bundle_ = (*dir_ / "bundle.npz").string();
+  bundle_ = (*dir_ / "masked_bundle.npz").string();
   if (fs::exists(grasps_) && fs::exists(bundle_)) return;
   io::writeGraspGroup(grasps_, io::loadFrameGrasps(layout, 0, "kinect", 0));
 
-  // A bundle as GSNet would dump it: 4,000 points of the frame, graspness and objectness per
-  // point, 64 seeds with view scores and 12 × 4 grasp tables.
+  // A bundle as GSNet would dump it: 4,000 points of the frame's GraspNet-masked cloud (what
+  // GSNet samples from), graspness and objectness per point, 64 seeds with view scores and
+  // 12 × 4 grasp tables.
   io::InputOptions in;
+  in.groundTruthGraspness = true;
   in.scene = 0;
   in.frame = 0;
   in.camera = "kinect";

@@ -1,0 +1,36 @@
+// graspscope: engine/geometry/cloud_distance.h — how far one point set lies from another, to
+// tell whether points were sampled from a cloud (a prediction bundle from its frame).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+namespace graspscope {
+
+/// Distances from each query point to its nearest point of a cloud, summarised.
+struct CloudDistance {
+  std::size_t count = 0;       ///< query points measured
+  double median = 0;           ///< metres
+  double max = 0;              ///< metres
+  double withinTolerance = 1;  ///< fraction of query points closer than the tolerance
+};
+
+/// Summarises |queries[i] − cloud[nearest[i]]| (nearest[i] from a k-d tree over `cloud`; a
+/// negative index, an empty tree's answer, counts as infinitely far).
+CloudDistance summariseNearestDistances(const std::vector<Eigen::Vector3f>& queries,
+                                        const std::vector<Eigen::Vector3f>& cloud,
+                                        const std::vector<int>& nearest, double tolerance);
+
+/// Points sampled from a cloud coincide with its points up to float rounding; a bundle of
+/// another frame, camera or scene leaves most of its points millimetres to metres away. 1 mm is
+/// a fifth of GSNet's 5 mm voxel, and 1 % of strays lets a few points past a differing mask.
+constexpr double kSampledPointTolerance = 0.001;
+constexpr double kSampledPointFraction = 0.99;
+
+/// True when `d` says the queries were sampled from the cloud (see kSampledPointTolerance).
+inline bool looksSampledFrom(const CloudDistance& d) {
+  return d.withinTolerance >= kSampledPointFraction;
+}
+
+}  // namespace graspscope
