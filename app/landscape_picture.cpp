@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 
@@ -80,6 +81,15 @@ LandscapeOverlay buildLandscape(const Eigen::Vector3f& point, float radius,
             std::to_string(o.landscape.labelDistance * 1000).substr(0, 5) +
             " mm away), best view " + std::to_string(o.landscape.bestView));
   return o;
+}
+
+std::string noGroundTruthNote(const io::ViewLandscape& l) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "no ground truth within %.0f mm: the nearest label point (model %d) is %.1f mm "
+                "away",
+                l.reach() * 1000.0, l.modelId, l.labelDistance * 1000.0);
+  return text;
 }
 
 int nearestSeed(const io::PredictionBundle& bundle, const Eigen::Vector3f& point) {

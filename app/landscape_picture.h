@@ -47,6 +47,10 @@ Eigen::Vector3f landscapePoint(const LandscapeFlags& flags, const io::LoadedInpu
 LandscapeOverlay buildLandscape(const Eigen::Vector3f& point, float radius,
                                 const io::LoadedInput& in, const InputFlags& input);
 
+/// "no ground truth within 5 mm (...)": what to say of a landscape whose label point is out of
+/// reach (io::ViewLandscape::hasGroundTruth() is false).
+std::string noGroundTruthNote(const io::ViewLandscape& landscape);
+
 /// The predicted landscape of the bundle seed nearest to `point`: its view_score over GSNet's
 /// 300 template views, the decoded (top) view as the arrow. Throws graspscope::Error when the
 /// bundle has no seeds or view scores.

@@ -196,19 +196,29 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
 void PictureComposer::composeSelection(const PictureSettings& s, const ViewSpec& view) {
   Picture& p = picture_;
   p.landscape.reset();
+  p.noGroundTruth.clear();
   p.graspContents.reset();
   if (s.landscapeAt) {
+    const bool predicted = session_.bundle() && !session_.bundle()->viewScores.empty();
     if (session_.isDataset()) {
       p.landscape = buildLandscape(*s.landscapeAt, s.landscapeRadius, session_.input(),
                                    session_.options().input);
-    } else if (session_.bundle() && !session_.bundle()->viewScores.empty()) {
+      if (!p.landscape->landscape.hasGroundTruth()) {
+        // A label point this far away speaks for another surface: show no landscape of it.
+        p.noGroundTruth = noGroundTruthNote(p.landscape->landscape);
+        p.landscape.reset();
+        if (predicted)
+          p.landscape =
+              buildPredictedLandscape(*s.landscapeAt, s.landscapeRadius, *session_.bundle());
+      }
+    } else if (predicted) {
       p.landscape = buildPredictedLandscape(*s.landscapeAt, s.landscapeRadius, *session_.bundle());
     } else {
       throw Error(
           session_.input().source,
           "a view landscape needs a dataset frame (labels) or a prediction bundle with view_score");
     }
-    p.landscape->style.pointSize = discSize(*p.landscape, view);
+    if (p.landscape) p.landscape->style.pointSize = discSize(*p.landscape, view);
   }
   if (s.inspectGrasp) {
     const std::size_t i = *s.inspectGrasp;

@@ -42,7 +42,10 @@ struct Picture {
   std::vector<float> graspValues;  ///< colour values replacing the scores (verdict ids), or empty
   GraspSelection selection;  ///< selection.indices: rows of the session's grasps, drawing order
   std::optional<ResolvedGraspStyle> grasps;
-  std::optional<LandscapeOverlay> landscape;          ///< a selected seed
+  std::optional<LandscapeOverlay> landscape;  ///< a selected seed
+  /// Why the selected point of a dataset frame has no ground-truth landscape (no label point
+  /// within reach); empty when it has one. `landscape` then holds the prediction, if any.
+  std::string noGroundTruth;
   std::optional<GraspContentsOverlay> graspContents;  ///< a selected grasp
   const ResolvedOverlayStyle* overlayStyle() const;
 };

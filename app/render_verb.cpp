@@ -129,6 +129,10 @@ void runRender(const RenderOptions& o, const CLI::App& verb) {
     composer.update(settings, view, sensor);
   }
   Picture& picture = composer.picture();
+  // Asked for by --landscape: refuse. From a view saved in the window: draw what it drew.
+  if (!picture.noGroundTruth.empty() && o.landscape.enabled())
+    throw Error(o.input.input, "--landscape " + o.landscape.at + ": " + picture.noGroundTruth +
+                                   " (pick a point on an object)");
   if (picture.grasps)
     Log::info("grasps: " + std::to_string(picture.selection.input) + " read, " +
               std::to_string(picture.selection.afterNms) + " after NMS, " +

@@ -42,7 +42,9 @@ void ViewerController::inspectPoint(std::size_t index) {
   s.point = index;
   s.position = p;
   const Picture& pic = picture();
-  if (session_->isDataset() && pic.landscape) {
+  if (!pic.noGroundTruth.empty()) {
+    s.groundTruthNote = pic.noGroundTruth;
+  } else if (session_->isDataset() && pic.landscape) {
     const io::ViewLandscape& l = pic.landscape->landscape;
     s.groundTruth = sphereOf(l, "ground truth");
     s.groundTruthNote = "label point " + std::to_string(l.labelIndex) + " of model " +

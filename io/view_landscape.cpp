@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -61,6 +63,12 @@ ViewLandscape computeViewLandscape(const GraspNetLayout& layout, int scene,
 
   // The label point's 14,400 labels: stream the file up to its row.
   GraspLabelReader labels(layout.graspLabelPath(l.modelId));
+  const Eigen::Vector3f own = labels.points()[static_cast<std::size_t>(l.labelIndex)];
+  double spacing = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < labels.points().size(); ++k)
+    if (k != static_cast<std::size_t>(l.labelIndex))
+      spacing = std::min(spacing, double((labels.points()[k] - own).norm()));
+  l.labelSpacing = std::isfinite(spacing) ? spacing : 0.0;
   std::vector<float> offsets, scores;
   std::vector<std::uint8_t> self;
   for (std::size_t skip = static_cast<std::size_t>(l.labelIndex); skip > 0;) {
@@ -100,6 +108,9 @@ std::string viewLandscapeJson(const ViewLandscape& l) {
   j["query"] = {l.query.x(), l.query.y(), l.query.z()};
   j["label_point"] = {l.labelPoint.x(), l.labelPoint.y(), l.labelPoint.z()};
   j["label_distance"] = l.labelDistance;
+  j["label_spacing"] = l.labelSpacing;
+  j["ground_truth_reach"] = l.reach();
+  j["has_ground_truth"] = l.hasGroundTruth();
   j["object_index"] = l.objectIndex;
   j["model_id"] = l.modelId;
   j["label_index"] = l.labelIndex;

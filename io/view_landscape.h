@@ -24,6 +24,7 @@ struct ViewLandscape {
   Eigen::Vector3f query = Eigen::Vector3f::Zero();       ///< the point asked about (camera frame)
   Eigen::Vector3f labelPoint = Eigen::Vector3f::Zero();  ///< its nearest label point (camera frame)
   double labelDistance = 0;
+  double labelSpacing = 0;  ///< from the label point to the nearest other of its model's
   int objectIndex = -1, modelId = -1, labelIndex = -1;
   std::vector<Eigen::Vector3f>
       views;                     ///< 300 template views, camera frame (GSNet's float64 lattice)
@@ -32,6 +33,11 @@ struct ViewLandscape {
   int bestView = 0;
   std::vector<float> scores, widths;    ///< 14,400 each, label order (view, angle, depth)
   std::vector<std::uint8_t> collision;  ///< scene collision (or the object's own when none)
+
+  /// The farthest a point may be from its label point (groundTruthReach of the spacing).
+  double reach() const { return groundTruthReach(labelSpacing); }
+  /// False when the label point is too far away to speak for the point asked about.
+  bool hasGroundTruth() const { return labelDistance <= reach(); }
 
   /// μ, width and collision of (angle, depth) behind template view j.
   float score(int view, int angle, int depth) const;

@@ -21,6 +21,26 @@ bool parseGraspnessMeasure(std::string_view name, GraspnessMeasure& out);
 double graspSetGraspness(const float* scores, const std::uint8_t* collision, std::size_t n,
                          double friction, GraspnessMeasure measure);
 
+/// The largest friction coefficient GraspNet grades (its evaluation scans μ = 1.2 … 0.2).
+constexpr double kMaxFriction = 1.2;
+
+/// True for a friction threshold graspness can be computed with: 0 < μ ≤ kMaxFriction. At
+/// μ ≤ 0 no grasp counts and every frame would be written as zeros that read as truth.
+inline bool isValidFriction(double friction) {
+  return friction > 0.0 && friction <= kMaxFriction;  // false for NaN too
+}
+
+/// GraspNet's label points lie about 5 mm apart on each model: a point farther than this from
+/// every label point (a table point, a point off the models) has no ground truth of its own.
+constexpr double kGroundTruthReach = 0.005;
+
+/// How far a point may lie from its nearest label point and still take that point's labels:
+/// kGroundTruthReach, or the labels' own spacing where they are sparser (synthetic datasets
+/// are labelled at 12–20 mm), since a surface point can sit that far between two of them.
+inline double groundTruthReach(double labelSpacing) {
+  return labelSpacing > kGroundTruthReach ? labelSpacing : kGroundTruthReach;
+}
+
 /// Point-wise graspness of label points: for each of `points` points (14,400 grasps each,
 /// GraspNet order), the measure over all its grasps. The reference script uses friction 0.8 and
 /// the scene collision labels; the paper's object-level variant passes no collision.

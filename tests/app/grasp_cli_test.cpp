@@ -1,11 +1,15 @@
 // graspscope: tests/app/grasp_cli_test.cpp — nms, collide and render --grasps end to end.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "io/atomic_file.h"
 #include "io/grasp_files.h"
+#include "io/input.h"
 #include "io/npy.h"
 #include "io/npz.h"
 #include "io/png_io.h"
+#include "io/view_landscape.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/scene_grasps.h"
 #include "tests/support/test_paths.h"
@@ -34,8 +38,8 @@ TEST(GraspCli, NmsVerbReproducesTheReference) {
   ASSERT_EQ(loose.exitCode, 0) << loose.output;
   EXPECT_LT(io::readGraspGroup((dir / "l.npy").string()).size(), 1238u);
   // Tied scores: grasp_nms's own output, rows and order (a stable sort would keep 1,529).
-  const auto ties = runCli({"nms", (test::fixturesDir() / "nms_ties_input_4000.npy").string(),
-                            "-o", (dir / "t.npy").string()});
+  const auto ties = runCli({"nms", (test::fixturesDir() / "nms_ties_input_4000.npy").string(), "-o",
+                            (dir / "t.npy").string()});
   ASSERT_EQ(ties.exitCode, 0) << ties.output;
   const io::NpyArray gotTies = io::readNpy((dir / "t.npy").string());
   const io::NpyArray wantTies = io::readNpy((test::fixturesDir() / "nms_ties_output.npy").string());
@@ -157,10 +161,33 @@ TEST(GraspnessCli, WritesFilesAndRendersGraspnessAndALandscape) {
   EXPECT_EQ(a.shape.size(), 2u);
   const auto resumed = runCli({"graspness", root, "--resume"});
   EXPECT_NE(resumed.output.find("wrote 0 graspness files"), std::string::npos) << resumed.output;
-  const auto pic = runCli({"render", root, "--frame", "1", "--color", "graspness", "--landscape",
-                           "100", "--width", "640", "--height", "360", "--landscape-json",
-                           (dir / "l.json").string(), "-o", (dir / "g.png").string()});
+  // The landscape of an object point with a label point within reach; a table point has none.
+  io::InputOptions frame1;
+  frame1.frame = 1;
+  frame1.groundTruthGraspness = true;  // the cloud --color graspness draws, which INDEX counts
+  const PointCloud cloud = io::loadInput(root, frame1).cloud;
+  const ScalarField* label = cloud.field("label");
+  ASSERT_NE(label, nullptr);
+  const io::GraspNetLayout layout(root);
+  std::optional<std::size_t> objectPoint;
+  for (std::size_t i = 0; i < cloud.size() && !objectPoint; i += 997)
+    if (label->values[i] > 0 &&
+        io::computeViewLandscape(layout, 0, "kinect", 1, cloud.positions[i]).hasGroundTruth())
+      objectPoint = i;
+  ASSERT_TRUE(objectPoint.has_value());
+  std::size_t tablePoint = 0;
+  while (label->values[tablePoint] != 0)
+    ++tablePoint;
+  const auto pic =
+      runCli({"render", root, "--frame", "1", "--color", "graspness", "--landscape",
+              std::to_string(*objectPoint), "--width", "640", "--height", "360", "--landscape-json",
+              (dir / "l.json").string(), "-o", (dir / "g.png").string()});
   ASSERT_EQ(pic.exitCode, 0) << pic.output;
+  const auto table = runCli({"render", root, "--frame", "1", "--color", "graspness", "--landscape",
+                             std::to_string(tablePoint), "-o", (dir / "t.png").string()});
+  EXPECT_EQ(table.exitCode, 1) << table.output;
+  EXPECT_NE(table.output.find("no ground truth within"), std::string::npos) << table.output;
+  EXPECT_FALSE(fs::exists(dir / "t.png"));
   EXPECT_NE(pic.output.find("read from"), std::string::npos) << pic.output;
   EXPECT_TRUE(fs::exists(dir / "g_closeup.png"));
   EXPECT_GT(fs::file_size(dir / "l.json"), 10000u);

@@ -181,6 +181,14 @@ TEST_F(GraspnessDataset, HandSetLabelsGiveTheirValuesExactly) {
   EXPECT_EQ(l.objectIndex, 0);
   EXPECT_EQ(l.labelIndex, 0);
   EXPECT_NEAR(l.labelDistance, 0.0, 1e-6);
+  EXPECT_GT(l.labelSpacing, 0.0);
+  EXPECT_TRUE(l.hasGroundTruth());
+  // 30 cm towards the camera, in the air: its nearest label point does not speak for it.
+  const io::ViewLandscape far =
+      io::computeViewLandscape(layout, 0, "kinect", 0, p0 + Eigen::Vector3f(0.f, 0.f, -0.3f));
+  EXPECT_GT(far.labelDistance, far.reach());
+  EXPECT_GE(far.reach(), kGroundTruthReach);
+  EXPECT_FALSE(far.hasGroundTruth());
   // Grasp k·20 is feasible: views with an angle-0 depth-0 grasp at index multiple of 20 …
   // every view holds 48 grasps, so 2 or 3 of them count: graspness 2/48 or 3/48 before
   // normalising; normalised, the views with 3 read 1 and those with 2 read 0.
