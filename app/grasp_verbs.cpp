@@ -12,6 +12,7 @@
 #include "engine/core/stage_timer.h"
 #include "engine/grasp/grasp_nms.h"
 #include "engine/grasp/model_free_collision.h"
+#include "engine/graspness/graspness.h"
 #include "io/atomic_file.h"
 #include "io/dataset_grasps.h"
 #include "io/grasp_files.h"
@@ -120,6 +121,9 @@ struct LabelsToGraspsOptions {
 void runLabelsToGrasps(const LabelsToGraspsOptions& o) {
   if (!io::GraspNetLayout::looksLikeDataset(o.root))
     throw Error(o.root, "is not a dataset root (no scenes/ folder)");
+  if (!isValidFriction(o.friction))
+    throw Error("--friction must be in (0, 1.2] (a grasp is kept when 0 < mu <= friction), not " +
+                std::to_string(o.friction));
   checkOutputPath(o.output, {}, ".npy");
   const GraspGroup g =
       io::loadFrameGrasps(io::GraspNetLayout(o.root), o.scene, o.camera, o.frame, o.friction);

@@ -2,6 +2,7 @@
 // dataset frames, written where graspness_implementation writes it.
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "app/cli_support.h"
 #include "app/verbs.h"
@@ -19,7 +20,24 @@ struct GraspnessFlags {
   bool objectLevel = false, resume = false;
 };
 
+std::string formatNumber(double v) {
+  std::ostringstream text;
+  text << v;
+  return text.str();
+}
+
+/// Refuses parameters that would write files of nonsense, before anything is written: later
+/// renders read these files as the ground truth.
+void checkGraspnessFlags(const GraspnessFlags& f) {
+  if (!isValidFriction(f.friction))
+    throw Error("--friction must be in (0, 1.2] (a grasp counts when 0 < mu <= friction), not " +
+                formatNumber(f.friction));
+  if (f.camera != "kinect" && f.camera != "realsense")
+    throw Error("--camera must be kinect or realsense, not '" + f.camera + "'");
+}
+
 void runGraspness(const GraspnessFlags& f) {
+  checkGraspnessFlags(f);
   if (!io::GraspNetLayout::looksLikeDataset(f.root))
     throw Error(f.root, "is not a dataset root (no scenes/ folder)");
   const io::GraspNetLayout layout(f.root);
@@ -59,6 +77,9 @@ void runGraspness(const GraspnessFlags& f) {
     }
   }
   progress.finish();
+  if (written > 0 && constant == written)
+    Log::warn("every frame written was constant (no grasp with 0 < mu <= " +
+              formatNumber(f.friction) + " anywhere): the files hold zeros");
   Log::info("wrote " + std::to_string(written) + " graspness files under " + f.root +
             "/graspness (" + std::to_string(skipped) + " kept, " + std::to_string(constant) +
             " constant frames written as zeros)");

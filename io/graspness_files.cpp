@@ -20,6 +20,9 @@ namespace graspscope::io {
 
 SceneGraspness::SceneGraspness(const GraspNetLayout& layout, int scene, const GraspnessOptions& o)
     : scene_(scene) {
+  if (!isValidFriction(o.friction))
+    throw Error(layout.sceneDir(scene),
+                "graspness needs a friction in (0, 1.2], not " + std::to_string(o.friction));
   const std::vector<int> ids = readObjectIdList(layout.objectIdListPath(scene));
   const std::string collisionPath = layout.collisionLabelPath(scene);
   if (o.sceneCollision && !std::filesystem::exists(collisionPath))

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "engine/core/error.h"
 #include "engine/geometry/kd_tree.h"
 #include "io/annotation_xml.h"
 #include "io/grasp_label_files.h"
@@ -212,10 +213,13 @@ TEST_F(GraspnessDataset, ConstantFramesBecomeZerosWithAWarning) {
   fs::copy(*dir_, copy, fs::copy_options::recursive);
   const io::GraspNetLayout layout(copy.string());
   const io::SceneGraspness scene(
-      layout, 0, {0.0, true, GraspnessMeasure::FeasibleRatio});  // μ ≤ 0: nothing counts
+      layout, 0, {0.05, true, GraspnessMeasure::FeasibleRatio});  // below μ = 0.1: none count
   const io::FrameGraspness g = io::computeFrameGraspness(layout, scene, "kinect", 0);
   EXPECT_TRUE(g.constant);
   EXPECT_TRUE(std::all_of(g.values.begin(), g.values.end(), [](double v) { return v == 0.0; }));
+  // μ ≤ 0 counts nothing anywhere: it is refused, so it never writes all-zero files.
+  EXPECT_THROW(io::SceneGraspness(layout, 0, {0.0, true, GraspnessMeasure::FeasibleRatio}), Error);
+  EXPECT_THROW(io::SceneGraspness(layout, 0, {-1.0, true, GraspnessMeasure::FeasibleRatio}), Error);
 }
 
 }  // namespace
