@@ -12,6 +12,7 @@ add_library(graspscope_cli STATIC
   graspness_verb.cpp
   landscape_picture.cpp
   scene_session.cpp
+  session_annotations.cpp
   picture_composer.cpp
   picture_flags.cpp
   view_verb.cpp

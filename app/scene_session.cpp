@@ -148,19 +148,7 @@ void SceneSession::load() {
   }
   if (input_.cloud.field("graspness") && input_.cloud.field("graspness_pred")) ensureField("error");
   // Painted labels show as a field, so `render --color annotation` draws what the window did.
-  const std::string sidecar = annotationPath();
-  if (!sidecar.empty()) {
-    std::vector<PointLabel> labels;
-    if (fs::exists(sidecar)) {
-      const AnnotationDocument doc = io::loadAnnotations(sidecar);
-      if (doc.pointCount != input_.cloud.size())
-        throw Error(sidecar, "annotates " + std::to_string(doc.pointCount) + " points but " + path +
-                                 " shows " + std::to_string(input_.cloud.size()) +
-                                 " (another input's sidecar?)");
-      labels = doc.pointLabels;
-    }
-    setAnnotationField(labels);
-  }
+  loadAnnotationSidecar();
   ++generation_;
 }
 
@@ -171,13 +159,6 @@ std::string SceneSession::annotationPath() const {
   if (dataset_) return io::datasetSidecarPath(in.input, in.scene, in.camera, in.frame);
   if (in.input.rfind("builtin:", 0) == 0) return "";
   return io::sidecarPathFor(in.input);
-}
-
-void SceneSession::setAnnotationField(const std::vector<PointLabel>& labels) {
-  ScalarField f{kAnnotationField, std::vector<float>(input_.cloud.size(), 0.f), true};
-  for (std::size_t i = 0; i < labels.size() && i < f.values.size(); ++i)
-    f.values[i] = static_cast<float>(labels[i]);
-  input_.cloud.setField(std::move(f));
 }
 
 OrientedBox SceneSession::sceneBox() const {

@@ -65,18 +65,40 @@ class SceneSession {
   /// they are, otherwise the whole cloud.
   OrientedBox sceneBox() const;
 
+  /// What annotation indices count here: a frame's depth pixels (a frame shown without a
+  /// bundle), else the shown cloud's points (a cloud file, a bundle's points).
+  AnnotationPointSpace annotationSpace() const;
+  /// width × height for a frame, else the number of points shown.
+  std::size_t annotationPointCount() const;
+  /// The annotation index (pixel or point) of shown point `point`.
+  std::size_t annotationIndexOf(std::size_t point) const;
+  /// The sidecar's document bound to this input (an old file converted, a damaged one set
+  /// aside and replaced by an empty one), or a new empty one; nullopt without a sidecar path.
+  const std::optional<AnnotationDocument>& annotations() const { return annotations_; }
+  /// Set when the sidecar was damaged: where its bytes were kept. Empty otherwise.
+  const std::string& annotationWarning() const { return annotationWarning_; }
+
   /// The annotation sidecar of what is shown: --annotations, else beside the bundle (its points
   /// are what is shown), the dataset frame's own, or beside the input file; empty for builtin
   /// inputs, which have nowhere to keep one.
   std::string annotationPath() const;
-  /// Shows `labels` (one per point, or empty) as the categorical field kAnnotationField.
+  /// Shows `labels` (one per annotation index, see annotationSpace(), or empty) as the
+  /// categorical field kAnnotationField.
   void setAnnotationField(const std::vector<PointLabel>& labels);
 
  private:
   void load();
+  /// Reads the sidecar into annotations_ (see annotations()).
+  void loadAnnotationSidecar();
+  AnnotationDocument newAnnotationDocument() const;
+  /// `doc` in this input's point space: as it is, or a version-1 file converted; throws
+  /// graspscope::Error naming `sidecar` for a document of another input.
+  AnnotationDocument bindAnnotations(AnnotationDocument doc, const std::string& sidecar) const;
   SessionOptions options_;
   io::LoadedInput input_;
   std::optional<io::PredictionBundle> bundle_;
+  std::optional<AnnotationDocument> annotations_;
+  std::string annotationWarning_;
   GraspGroup grasps_;
   std::vector<GraspEvalVerdict> verdicts_;
   bool dataset_ = false;

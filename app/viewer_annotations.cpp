@@ -21,16 +21,16 @@ void ViewerController::loadAnnotations() {
     model_.annotation.lastError = "no sidecar for a builtin input: pass --annotations FILE.json";
     return;
   }
-  AnnotationDocument doc;
-  if (fs::exists(path)) {
-    doc = io::loadAnnotations(path);  // SceneSession checked that it fits the cloud
-  } else {
-    doc.input = session_->options().input.input;
-    if (session_->isDataset())
-      doc.input += " scene " + std::to_string(session_->options().input.scene) + " " +
-                   session_->camera() + " frame " + std::to_string(session_->frame());
-    doc.graspsFile = session_->options().grasps;
-    doc.pointCount = session_->cloud().size();
+  // The session read the sidecar of this very frame (bound to its pixels, a damaged file set
+  // aside), so nothing of the frame shown before can leak into it.
+  if (!session_->annotations()) {
+    model_.annotation.lastError = "no annotations for this input";
+    return;
+  }
+  AnnotationDocument doc = *session_->annotations();
+  if (!session_->annotationWarning().empty()) {
+    model_.annotation.lastError = session_->annotationWarning();
+    model_.status = session_->annotationWarning();
   }
   annotations_ = std::make_unique<AnnotationSession>(std::move(doc));
   autosaver_ = std::make_unique<io::Autosaver>(path);
@@ -96,6 +96,8 @@ void ViewerController::endStroke() {
   if (stroke_.empty()) return;
   std::vector<std::size_t> stroke;
   stroke.swap(stroke_);
+  for (std::size_t& i : stroke)  // shown points → the frame's pixels (or the cloud's points)
+    i = session_->annotationIndexOf(i);
   const PointLabel label = model_.brushLabel;
   editAnnotations([&](AnnotationSession& a) { return a.paintPoints(stroke, label); });
   syncAnnotationField();  // also when the stroke changed nothing: drop the preview

@@ -82,6 +82,7 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
   }
   composed_.pointSize = -1;  // recompose on the new cloud
   model_.status = "frame " + std::to_string(session_->frame()) + " (" + session_->camera() + ")";
+  if (!session_->annotationWarning().empty()) model_.status += ": " + session_->annotationWarning();
 }
 
 void ViewerController::playReplay() {

@@ -104,8 +104,9 @@ bool operator==(const GraspAnnotation& a, const GraspAnnotation& b) {
 }
 
 bool operator==(const AnnotationDocument& a, const AnnotationDocument& b) {
-  return a.version == b.version && a.input == b.input && a.graspsFile == b.graspsFile &&
-         a.pointCount == b.pointCount && a.grasps == b.grasps && a.pointLabels == b.pointLabels;
+  return a.version == b.version && a.pointSpace == b.pointSpace && a.input == b.input &&
+         a.graspsFile == b.graspsFile && a.pointCount == b.pointCount && a.grasps == b.grasps &&
+         a.pointLabels == b.pointLabels;
 }
 
 std::string graspStorageProblem(const Grasp& grasp) {

@@ -70,9 +70,18 @@ struct GraspAnnotation {
   std::string note;
 };
 
+/// What a document's point indices count. Frames are annotated per depth pixel (row major,
+/// pointCount = width × height), so a label stays on its pixel whichever subset of the frame a
+/// colouring shows (every depth pixel in RGB, GraspNet's masked cloud for graspness).
+enum class AnnotationPointSpace {
+  CloudPoints,  ///< indices into the input's points (cloud files, bundles; all version-1 files)
+  FramePixels,  ///< row-major pixels of the frame's depth image
+};
+
 /// Everything annotated for one input (a cloud file or a frame).
 struct AnnotationDocument {
-  int version = 1;
+  int version = 2;  ///< of the file it was read from (1: indices of the cloud shown then)
+  AnnotationPointSpace pointSpace = AnnotationPointSpace::CloudPoints;
   std::string input;       ///< The annotated cloud or frame, as the user named it.
   std::string graspsFile;  ///< The grasp file whose rows graspIndex refers to (may be empty).
   std::size_t pointCount = 0;

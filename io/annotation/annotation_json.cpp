@@ -154,6 +154,8 @@ std::string annotationJson(const AnnotationDocument& d) {
   out += "  \"version\": " + std::to_string(kAnnotationVersion) + ",\n";
   out += "  \"input\": " + dumpValue(d.input) + ",\n";
   out += "  \"grasps_file\": " + dumpValue(d.graspsFile) + ",\n";
+  out += std::string("  \"point_space\": ") +
+         (d.pointSpace == AnnotationPointSpace::FramePixels ? "\"pixels\"" : "\"points\"") + ",\n";
   out += "  \"point_count\": " + std::to_string(d.pointCount) + ",\n";
   out += "  \"grasps\": [";
   bool first = true;
@@ -200,11 +202,19 @@ AnnotationDocument parseAnnotationJson(const std::string& text, const std::strin
     throw Error(source, "was written by a newer graspscope (annotation version " +
                             dumpValue(version) + "); this build reads version " +
                             std::to_string(kAnnotationVersion));
-  if (version != kAnnotationVersion)
+  if (version != 1 && version != kAnnotationVersion)
     throw Error(source, "unsupported annotation version " + dumpValue(version));
 
   AnnotationDocument d;
-  d.version = kAnnotationVersion;
+  d.version = version.get<int>();
+  if (d.version >= 2) {
+    const json& space = require(j, "point_space", "", source);
+    if (space == "pixels")
+      d.pointSpace = AnnotationPointSpace::FramePixels;
+    else if (space != "points")
+      throw Error(source,
+                  "'point_space' must be \"pixels\" or \"points\", got " + dumpValue(space));
+  }
   d.input = readString(j, "input", "", source);
   d.graspsFile = readString(j, "grasps_file", "", source);
   const std::uint64_t count =

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 
 #include "engine/core/error.h"
@@ -56,6 +57,51 @@ void saveAnnotations(const std::string& path, const AnnotationDocument& document
 AnnotationDocument loadAnnotations(const std::string& path) {
   const std::vector<std::uint8_t> bytes = readFileBytes(path);
   return parseAnnotationJson(std::string(bytes.begin(), bytes.end()), path);
+}
+
+namespace {
+
+std::string utcStamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y%m%d-%H%M%S", &tm);
+  return text;
+}
+
+/// Copies `bytes` beside `path` as NAME.corrupt-<time>.json, or finds an identical earlier copy.
+std::string keepDamagedBytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  const fs::path p(path);
+  const std::string stem = p.stem().string() + ".corrupt-";
+  std::error_code ec;
+  for (const auto& entry :
+       fs::directory_iterator(p.parent_path().empty() ? "." : p.parent_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(stem, 0) == 0 && entry.is_regular_file(ec) &&
+        entry.file_size(ec) == bytes.size() && readFileBytes(entry.path().string()) == bytes)
+      return entry.path().string();
+  }
+  const std::string base = (p.parent_path() / (stem + utcStamp())).string();
+  std::string copy = base + ".json";
+  for (int k = 2; fs::exists(copy, ec); ++k)  // never over another copy
+    copy = base + "-" + std::to_string(k) + ".json";
+  writeFileAtomic(copy, bytes);
+  return copy;
+}
+
+}  // namespace
+
+SidecarRead readSidecarKeepingDamage(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = readFileBytes(path);
+  SidecarRead r;
+  try {
+    r.document = parseAnnotationJson(std::string(bytes.begin(), bytes.end()), path);
+  } catch (const Error& e) {
+    r.problem = bytes.empty() ? "the file is empty" : e.what();
+    r.keptAs = keepDamagedBytes(path, bytes);
+  }
+  return r;
 }
 
 bool Autosaver::saveIfChanged(const AnnotationSession& session) {

@@ -1,13 +1,18 @@
 // graspscope: io/annotation/annotation_sidecar.h — the annotation sidecar file beside an input,
 // its autosave, and its exports.
 //
-// Sidecar schema (UTF-8 JSON, version 1):
+// Sidecar schema (UTF-8 JSON, version 2):
 //
 //   {
 //     "format": "graspscope-annotations",   required, exactly this
-//     "version": 1,                          required integer; newer versions are refused
+//     "version": 2,                          required integer 1 or 2; newer versions are refused
 //     "input": "scene/frame",                optional string (default "")
 //     "grasps_file": "grasps.npy",           optional string (default "")
+//     "point_space": "pixels",               version 2, required: "pixels" (a frame: indices are
+//                                            row-major depth pixels, point_count = width × height)
+//                                            or "points" (indices into a cloud file's or a
+//                                            bundle's points); version 1 files are "points" of
+//                                            the cloud shown when they were written
 //     "point_count": 500000,                 required integer >= 0
 //     "grasps": [                            optional array (default empty), one entry per grasp
 //       {"index": 12,                        required integer >= 0, unique: the grasp file row
@@ -39,7 +44,7 @@ namespace graspscope::io {
 /// The "format" tag of every sidecar.
 inline constexpr const char* kAnnotationFormat = "graspscope-annotations";
 /// The newest sidecar version this build reads and the one it writes.
-inline constexpr int kAnnotationVersion = 1;
+inline constexpr int kAnnotationVersion = 2;
 
 /// The document as sidecar JSON (see the schema above). Throws graspscope::Error when a grasp
 /// cannot be stored, before anything is written anywhere.
@@ -56,6 +61,19 @@ void saveAnnotations(const std::string& path, const AnnotationDocument& document
 
 /// Reads a sidecar; throws graspscope::Error naming `path`.
 AnnotationDocument loadAnnotations(const std::string& path);
+
+/// A sidecar as found on disk.
+struct SidecarRead {
+  std::optional<AnnotationDocument> document;  ///< empty when the file was damaged
+  std::string keptAs;   ///< where a damaged file's bytes were copied (NAME.corrupt-<time>.json)
+  std::string problem;  ///< why it could not be read
+};
+
+/// Reads the sidecar `path`. When its bytes are not a sidecar (empty, truncated, not JSON, a
+/// malformed field) they are copied to `NAME.corrupt-<UTC time>.json` beside it (an identical
+/// earlier copy is reused), so that the next save cannot lose them, and no document is
+/// returned. Throws graspscope::Error when the file cannot be read or the copy not written.
+SidecarRead readSidecarKeepingDamage(const std::string& path);
 
 /// Saves a session's document whenever it changed since this saver last saved it.
 class Autosaver {

@@ -70,6 +70,22 @@ TEST(AnnotationJson, EveryFieldRoundTripsExactly) {
   EXPECT_EQ(io::annotationJson(back), text);
 }
 
+TEST(AnnotationJson, PointSpaceRoundTripsAndVersionOneFilesAreCloudPoints) {
+  AnnotationDocument d;
+  d.pointSpace = AnnotationPointSpace::FramePixels;
+  d.pointCount = 12;
+  d.pointLabels.assign(12, PointLabel::Graspable);
+  const std::string text = io::annotationJson(d);
+  EXPECT_NE(text.find("\"version\": 2"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"point_space\": \"pixels\""), std::string::npos) << text;
+  EXPECT_TRUE(io::parseAnnotationJson(text, "p.json") == d);
+  // Files of the first version hold indices of the cloud shown when they were written.
+  const AnnotationDocument old = io::parseAnnotationJson(
+      R"({"format": "graspscope-annotations", "version": 1, "point_count": 4})", "v1.json");
+  EXPECT_EQ(old.version, 1);
+  EXPECT_EQ(old.pointSpace, AnnotationPointSpace::CloudPoints);
+}
+
 TEST(AnnotationJson, NothingPaintedDiffersFromAllUnlabelled) {
   AnnotationDocument empty;
   empty.pointCount = 1000;
@@ -149,8 +165,13 @@ TEST(AnnotationJson, EveryMalformedFileIsRefusedNamingTheFile) {
       {R"({"format": "graspnet", "version": 1, "point_count": 0})",
        "is not a graspscope annotation"},
       {R"({"format": "graspscope-annotations", "point_count": 0})", "missing 'version'"},
-      {R"({"format": "graspscope-annotations", "version": 2, "point_count": 0})",
+      {R"({"format": "graspscope-annotations", "version": 3, "point_count": 0})",
        "newer graspscope"},
+      {R"({"format": "graspscope-annotations", "version": 2, "point_count": 0})",
+       "missing 'point_space'"},
+      {R"({"format": "graspscope-annotations", "version": 2, "point_space": "voxels",
+           "point_count": 0})",
+       "'point_space' must be \"pixels\" or \"points\""},
       {R"({"format": "graspscope-annotations", "version": "1", "point_count": 0})",
        "unsupported annotation version"},
       {R"({"format": "graspscope-annotations", "version": 0, "point_count": 0})",
