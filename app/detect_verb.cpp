@@ -10,6 +10,7 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/grasp/model_free_collision.h"
+#include "io/atomic_file.h"
 #include "io/grasp_files.h"
 
 namespace graspscope::app {
@@ -29,6 +30,13 @@ void runDetect(const DetectOptions& o) {
   if (o.output.size() < 4 || o.output.substr(o.output.size() - 4) != ".npz")
     throw Error(o.output, "the bundle must be an .npz file");
   if (o.points < 1024 || o.points > 200000) throw Error("--points must be between 1024 and 200000");
+  // Before the network runs: a bad output would only fail after the whole forward pass.
+  checkOutputPath(o.output, {o.input.input, o.model}, ".npz");
+  io::refuseNonRegularTarget(o.output);
+  if (!o.grasps.empty()) {
+    checkOutputPath(o.grasps, {o.input.input, o.model, o.output}, ".npy");
+    io::refuseNonRegularTarget(o.grasps);
+  }
   const std::string model = resolveModelPath(o.model);
   const gsnet::ModelInfo info = describeModel(model);
   const io::LoadedInput in = io::loadInput(o.input.input, o.input.options());

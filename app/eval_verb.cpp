@@ -8,6 +8,7 @@
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "io/atomic_file.h"
 #include "io/eval_run.h"
 
 namespace graspscope::app {
@@ -81,9 +82,12 @@ void runEval(const EvalOptions& o) {
   io::EvalRequest q = o.eval.request();
   const fs::path out(o.output);
   if (out.extension() != ".json") throw Error(o.output, "the results file must end in .json");
+  checkOutputPath(o.output, {q.dump}, ".json");
+  io::refuseNonRegularTarget(o.output);
   // Named after the results file, so that two evaluations into one folder never share (and
   // overwrite) each other's verdicts: DIR/name.json → DIR/name_verdicts/.
-  if (!o.noVerdicts) q.verdictDir = (out.parent_path() / (out.stem().string() + "_verdicts")).string();
+  if (!o.noVerdicts)
+    q.verdictDir = (out.parent_path() / (out.stem().string() + "_verdicts")).string();
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
   const io::EvalRun run = io::evaluateDump(q);
   io::writeEvalResults(o.output, run);

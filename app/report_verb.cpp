@@ -82,6 +82,9 @@ void runReport(const ReportOptions& o) {
   if (o.width < 64 || o.width > 4096) throw Error("--width must be between 64 and 4096");
   if (!VerdictFilter::parse(o.show)) throw Error("--show: unknown verdict filter " + o.show);
   const fs::path dir(o.output);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw Error(o.output, "is a file; -o names the report folder");
   fs::create_directories(dir / "frames");
   q.verdictDir = (dir / "verdicts").string();
   const io::EvalRun run = io::evaluateDump(q);

@@ -1,5 +1,6 @@
 // graspscope: app/synth_verb.cpp — `graspscope synth`: a synthetic dataset in the
 // GraspNet-1Billion layout.
+#include <filesystem>
 #include <memory>
 
 #include "app/cli_support.h"
@@ -38,6 +39,9 @@ void runSynth(SynthFlags f) {
   if (o.sdf.dim < 2 * o.sdf.padding + 3 || o.sdf.dim > 1000)
     throw Error("--sdf-dim must be in " + std::to_string(2 * o.sdf.padding + 3) + "..1000");
   o.labelsWanted = !f.noLabels;
+  std::error_code ec;
+  if (std::filesystem::exists(o.out, ec) && !std::filesystem::is_directory(o.out, ec))
+    throw Error(o.out, "is a file; --out names the dataset folder to create or complete");
   const io::SynthSummary s = io::generateSyntheticDataset(o);
   Log::info("dataset " + o.out + ": " + std::to_string(s.framesWritten) + " frames written (" +
             std::to_string(s.framesSkipped) + " already there), " +

@@ -54,9 +54,12 @@ gtest_discover_tests(graspscope_render_tests PROPERTIES LABELS render DISCOVERY_
 
 # app tier: build/bin/graspscope end to end on real files.
 add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp app/view_window_test.cpp
-               app/cli_strictness_test.cpp)
+               app/cli_strictness_test.cpp app/bundle_frame_test.cpp
+               app/graspness_parameters_test.cpp app/annotated_frame_test.cpp
+               app/output_checks_test.cpp)
 
-target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support GTest::gtest_main)
+target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support graspscope_io_annotation
+                      GTest::gtest_main)
 add_dependencies(graspscope_app_tests graspscope)
 gtest_discover_tests(graspscope_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
 
@@ -94,7 +97,8 @@ endforeach()
 
 # engine tier, the window's logic without GL: controller, replay files, view states.
 add_executable(graspscope_viewer_tests viewer/viewer_fixture.cpp viewer/viewer_controller_test.cpp
-               viewer/replay_script_test.cpp)
+               viewer/replay_script_test.cpp viewer/signed_error_test.cpp
+               viewer/seed_reach_test.cpp viewer/annotation_binding_test.cpp)
 target_link_libraries(graspscope_viewer_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)
 gtest_discover_tests(graspscope_viewer_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
