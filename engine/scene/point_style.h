@@ -22,11 +22,11 @@ struct PointStyle {
   std::string field;  ///< With ColorSource::Field.
   ColormapId colormap = ColormapId::Viridis;
   std::optional<ValueRange> range;  ///< Fixed range; automatic (data min–max) when empty.
-  /// The automatic range is ±max|value| instead of min–max, so 0 sits at the colormap's centre
-  /// (signed differences on a diverging map).
-  bool centredAtZero = false;
   float pointSize = 2.f;            ///< Sprite diameter in pixels.
   Rgb8 uniformColor{200, 200, 200};
+  /// The automatic range is ±max|value| instead of min–max, so 0 sits at the colormap's centre
+  /// (signed differences on a diverging map). Last, so brace-initialised styles keep working.
+  bool centredAtZero = false;
 };
 
 /// What a picture shows besides the geometry.
