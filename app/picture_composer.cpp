@@ -114,6 +114,7 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
   ps.field = color == "rgb" ? "" : color;
   ps.colormap = parseColormap(s.colormap);
   ps.range = s.range;
+  ps.centredAtZero = isSignedDifference(color);
   style.legend = s.legend;
   if (s.background) style.background = *s.background;
   if (s.pointSize > 0) {
@@ -129,6 +130,8 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
   // so a purple "no contact" never sits on a viridis-purple table.
   if (s.graspColor == "verdict" && !session_.grasps().empty()) ps.muted = 0.8f;
   p.points = resolvePointStyle(session_.cloud(), style, session_.input().source);
+  if (p.points.legend && color == "error")
+    p.points.legend->title = s.range ? "error = pred - GT" : "error = pred - GT (0 at centre)";
   p.style = style;
   nameLabels(p.points);
 }
@@ -203,19 +206,29 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
 void PictureComposer::composeSelection(const PictureSettings& s, const ViewSpec& view) {
   Picture& p = picture_;
   p.landscape.reset();
+  p.noGroundTruth.clear();
   p.graspContents.reset();
   if (s.landscapeAt) {
+    const bool predicted = session_.bundle() && !session_.bundle()->viewScores.empty();
     if (session_.isDataset()) {
       p.landscape = buildLandscape(*s.landscapeAt, s.landscapeRadius, session_.input(),
                                    session_.options().input);
-    } else if (session_.bundle() && !session_.bundle()->viewScores.empty()) {
+      if (!p.landscape->landscape.hasGroundTruth()) {
+        // A label point this far away speaks for another surface: show no landscape of it.
+        p.noGroundTruth = noGroundTruthNote(p.landscape->landscape);
+        p.landscape.reset();
+        if (predicted)
+          p.landscape =
+              buildPredictedLandscape(*s.landscapeAt, s.landscapeRadius, *session_.bundle());
+      }
+    } else if (predicted) {
       p.landscape = buildPredictedLandscape(*s.landscapeAt, s.landscapeRadius, *session_.bundle());
     } else {
       throw Error(
           session_.input().source,
           "a view landscape needs a dataset frame (labels) or a prediction bundle with view_score");
     }
-    p.landscape->style.pointSize = discSize(*p.landscape, view);
+    if (p.landscape) p.landscape->style.pointSize = discSize(*p.landscape, view);
   }
   if (s.inspectGrasp) {
     const std::size_t i = *s.inspectGrasp;

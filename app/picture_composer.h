@@ -45,7 +45,10 @@ struct Picture {
   std::optional<ResolvedGraspStyle> grasps;
   /// The gripper as drawn: the spec's, thickened for the picture size (pictureGripper).
   std::optional<DrawingGripper> drawnGripper;
-  std::optional<LandscapeOverlay> landscape;          ///< a selected seed
+  std::optional<LandscapeOverlay> landscape;  ///< a selected seed
+  /// Why the selected point of a dataset frame has no ground-truth landscape (no label point
+  /// within reach); empty when it has one. `landscape` then holds the prediction, if any.
+  std::string noGroundTruth;
   std::optional<GraspContentsOverlay> graspContents;  ///< a selected grasp
   const ResolvedOverlayStyle* overlayStyle() const;
 };

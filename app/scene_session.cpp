@@ -1,11 +1,13 @@
 // graspscope: app/scene_session.cpp
 #include "app/scene_session.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "app/gsnet_plugin.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "engine/geometry/cloud_distance.h"
 #include "engine/geometry/kd_tree.h"
 #include "io/annotation/annotation_sidecar.h"
 #include "io/eval_dataset.h"
@@ -17,6 +19,52 @@
 
 namespace graspscope::app {
 namespace fs = std::filesystem;
+
+namespace {
+
+std::string millimetres(double metres) {
+  char text[32];
+  if (metres < 1e-4)  // float rounding of a sampled point: micrometres say more than "0.0 mm"
+    std::snprintf(text, sizeof text, "%.2f um", metres * 1e6);
+  else
+    std::snprintf(text, sizeof text, "%.1f mm", metres * 1000.0);
+  return text;
+}
+
+std::string describeFrame(const InputFlags& in, bool dataset) {
+  if (!dataset) return in.input;
+  return in.input + " (scene " + std::to_string(in.scene) + ", " + in.camera + ", frame " +
+         std::to_string(in.frame) + ")";
+}
+
+/// A bundle's points (and seeds) are samples of its frame's cloud; anything else would make
+/// `error` subtract unrelated clouds, so it is refused with how far off it is.
+void requireBundleOfFrame(const std::string& bundlePath, const io::PredictionBundle& bundle,
+                          const KdTree3& frameTree, const std::vector<int>& nearestToPoints,
+                          const std::string& frameName, const std::string& cloudNote) {
+  std::vector<Eigen::Vector3f> queries = bundle.points;
+  std::vector<int> nearest = nearestToPoints;
+  const std::vector<int> nearestSeeds = frameTree.nearest(bundle.seeds);
+  queries.insert(queries.end(), bundle.seeds.begin(), bundle.seeds.end());
+  nearest.insert(nearest.end(), nearestSeeds.begin(), nearestSeeds.end());
+  const CloudDistance d =
+      summariseNearestDistances(queries, frameTree.points(), nearest, kSampledPointTolerance);
+  if (d.count == 0) return;
+  char share[32];
+  std::snprintf(share, sizeof share, "%.1f %%", 100.0 * d.withinTolerance);
+  const std::string how = std::string(share) + " of its " + std::to_string(d.count) +
+                          " points lie within " + millimetres(kSampledPointTolerance) +
+                          " of the frame's cloud (median distance " + millimetres(d.median) +
+                          ", max " + millimetres(d.max) + ")";
+  if (looksSampledFrom(d)) {
+    Log::info(bundlePath + ": " + how);
+    return;
+  }
+  throw Error(bundlePath, "its points are not those of " + frameName + ": only " + how +
+                              "; a bundle of another frame, camera or cloud?" + cloudNote);
+}
+
+}  // namespace
 
 SceneSession::SceneSession(SessionOptions options) : options_(std::move(options)) {
   load();
@@ -52,6 +100,13 @@ void SceneSession::load() {
     const PointCloud frameCloud = input_.cloud;
     const KdTree3 tree(frameCloud.positions);
     const std::vector<int> nearest = tree.nearest(bundle_->points);
+    if (options_.model.empty())
+      requireBundleOfFrame(bundlePath, *bundle_, tree, nearest,
+                           describeFrame(options_.input, dataset_),
+                           options_.groundTruthGraspness && dataset_
+                               ? " (with ground-truth graspness the frame's cloud is GraspNet's "
+                                 "masked cloud, the one GSNet samples from)"
+                               : "");
     PointCloud c;
     c.positions = bundle_->points;
     c.frame = frameCloud.frame;
@@ -76,19 +131,7 @@ void SceneSession::load() {
   loadGrasps();
   if (input_.cloud.field("graspness") && input_.cloud.field("graspness_pred")) ensureField("error");
   // Painted labels show as a field, so `render --color annotation` draws what the window did.
-  const std::string sidecar = annotationPath();
-  if (!sidecar.empty()) {
-    std::vector<PointLabel> labels;
-    if (fs::exists(sidecar)) {
-      const AnnotationDocument doc = io::loadAnnotations(sidecar);
-      if (doc.pointCount != input_.cloud.size())
-        throw Error(sidecar, "annotates " + std::to_string(doc.pointCount) + " points but " + path +
-                                 " shows " + std::to_string(input_.cloud.size()) +
-                                 " (another input's sidecar?)");
-      labels = doc.pointLabels;
-    }
-    setAnnotationField(labels);
-  }
+  loadAnnotationSidecar();
   ++generation_;
 }
 
@@ -159,13 +202,6 @@ std::string SceneSession::annotationPath() const {
   if (dataset_) return io::datasetSidecarPath(in.input, in.scene, in.camera, in.frame);
   if (in.input.rfind("builtin:", 0) == 0) return "";
   return io::sidecarPathFor(in.input);
-}
-
-void SceneSession::setAnnotationField(const std::vector<PointLabel>& labels) {
-  ScalarField f{kAnnotationField, std::vector<float>(input_.cloud.size(), 0.f), true};
-  for (std::size_t i = 0; i < labels.size() && i < f.values.size(); ++i)
-    f.values[i] = static_cast<float>(labels[i]);
-  input_.cloud.setField(std::move(f));
 }
 
 OrientedBox SceneSession::sceneBox() const {

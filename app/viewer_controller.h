@@ -70,6 +70,8 @@ class ViewerController final : public ViewerClient {
   void loadAnnotations();
   void refreshModel();
   void recompose();
+  /// Moves an unchosen colormap along with a change of colouring (see defaultColormapFor).
+  void followDefaultColormap();
   void carryOutRequests();
   void playReplay();
   /// Writes the panels' and named buttons' rectangles as JSON (replay "save_layout").

@@ -88,6 +88,7 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
   model_.status = "frame " + std::to_string(session_->frame()) + " (" + session_->camera() + ")";
   // Grasps belong to a frame: say so when this frame shows none although --grasps was given.
   if (!session_->graspsNotice().empty()) model_.status += ": " + session_->graspsNotice();
+  if (!session_->annotationWarning().empty()) model_.status += ": " + session_->annotationWarning();
 }
 
 void ViewerController::saveLayout(const std::string& path) {

@@ -27,6 +27,9 @@ struct PointStyle {
   /// 0..1: every colour pushed towards light grey (mutedColor), so that grippers coloured by
   /// verdict stand out from the points under them. The legend shows the muted colours too.
   float muted = 0.f;
+  /// The automatic range is ±max|value| instead of min–max, so 0 sits at the colormap's centre
+  /// (signed differences on a diverging map). Last, so brace-initialised styles keep working.
+  bool centredAtZero = false;
 };
 
 /// Where a picture's legends go: side by side from the bottom-left corner, or stacked down the

@@ -1,11 +1,15 @@
 // graspscope: tests/app/grasp_cli_test.cpp — nms, collide and render --grasps end to end.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "io/atomic_file.h"
 #include "io/grasp_files.h"
+#include "io/input.h"
 #include "io/npy.h"
 #include "io/npz.h"
 #include "io/png_io.h"
+#include "io/view_landscape.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/scene_grasps.h"
@@ -194,10 +198,33 @@ TEST(GraspnessCli, WritesFilesAndRendersGraspnessAndALandscape) {
   EXPECT_EQ(a.shape.size(), 2u);
   const auto resumed = runCli({"graspness", root, "--resume"});
   EXPECT_NE(resumed.output.find("wrote 0 graspness files"), std::string::npos) << resumed.output;
-  const auto pic = runCli({"render", root, "--frame", "1", "--color", "graspness", "--landscape",
-                           "100", "--width", "640", "--height", "360", "--landscape-json",
-                           (dir / "l.json").string(), "-o", (dir / "g.png").string()});
+  // The landscape of an object point with a label point within reach; a table point has none.
+  io::InputOptions frame1;
+  frame1.frame = 1;
+  frame1.groundTruthGraspness = true;  // the cloud --color graspness draws, which INDEX counts
+  const PointCloud cloud = io::loadInput(root, frame1).cloud;
+  const ScalarField* label = cloud.field("label");
+  ASSERT_NE(label, nullptr);
+  const io::GraspNetLayout layout(root);
+  std::optional<std::size_t> objectPoint;
+  for (std::size_t i = 0; i < cloud.size() && !objectPoint; i += 997)
+    if (label->values[i] > 0 &&
+        io::computeViewLandscape(layout, 0, "kinect", 1, cloud.positions[i]).hasGroundTruth())
+      objectPoint = i;
+  ASSERT_TRUE(objectPoint.has_value());
+  std::size_t tablePoint = 0;
+  while (label->values[tablePoint] != 0)
+    ++tablePoint;
+  const auto pic =
+      runCli({"render", root, "--frame", "1", "--color", "graspness", "--landscape",
+              std::to_string(*objectPoint), "--width", "640", "--height", "360", "--landscape-json",
+              (dir / "l.json").string(), "-o", (dir / "g.png").string()});
   ASSERT_EQ(pic.exitCode, 0) << pic.output;
+  const auto table = runCli({"render", root, "--frame", "1", "--color", "graspness", "--landscape",
+                             std::to_string(tablePoint), "-o", (dir / "t.png").string()});
+  EXPECT_EQ(table.exitCode, 1) << table.output;
+  EXPECT_NE(table.output.find("no ground truth within"), std::string::npos) << table.output;
+  EXPECT_FALSE(fs::exists(dir / "t.png"));
   EXPECT_NE(pic.output.find("read from"), std::string::npos) << pic.output;
   EXPECT_TRUE(fs::exists(dir / "g_closeup.png"));
   EXPECT_GT(fs::file_size(dir / "l.json"), 10000u);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "engine/core/error.h"
 #include "engine/geometry/kd_tree.h"
 #include "io/annotation_xml.h"
 #include "io/grasp_label_files.h"
@@ -181,6 +182,14 @@ TEST_F(GraspnessDataset, HandSetLabelsGiveTheirValuesExactly) {
   EXPECT_EQ(l.objectIndex, 0);
   EXPECT_EQ(l.labelIndex, 0);
   EXPECT_NEAR(l.labelDistance, 0.0, 1e-6);
+  EXPECT_GT(l.labelSpacing, 0.0);
+  EXPECT_TRUE(l.hasGroundTruth());
+  // 30 cm towards the camera, in the air: its nearest label point does not speak for it.
+  const io::ViewLandscape far =
+      io::computeViewLandscape(layout, 0, "kinect", 0, p0 + Eigen::Vector3f(0.f, 0.f, -0.3f));
+  EXPECT_GT(far.labelDistance, far.reach());
+  EXPECT_GE(far.reach(), kGroundTruthReach);
+  EXPECT_FALSE(far.hasGroundTruth());
   // Grasp k·20 is feasible: views with an angle-0 depth-0 grasp at index multiple of 20 …
   // every view holds 48 grasps, so 2 or 3 of them count: graspness 2/48 or 3/48 before
   // normalising; normalised, the views with 3 read 1 and those with 2 read 0.
@@ -204,10 +213,13 @@ TEST_F(GraspnessDataset, ConstantFramesBecomeZerosWithAWarning) {
   fs::copy(*dir_, copy, fs::copy_options::recursive);
   const io::GraspNetLayout layout(copy.string());
   const io::SceneGraspness scene(
-      layout, 0, {0.0, true, GraspnessMeasure::FeasibleRatio});  // μ ≤ 0: nothing counts
+      layout, 0, {0.05, true, GraspnessMeasure::FeasibleRatio});  // below μ = 0.1: none count
   const io::FrameGraspness g = io::computeFrameGraspness(layout, scene, "kinect", 0);
   EXPECT_TRUE(g.constant);
   EXPECT_TRUE(std::all_of(g.values.begin(), g.values.end(), [](double v) { return v == 0.0; }));
+  // μ ≤ 0 counts nothing anywhere: it is refused, so it never writes all-zero files.
+  EXPECT_THROW(io::SceneGraspness(layout, 0, {0.0, true, GraspnessMeasure::FeasibleRatio}), Error);
+  EXPECT_THROW(io::SceneGraspness(layout, 0, {-1.0, true, GraspnessMeasure::FeasibleRatio}), Error);
 }
 
 }  // namespace
