@@ -1,0 +1,19 @@
+# tests/fuzz: libFuzzer harnesses, one per input format (GRASPSCOPE_FUZZ=ON, clang only; see
+# scripts/fuzz.sh). The whole tree is compiled with -fsanitize=fuzzer-no-link,address,undefined
+# by the top-level CMakeLists so coverage reaches into io/ and engine/; only the harnesses
+# link libFuzzer's main.
+set(GRASPSCOPE_FUZZ_HARNESSES npy npz grasp_group mat png ply pcd view_json annotation replay
+    bundle sdf gripper_spec obj)
+foreach(name ${GRASPSCOPE_FUZZ_HARNESSES})
+  add_executable(fuzz_${name} ${name}_fuzz.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE graspscope_io graspscope_io_annotation)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  list(APPEND GRASPSCOPE_FUZZ_TARGETS fuzz_${name})
+endforeach()
+if(TARGET graspscope_gsnet_net)
+  add_executable(fuzz_weights weights_fuzz.cpp)
+  target_link_libraries(fuzz_weights PRIVATE graspscope_gsnet_net)
+  target_link_options(fuzz_weights PRIVATE -fsanitize=fuzzer)
+  list(APPEND GRASPSCOPE_FUZZ_TARGETS fuzz_weights)
+endif()
+add_custom_target(graspscope_fuzzers DEPENDS ${GRASPSCOPE_FUZZ_TARGETS})
