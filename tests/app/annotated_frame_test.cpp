@@ -19,9 +19,7 @@ using test::runCli;
 using test::says;
 
 fs::path datasetCopy(const std::string& name) {
-  const fs::path dir = test::freshOutputDir(name);
-  fs::copy(test::sharedSyntheticDataset(), dir / "ds", fs::copy_options::recursive);
-  return dir / "ds";
+  return test::sharedSyntheticDatasetCopy(name);
 }
 
 test::CliResult renderFrame(const fs::path& root, const std::string& color, const fs::path& out) {

@@ -18,12 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::runCli;
 
+using test::expectUserError;
 using test::says;
-
-void expectUserError(const test::CliResult& r, const std::string& text) {
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_TRUE(says(r, text)) << "expected '" << text << "' in: " << r.output;
-}
 
 test::CliResult renderTabletop(const fs::path& out, std::vector<std::string> extra) {
   std::vector<std::string> args = {"render", "builtin:tabletop", "-o", out.string()};

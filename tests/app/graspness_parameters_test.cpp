@@ -15,11 +15,8 @@ namespace fs = std::filesystem;
 using test::runCli;
 using test::says;
 
-/// A private copy of the shared labelled dataset (a refused run must leave it as it was).
 fs::path datasetCopy(const std::string& name) {
-  const fs::path dir = test::freshOutputDir(name);
-  fs::copy(test::sharedSyntheticDataset(), dir / "ds", fs::copy_options::recursive);
-  return dir / "ds";
+  return test::sharedSyntheticDatasetCopy(name);
 }
 
 TEST(GraspnessParameters, FrictionOutsideTheLabelledRangeIsRefusedBeforeAnyWrite) {

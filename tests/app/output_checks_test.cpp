@@ -15,13 +15,8 @@ namespace graspscope {
 namespace {
 namespace fs = std::filesystem;
 using test::runCli;
+using test::expectUserError;
 using test::says;
-
-void expectUserError(const test::CliResult& r, const std::string& text) {
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_FALSE(says(r, "internal error")) << r.output;
-  EXPECT_TRUE(says(r, text)) << "expected '" << text << "' in: " << r.output;
-}
 
 TEST(OutputChecks, ReportAndEvalRefuseOutputsTheyCannotWrite) {
   const fs::path dir = test::freshOutputDir("output_checks_eval");

@@ -1,6 +1,7 @@
 // graspscope: tests/support/cli_runner.cpp
 #include "tests/support/cli_runner.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -45,6 +46,12 @@ CliResult runCli(const std::vector<std::string>& args, const std::vector<std::st
 
 bool says(const CliResult& r, const std::string& text) {
   return r.output.find(text) != std::string::npos;
+}
+
+void expectUserError(const CliResult& r, const std::string& text) {
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_FALSE(says(r, "internal error")) << r.output;
+  EXPECT_TRUE(says(r, text)) << "expected '" << text << "' in: " << r.output;
 }
 
 }  // namespace graspscope::test

@@ -15,6 +15,9 @@ struct CliResult {
 /// True when the run printed `text` (on stdout or stderr).
 bool says(const CliResult& r, const std::string& text);
 
+/// Checks that a run failed as a user error: exit 1, `text` in its output, no "internal error".
+void expectUserError(const CliResult& r, const std::string& text);
+
 /// Runs build/bin/graspscope with `args` (each shell-quoted) and captures its output.
 CliResult runCli(const std::vector<std::string>& args);
 /// The same, run through a command prefix ({"xvfb-run", "-a"}, {"env", "-u", "DISPLAY"}, ...).

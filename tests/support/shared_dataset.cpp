@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "io/synthetic_dataset.h"
+#include "tests/support/test_paths.h"
 
 namespace graspscope::test {
 namespace fs = std::filesystem;
@@ -31,6 +32,13 @@ std::string sharedSyntheticDataset() {
   fs::rename(mine, done, ec);  // fails when another process got there first: use theirs
   if (ec) fs::remove_all(mine);
   return done.string();
+}
+
+std::string sharedSyntheticDatasetCopy(const std::string& name) {
+  const std::filesystem::path dir = freshOutputDir(name);
+  std::filesystem::copy(sharedSyntheticDataset(), dir / "ds",
+                        std::filesystem::copy_options::recursive);
+  return (dir / "ds").string();
 }
 
 }  // namespace graspscope::test

@@ -11,4 +11,8 @@ namespace graspscope::test {
 /// copy) a half-written dataset; a process that loses the race discards its own copy.
 std::string sharedSyntheticDataset();
 
+/// A private copy of it in test-output/NAME/ds, for tests that write into a dataset (and must
+/// show that a refused run leaves it as it was).
+std::string sharedSyntheticDatasetCopy(const std::string& name);
+
 }  // namespace graspscope::test
