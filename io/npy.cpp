@@ -2,8 +2,11 @@
 #include "io/npy.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "engine/core/error.h"
 #include "io/atomic_file.h"
@@ -96,10 +99,30 @@ void forEach(const NpyArray& a, F f) {
   }
 }
 
+/// static_cast without its undefined cases (found by fuzzing): a floating value outside Out's
+/// range saturates and NaN becomes Out's lowest value when Out is an integer, so callers' range
+/// checks refuse them; a double beyond float's range becomes ±inf, as IEEE rounding would.
+template <class Out, class In>
+Out castChecked(In v) {
+  if constexpr (std::is_floating_point_v<In> && std::is_integral_v<Out>) {
+    constexpr Out lo = std::numeric_limits<Out>::lowest(), hi = std::numeric_limits<Out>::max();
+    if (std::isnan(v) || v <= static_cast<In>(lo)) return lo;
+    if (v >= static_cast<In>(hi)) return hi;  // hi rounds up to 2^63 in double: >= is exact
+    return static_cast<Out>(v);
+  } else if constexpr (std::is_same_v<In, double> && std::is_same_v<Out, float>) {
+    constexpr double fmax = std::numeric_limits<float>::max();
+    if (v > fmax) return std::numeric_limits<float>::infinity();
+    if (v < -fmax) return -std::numeric_limits<float>::infinity();
+    return static_cast<float>(v);
+  } else {
+    return static_cast<Out>(v);
+  }
+}
+
 template <class Out>
 std::vector<Out> convert(const NpyArray& a) {
   std::vector<Out> out(a.count());
-  auto put = [&](std::size_t i, auto v) { out[i] = static_cast<Out>(v); };
+  auto put = [&](std::size_t i, auto v) { out[i] = castChecked<Out>(v); };
   switch (a.dtype) {
     case DType::Bool:
       forEach<std::uint8_t>(a, [&](std::size_t i, std::uint8_t v) { out[i] = v ? 1 : 0; });

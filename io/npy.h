@@ -41,7 +41,8 @@ struct NpyArray {
   /// Every element converted to double / float, in C order.
   std::vector<double> toDouble() const;
   std::vector<float> toFloat() const;
-  /// Every element converted to int64 (bools and floats truncate).
+  /// Every element converted to int64 (bools and floats truncate; floats beyond int64's range
+  /// saturate and NaN becomes INT64_MIN, so a caller's range check refuses them).
   std::vector<std::int64_t> toInt64() const;
   bool isFloating() const { return dtype == DType::Float32 || dtype == DType::Float64; }
 };

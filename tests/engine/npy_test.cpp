@@ -1,9 +1,12 @@
 // graspscope: tests/engine/npy_test.cpp
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "engine/core/error.h"
+#include "io/atomic_file.h"
 #include "io/npy.h"
 
 namespace graspscope::io {
@@ -119,6 +122,32 @@ TEST(Npy, BadFilesGiveClearErrors) {
   auto v9 = handMade("{'descr': '<f4', 'fortran_order': False, 'shape': (), }\n", {0, 0, 0, 0});
   v9[6] = 9;
   expectError(v9, "unsupported npy format version 9");
+}
+
+// Found by tests/fuzz/npy_fuzz (UBSan: "1.81432e+31 is outside the range of representable
+// values of type 'long'"): converting floats beyond the target's range was undefined.
+TEST(Npy, ConversionsOfOutOfRangeFloatsSaturate) {
+  const double values[] = {1.8e31, -1e30, std::nan(""), 2.7, -2.7, 1e300};
+  const auto bytes = encodeNpy(DType::Float64, {6}, values);
+  const NpyArray a = parseNpy(bytes.data(), bytes.size(), "a.npy");
+  constexpr auto lo = std::numeric_limits<std::int64_t>::lowest();
+  constexpr auto hi = std::numeric_limits<std::int64_t>::max();
+  EXPECT_EQ(a.toInt64(), (std::vector<std::int64_t>{hi, lo, lo, 2, -2, hi}));
+  const std::vector<float> f = a.toFloat();
+  EXPECT_FLOAT_EQ(f[0], 1.8e31f);  // within float's range
+  EXPECT_EQ(f[5], std::numeric_limits<float>::infinity());
+  EXPECT_TRUE(std::isnan(f[2]));
+  EXPECT_FLOAT_EQ(f[3], 2.7f);
+
+  // The fuzzer's own input converts without a crash (and under UBSan without a report).
+  const auto crash = io::readFileBytes(std::string(GRASPSCOPE_SOURCE_DIR) +
+                                       "/tests/fuzz/regressions/npy_float_to_int64_overflow.npy");
+  try {
+    const NpyArray c = parseNpy(crash.data(), crash.size(), "crash.npy");
+    (void)c.toInt64();
+    (void)c.toFloat();
+  } catch (const Error&) {
+  }
 }
 
 }  // namespace
