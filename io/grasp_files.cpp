@@ -42,7 +42,7 @@ void writeGraspGroup(const std::string& path, const GraspGroup& grasps) {
            rows.data());
 }
 
-GripperSpec parseGripperSpec(const std::string& text, const std::string& source) {
+static GripperSpec parseGripperSpecUnchecked(const std::string& text, const std::string& source) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -57,6 +57,11 @@ GripperSpec parseGripperSpec(const std::string& text, const std::string& source)
       throw Error(source, std::string("gripper spec ") + section + "." + key + " must be >= 0");
     return v;
   };
+  // A count read as a double: casting one beyond int's range would be undefined.
+  const auto countOf = [&](double v, const char* key) {
+    if (!(v <= 1e6)) throw Error(source, std::string("gripper spec ") + key + " must be <= 1e6");
+    return static_cast<int>(v);
+  };
   const auto section = [&](const char* name) -> const nlohmann::json& {
     if (!j.contains(name) || !j[name].is_object())
       throw Error(source, std::string("gripper spec has no '") + name + "'");
@@ -68,10 +73,11 @@ GripperSpec parseGripperSpec(const std::string& text, const std::string& source)
   s.drawing = {number(d, "drawing", "height"), number(d, "drawing", "finger_width"),
                number(d, "drawing", "tail_length"), number(d, "drawing", "depth_base")};
   const auto& e = section("evaluation");
-  s.evaluation = {number(e, "evaluation", "height"), number(e, "evaluation", "finger_width"),
-                  number(e, "evaluation", "depth_base"),
-                  static_cast<int>(number(e, "evaluation", "empty_min_points")),
-                  number(e, "evaluation", "crop_margin")};
+  s.evaluation = {
+      number(e, "evaluation", "height"), number(e, "evaluation", "finger_width"),
+      number(e, "evaluation", "depth_base"),
+      countOf(number(e, "evaluation", "empty_min_points"), "evaluation.empty_min_points"),
+      number(e, "evaluation", "crop_margin")};
   const auto& m = section("model_free_detector");
   s.detector = {number(m, "model_free_detector", "finger_width"),
                 number(m, "model_free_detector", "finger_length")};
@@ -79,6 +85,16 @@ GripperSpec parseGripperSpec(const std::string& text, const std::string& source)
     throw Error(source, "gripper spec needs max_width");
   s.maxWidth = j["max_width"].get<double>();
   return s;
+}
+
+GripperSpec parseGripperSpec(const std::string& text, const std::string& source) {
+  // nlohmann throws type, range and number-overflow errors from deep inside a document
+  // (found by tests/fuzz): every one is a damaged file, never an internal error.
+  try {
+    return parseGripperSpecUnchecked(text, source);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(source, std::string("is not a valid gripper spec: ") + e.what());
+  }
 }
 
 const GripperSpec& defaultGripperSpec() {

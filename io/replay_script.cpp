@@ -222,11 +222,12 @@ ReplayAction parseAction(const json& a, const Reader& r, double& clock) {
 
 }  // namespace
 
-std::vector<ReplayAction> parseReplayScript(const std::string& text, const std::string& source) {
+static std::vector<ReplayAction> parseReplayScriptUnchecked(const std::string& text,
+                                                            const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors and number overflows
     throw Error(source, std::string("is not valid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("actions") || !j["actions"].is_array())
@@ -240,6 +241,16 @@ std::vector<ReplayAction> parseReplayScript(const std::string& text, const std::
     actions.push_back(parseAction(j["actions"][i], r, clock));
   }
   return actions;
+}
+
+std::vector<ReplayAction> parseReplayScript(const std::string& text, const std::string& source) {
+  // nlohmann throws type, range and number-overflow errors from deep inside a document
+  // (found by tests/fuzz): every one is a damaged file, never an internal error.
+  try {
+    return parseReplayScriptUnchecked(text, source);
+  } catch (const json::exception& e) {
+    throw Error(source, std::string("is not a valid replay script: ") + e.what());
+  }
 }
 
 std::vector<ReplayAction> readReplayScript(const std::string& path) {

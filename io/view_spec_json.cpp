@@ -56,11 +56,11 @@ std::string viewSpecToJson(const ViewSpec& v) {
   return j.dump(2) + "\n";
 }
 
-ViewSpec viewSpecFromJson(const std::string& text, const std::string& source) {
+static ViewSpec viewSpecFromJsonUnchecked(const std::string& text, const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors and number overflows
     throw Error(source, std::string("is not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw Error(source, "view spec must be a JSON object");
@@ -104,6 +104,16 @@ ViewSpec viewSpecFromJson(const std::string& text, const std::string& source) {
   if (!(v.fovYDeg > 0 && v.fovYDeg < 180))
     throw Error(source, "view spec fov_y_deg must be in (0, 180)");
   return v;
+}
+
+ViewSpec viewSpecFromJson(const std::string& text, const std::string& source) {
+  // nlohmann throws type, range and number-overflow errors from deep inside a document
+  // (found by tests/fuzz): every one is a damaged file, never an internal error.
+  try {
+    return viewSpecFromJsonUnchecked(text, source);
+  } catch (const json::exception& e) {
+    throw Error(source, std::string("is not a valid view file: ") + e.what());
+  }
 }
 
 ViewSpec readViewSpec(const std::string& path) {
@@ -203,7 +213,7 @@ void readSelectionSection(const json& sel, DisplayState& out, const std::string&
 
 }  // namespace
 
-ViewState viewStateFromJson(const std::string& text, const std::string& source) {
+static ViewState viewStateFromJsonUnchecked(const std::string& text, const std::string& source) {
   ViewState s;
   s.camera = viewSpecFromJson(text, source);
   const json j = json::parse(text);
@@ -227,11 +237,22 @@ ViewState viewStateFromJson(const std::string& text, const std::string& source) 
   return s;
 }
 
-DisplayState displayStateFromJson(const std::string& text, const std::string& source) {
+ViewState viewStateFromJson(const std::string& text, const std::string& source) {
+  // nlohmann throws type, range and number-overflow errors from deep inside a document
+  // (found by tests/fuzz): every one is a damaged file, never an internal error.
+  try {
+    return viewStateFromJsonUnchecked(text, source);
+  } catch (const json::exception& e) {
+    throw Error(source, std::string("is not a valid view file: ") + e.what());
+  }
+}
+
+static DisplayState displayStateFromJsonUnchecked(const std::string& text,
+                                                  const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors and number overflows
     throw Error(source, std::string("is not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw Error(source, "display settings must be a JSON object");
@@ -247,6 +268,16 @@ DisplayState displayStateFromJson(const std::string& text, const std::string& so
   readGraspSection(j, d, source);
   readSelectionSection(j, d, source);
   return d;
+}
+
+DisplayState displayStateFromJson(const std::string& text, const std::string& source) {
+  // nlohmann throws type, range and number-overflow errors from deep inside a document
+  // (found by tests/fuzz): every one is a damaged file, never an internal error.
+  try {
+    return displayStateFromJsonUnchecked(text, source);
+  } catch (const json::exception& e) {
+    throw Error(source, std::string("is not a valid view file: ") + e.what());
+  }
 }
 
 ViewState readViewState(const std::string& path) {

@@ -38,6 +38,7 @@ add_executable(graspscope_engine_tests
   engine/grasp_io_test.cpp
   engine/prediction_bundle_test.cpp
   engine/progress_test.cpp
+  engine/fuzz_regressions_test.cpp
 )
 
 target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render GTest::gtest_main)

@@ -1,0 +1,78 @@
+// graspscope: tests/engine/fuzz_regressions_test.cpp — every input the fuzzers (tests/fuzz)
+// crashed on, kept in tests/fuzz/regressions/ and read again by the reader that failed: it may
+// refuse the file with graspscope::Error, and nothing else may escape. The file's name says
+// which reader it is for (its harness name, then what went wrong).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "engine/core/error.h"
+#include "io/atomic_file.h"
+#include "io/grasp_files.h"
+#include "io/npy.h"
+#include "io/replay_script.h"
+#include "io/view_spec_json.h"
+
+namespace graspscope {
+namespace {
+namespace fs = std::filesystem;
+
+using Reader = std::function<void(const std::string& bytes, const std::string& source)>;
+
+const std::map<std::string, Reader>& readers() {
+  static const std::map<std::string, Reader> r = {
+      {"npy",
+       [](const std::string& b, const std::string& s) {
+         const auto a = io::parseNpy(reinterpret_cast<const std::uint8_t*>(b.data()), b.size(), s);
+         (void)a.toInt64();
+         (void)a.toFloat();
+       }},
+      {"view_json",
+       [](const std::string& b, const std::string& s) {
+         for (auto parse : {+[](const std::string& t, const std::string& src) {
+                              (void)io::viewSpecFromJson(t, src);
+                            },
+                            +[](const std::string& t, const std::string& src) {
+                              (void)io::viewStateFromJson(t, src);
+                            },
+                            +[](const std::string& t, const std::string& src) {
+                              (void)io::displayStateFromJson(t, src);
+                            }}) {
+           try {
+             parse(b, s);
+           } catch (const Error&) {
+           }
+         }
+       }},
+      {"replay", [](const std::string& b, const std::string& s) { io::parseReplayScript(b, s); }},
+      {"gripper_spec",
+       [](const std::string& b, const std::string& s) { io::parseGripperSpec(b, s); }},
+  };
+  return r;
+}
+
+TEST(FuzzRegressions, EveryCrashInputIsRefusedCleanly) {
+  const fs::path dir = fs::path(GRASPSCOPE_SOURCE_DIR) / "tests/fuzz/regressions";
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    const Reader* reader = nullptr;
+    for (const auto& [prefix, r] : readers())
+      if (name.rfind(prefix + "_", 0) == 0) reader = &r;
+    ASSERT_NE(reader, nullptr) << name << ": no reader for this prefix; add one above";
+    const auto bytes = io::readFileBytes(entry.path().string());
+    try {
+      (*reader)(std::string(bytes.begin(), bytes.end()), name);
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(name, 0), 0u) << "the error names the file: " << e.what();
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 4);
+}
+
+}  // namespace
+}  // namespace graspscope
