@@ -38,6 +38,11 @@ std::size_t plyTypeSize(const std::string& t) {
   return it == sizes.end() ? 0 : it->second;
 }
 
+std::string hexByte(unsigned char c) {
+  const char* digits = "0123456789abcdef";
+  return {digits[c >> 4], digits[c & 15]};
+}
+
 }  // namespace
 
 void validatePcdFile(const std::string& path) {
@@ -52,6 +57,12 @@ void validatePcdFile(const std::string& path) {
     const std::string line(bytes.begin() + static_cast<long>(pos),
                            bytes.begin() + static_cast<long>(end));
     pos = end + 1;
+    // PCL's reader mishandles field names with NUL or high bytes (a use-after-free inside
+    // PCDReader::read, found by tests/fuzz/pcd_fuzz): a header is printable ASCII, or refused.
+    for (const char c : line)
+      if ((c < 0x20 || c > 0x7e) && c != '\t' && c != '\r')
+        throw Error(path, "is not a PCD file (a header line holds the byte 0x" +
+                              hexByte(static_cast<unsigned char>(c)) + ")");
     if (line.empty() || line[0] == '#') continue;
     auto w = words(line);
     if (w.empty()) continue;
@@ -93,8 +104,8 @@ void validatePcdFile(const std::string& path) {
         (size != 1 && size != 2 && size != 4 && size != 8))
       throw Error(path, "PCD field '" + header["FIELDS"][i] + "' has a bad SIZE/TYPE/COUNT");
     if (count == 0 || count > kMaxCount)
-      throw Error(path, "PCD field '" + header["FIELDS"][i] + "' has COUNT " +
-                            header["COUNT"][i] + ", outside 1.." + std::to_string(kMaxCount));
+      throw Error(path, "PCD field '" + header["FIELDS"][i] + "' has COUNT " + header["COUNT"][i] +
+                            ", outside 1.." + std::to_string(kMaxCount));
     step += size * count;
     values += count;
   }

@@ -11,6 +11,7 @@
 
 #include "engine/core/error.h"
 #include "io/atomic_file.h"
+#include "io/cloud_files.h"
 #include "io/grasp_files.h"
 #include "io/npy.h"
 #include "io/replay_script.h"
@@ -20,25 +21,27 @@ namespace graspscope {
 namespace {
 namespace fs = std::filesystem;
 
-using Reader = std::function<void(const std::string& bytes, const std::string& source)>;
+/// Reads the file's bytes (`source` is its name) or, for readers that take a path, `path`.
+using Reader = std::function<void(const std::string& bytes, const std::string& source,
+                                  const std::string& path)>;
 
 const std::map<std::string, Reader>& readers() {
   static const std::map<std::string, Reader> r = {
       {"npy",
-       [](const std::string& b, const std::string& s) {
+       [](const std::string& b, const std::string& s, const std::string&) {
          const auto a = io::parseNpy(reinterpret_cast<const std::uint8_t*>(b.data()), b.size(), s);
          (void)a.toInt64();
          (void)a.toFloat();
        }},
       {"view_json",
-       [](const std::string& b, const std::string& s) {
-         for (auto parse : {+[](const std::string& t, const std::string& src) {
+       [](const std::string& b, const std::string& s, const std::string&) {
+         for (auto parse : {+[](const std::string&t, const std::string&src) {
                               (void)io::viewSpecFromJson(t, src);
                             },
-                            +[](const std::string& t, const std::string& src) {
+                            +[](const std::string&t, const std::string&src) {
                               (void)io::viewStateFromJson(t, src);
                             },
-                            +[](const std::string& t, const std::string& src) {
+                            +[](const std::string&t, const std::string&src) {
                               (void)io::displayStateFromJson(t, src);
                             }}) {
            try {
@@ -47,9 +50,12 @@ const std::map<std::string, Reader>& readers() {
            }
          }
        }},
-      {"replay", [](const std::string& b, const std::string& s) { io::parseReplayScript(b, s); }},
-      {"gripper_spec",
-       [](const std::string& b, const std::string& s) { io::parseGripperSpec(b, s); }},
+      {"replay", [](const std::string& b, const std::string& s,
+                    const std::string&) { io::parseReplayScript(b, s); }},
+      {"gripper_spec", [](const std::string& b, const std::string& s,
+                          const std::string&) { io::parseGripperSpec(b, s); }},
+      {"pcd", [](const std::string&, const std::string&,
+                 const std::string& path) { (void)io::readPcd(path); }},
   };
   return r;
 }
@@ -65,9 +71,10 @@ TEST(FuzzRegressions, EveryCrashInputIsRefusedCleanly) {
     ASSERT_NE(reader, nullptr) << name << ": no reader for this prefix; add one above";
     const auto bytes = io::readFileBytes(entry.path().string());
     try {
-      (*reader)(std::string(bytes.begin(), bytes.end()), name);
+      (*reader)(std::string(bytes.begin(), bytes.end()), name, entry.path().string());
     } catch (const Error& e) {
-      EXPECT_EQ(std::string(e.what()).rfind(name, 0), 0u) << "the error names the file: " << e.what();
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos)
+          << "the error names the file: " << e.what();
     }
     ++files;
   }
