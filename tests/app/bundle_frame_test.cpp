@@ -2,6 +2,7 @@
 // its points were sampled from; one of another frame, camera or cloud is refused (exit 1) with
 // how far its points lie from the frame's.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -23,7 +24,10 @@ using test::says;
 /// Two frames of one scene seen by both cameras, without labels (the check needs only clouds).
 const std::string& twoCameraDataset() {
   static const std::string root = [] {
-    const fs::path dir = test::freshOutputDir("bundle_frame_dataset");
+    // ctest runs every test in its own process, in parallel: one folder per process, or one
+    // test's fresh copy deletes the frames another is reading.
+    const fs::path dir =
+        test::freshOutputDir("bundle_frame_dataset_" + std::to_string(::getpid()));
     io::SynthOptions o;
     o.out = (dir / "ds").string();
     o.frames = 2;
