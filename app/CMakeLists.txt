@@ -22,6 +22,7 @@ add_library(graspscope_cli STATIC
   report_page.cpp
   gsnet_plugin.cpp
   detect_verb.cpp
+  train_curves.cpp
   train_verb.cpp
   viewer_controller.cpp
   viewer_requests.cpp

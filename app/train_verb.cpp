@@ -9,16 +9,14 @@
 
 #include "app/cli_support.h"
 #include "app/gsnet_plugin.h"
+#include "app/train_curves.h"
 #include "app/verbs.h"
-#include "engine/color/colormap.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
-#include "engine/image/line_plot.h"
 #include "io/atomic_file.h"
 #include "io/eval_results.h"
 #include "io/gsnet_training_data.h"
-#include "io/png_io.h"
 
 namespace graspscope::app {
 namespace {
@@ -34,6 +32,8 @@ struct TrainOptions {
   int epochs = 10, batch = 4, repeat = 1;
   std::size_t points = 15000;
   double learningRate = 1e-3;
+  std::string validateScenes;
+  int validateEvery = 0;
   bool noResume = false, noAugment = false, evaluate = false;
   std::uint64_t seed = 1;
 };
@@ -82,66 +82,42 @@ void runEvaluate(const TrainOptions& o, io::GsnetTrainingData& data,
       "%.4f, score %.4f, width %.4f)\n  objectness accuracy %.2f %%\n  ranking error: point "
       "%.4f, view %.4f\n",
       ids.c_str(), data.size(), model.c_str(), mean.total, mean.objectness, mean.graspness,
-      mean.view, mean.score, mean.width, 100.0 * mean.objectnessAccuracy, mean.rankError,
-      viewRank);
+      mean.view, mean.score, mean.width, 100.0 * mean.objectnessAccuracy, mean.rankError, viewRank);
 }
-
-
-const char* kLossNames[] = {"total", "objectness", "graspness",     "view",
-                            "score", "width",      "rank", "objectness_acc"};
-/// losses.csv written before objectness_acc was logged has one column less.
-constexpr std::size_t kOldColumns = 2 + std::size(kLossNames) - 1;
 
 std::vector<double> lossValues(const gsnet::LossReport& l) {
   return {l.total, l.objectness, l.graspness, l.view,
           l.score, l.width,      l.rankError, l.objectnessAccuracy};
 }
 
-/// Rewrites losses.csv and losses.png (atomically) from every step so far.
-void writeCurves(const fs::path& dir, const std::vector<std::vector<double>>& rows) {
-  std::string csv = "epoch,step";
-  for (const char* n : kLossNames)
-    csv += std::string(",") + n;
-  csv += "\n";
-  std::vector<PlotSeries> series(std::size(kLossNames));
-  for (std::size_t k = 0; k < series.size(); ++k)
-    series[k].color = colormap(ColormapId::Categorical).category(static_cast<int>(k) + 1);
-  for (const auto& r : rows) {
-    char line[64];
-    std::snprintf(line, sizeof line, "%.0f,%.0f", r[0], r[1]);
-    csv += line;
-    for (std::size_t k = 2; k < r.size(); ++k) {
-      std::snprintf(line, sizeof line, ",%.6g", r[k]);
-      csv += line;
-      series[k - 2].values.push_back(r[k]);
-    }
-    csv += "\n";
-  }
-  io::writeFileAtomic((dir / "losses.csv").string(), csv);
-  io::writePng((dir / "losses.png").string(), plotLogSeries(series));
+CurveTable lossTable() {
+  CurveTable t;
+  t.columns = {"epoch", "step",  "total", "objectness", "graspness",
+               "view",  "score", "width", "rank",       "objectness_acc"};
+  return t;
 }
 
-std::vector<std::vector<double>> readCurves(const fs::path& file) {
-  std::vector<std::vector<double>> rows;
-  if (!fs::exists(file)) return rows;
-  const auto bytes = io::readFileBytes(file.string());
-  std::string text(bytes.begin(), bytes.end()), line;
-  std::size_t start = text.find('\n');
-  while (start != std::string::npos && start + 1 < text.size()) {
-    const std::size_t end = text.find('\n', start + 1);
-    line = text.substr(start + 1, end - start - 1);
-    std::vector<double> r;
-    std::size_t p = 0;
-    while (p <= line.size()) {
-      const std::size_t q = std::min(line.find(',', p), line.size());
-      r.push_back(std::atof(line.substr(p, q - p).c_str()));
-      p = q + 1;
-    }
-    if (r.size() == kOldColumns) r.push_back(std::nan(""));
-    if (r.size() == 2 + std::size(kLossNames)) rows.push_back(r);
-    start = end;
-  }
-  return rows;
+/// validation.csv: the held-out scenes after every --validate-every epochs, so a run shows
+/// when it stops improving (the training losses alone cannot).
+CurveTable validationTable() {
+  CurveTable t;
+  t.columns = {"epoch", "step",  "loss",           "objectness", "graspness", "view",
+               "score", "width", "objectness_acc", "point_rank", "view_rank"};
+  return t;
+}
+
+/// Held-out losses of the checkpoint just written, as one validation.csv row.
+std::vector<double> validate(const TrainOptions& o, io::GsnetTrainingData& data, int epoch,
+                             double step) {
+  const gsnet::SampleSource source = [&data](std::size_t i, std::uint64_t seed) {
+    return toTrainingSample(data.sample(i, seed, false));
+  };
+  gsnet::LossReport m;
+  double viewRank = 0;
+  gsnetPlugin().evaluate((fs::path(o.out) / "model.pt").string(), source, data.size(), m, viewRank);
+  return {double(epoch),        step,        m.total, m.objectness,
+          m.graspness,          m.view,      m.score, m.width,
+          m.objectnessAccuracy, m.rankError, viewRank};
 }
 
 void runTrain(const TrainOptions& o) {
@@ -150,6 +126,7 @@ void runTrain(const TrainOptions& o) {
   if (o.width != "small" && o.width != "paper") throw Error("--width must be small or paper");
   if (o.epochs < 1 || o.batch < 1 || o.repeat < 1 || o.points < 1024)
     throw Error("--epochs, --batch and --repeat must be positive and --points at least 1024");
+  if (o.validateEvery < 0) throw Error("--validate-every must be 0 (off) or a number of epochs");
   const io::GraspNetLayout layout(o.dataset);
   const std::vector<int> scenes = trainingScenes(o, layout);
   io::GsnetTrainingOptions to;
@@ -161,8 +138,8 @@ void runTrain(const TrainOptions& o) {
   // the frame, the seed mixes in which repetition it is).
   const std::size_t frames = data->size();
   const gsnet::SampleSource source = [data, augment, frames](std::size_t i, std::uint64_t seed) {
-    return toTrainingSample(data->sample(i % frames, seed + 0x9E3779B97F4A7C15ull * (i / frames),
-                                         augment));
+    return toTrainingSample(
+        data->sample(i % frames, seed + 0x9E3779B97F4A7C15ull * (i / frames), augment));
   };
   fs::create_directories(o.out);
   gsnet::TrainRequest q;
@@ -174,27 +151,63 @@ void runTrain(const TrainOptions& o) {
   q.width = o.width;
   q.resume = !o.noResume;
   q.seed = o.seed;
-  std::vector<std::vector<double>> rows =
-      q.resume ? readCurves(fs::path(o.out) / "losses.csv") : std::vector<std::vector<double>>{};
+  CurveTable losses = lossTable(), validation = validationTable();
+  if (q.resume) {
+    losses.read(fs::path(o.out) / "losses.csv");
+    validation.read(fs::path(o.out) / "validation.csv");
+  }
+  std::unique_ptr<io::GsnetTrainingData> held;
+  if (o.validateEvery > 0) {
+    std::vector<int> heldScenes;
+    if (!o.validateScenes.empty()) {
+      heldScenes = parseSelection(o.validateScenes, layout.scenes(), "--validate-scenes");
+    } else {
+      for (const auto& s : io::datasetSplits(o.dataset, layout.scenes()))
+        if (s.name == "test") heldScenes = s.scenes;
+      if (heldScenes.empty())
+        throw Error(o.dataset,
+                    "has no \"test\" split for --validate-every; name held-out "
+                    "scenes with --validate-scenes A:B");
+    }
+    held = std::make_unique<io::GsnetTrainingData>(o.dataset, o.camera, heldScenes, to);
+  }
+  bool firstStep = true;
   const std::size_t stepsPerEpoch = (q.samples + q.batch - 1) / q.batch;
   std::unique_ptr<Progress> progress;
   gsnet::TrainCallbacks cb;
   cb.onStep = [&](int epoch, std::size_t step, std::size_t steps, const gsnet::LossReport& l) {
+    if (firstStep) {  // an epoch being redone after an interruption replaces its old rows
+      losses.dropFromEpoch(epoch);
+      validation.dropFromEpoch(epoch);
+      firstStep = false;
+    }
     if (!progress)
       progress = std::make_unique<Progress>("epoch " + std::to_string(epoch + 1), steps);
     progress->advance();
     std::vector<double> r = {double(epoch), double(step)};
     for (double v : lossValues(l))
       r.push_back(v);
-    rows.push_back(r);
+    losses.rows.push_back(r);
   };
   cb.onEpoch = [&](int epoch, const gsnet::LossReport& m) {
     if (progress) progress->finish();
     progress.reset();
-    writeCurves(o.out, rows);
+    losses.write(o.out, "losses");
+    std::string heldOut;
+    if (held && (epoch + 1) % o.validateEvery == 0) {
+      validation.rows.push_back(validate(o, *held, epoch, double((epoch + 1) * stepsPerEpoch)));
+      validation.write(o.out, "validation");
+      const auto& v = validation.rows.back();
+      char line[160];
+      std::snprintf(line, sizeof line,
+                    "; held-out loss %.4f, objectness %.2f %%, rank error point %.4f view %.4f",
+                    v[2], 100 * v[8], v[9], v[10]);
+      heldOut = line;
+    }
     Log::info("epoch " + std::to_string(epoch + 1) + ": loss " + std::to_string(m.total) +
               " (view " + std::to_string(m.view) + ", score " + std::to_string(m.score) +
-              ", rank error " + std::to_string(m.rankError) + "); checkpoint in " + o.out);
+              ", rank error " + std::to_string(m.rankError) + ")" + heldOut + "; checkpoint in " +
+              o.out);
   };
   cb.stopRequested = [] { return gStop.load(); };
   std::signal(SIGINT, onInterrupt);
@@ -245,6 +258,11 @@ void addTrainVerb(CLI::App& root) {
       ->capture_default_str();
   verb->add_option("--seed", o->seed, "Seed of shuffling, sampling and augmentation")
       ->capture_default_str();
+  verb->add_option("--validate-every", o->validateEvery,
+                   "Every K epochs, the held-out losses and ranking errors of the new checkpoint "
+                   "on the test split (or --validate-scenes), into OUT/validation.csv/png");
+  verb->add_option("--validate-scenes", o->validateScenes,
+                   "Held-out scenes A:B for --validate-every (default: the test split)");
   verb->add_flag("--no-resume", o->noResume, "Start over even when OUT/last.pt exists");
   verb->add_flag("--no-augment", o->noAugment, "No mirror / rotation augmentation");
   verb->add_flag("--evaluate", o->evaluate,

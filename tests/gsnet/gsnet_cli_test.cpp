@@ -3,6 +3,7 @@
 // errors for model files that cannot be used.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "io/atomic_file.h"
@@ -27,21 +28,29 @@ TEST(GsnetCli, TrainWritesCheckpointsAndCurvesAndResumes) {
   const std::vector<std::string> base = {"train", d.root,     "--out", out.string(), "--scenes",
                                          "0",     "--points", "2048",  "--batch",    "2"};
   auto args = base;
-  args.insert(args.end(), {"--epochs", "1"});
+  args.insert(args.end(), {"--epochs", "1", "--validate-every", "1", "--validate-scenes", "0"});
   auto r = runCli(args);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  for (const char* f : {"model.pt", "last.pt", "epoch_01.pt", "losses.csv", "losses.png"})
+  for (const char* f : {"model.pt", "last.pt", "epoch_01.pt", "losses.csv", "losses.png",
+                        "validation.csv", "validation.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_TRUE(says(r, "held-out loss")) << r.output;
+  auto lines = [&out](const char* name) {
+    const auto b = io::readFileBytes((out / name).string());
+    return std::count(b.begin(), b.end(), '\n');
+  };
+  EXPECT_EQ(lines("validation.csv"), 2);  // header + epoch 1
   const auto csv = io::readFileBytes((out / "losses.csv").string());
   const std::string text(csv.begin(), csv.end());
   EXPECT_EQ(text.rfind("epoch,step,total,objectness,graspness,view,score,width,rank", 0), 0u);
 
   // Two epochs now: resumes after the first (its curve rows are kept), writes the second.
   args = base;
-  args.insert(args.end(), {"--epochs", "2"});
+  args.insert(args.end(), {"--epochs", "2", "--validate-every", "1", "--validate-scenes", "0"});
   r = runCli(args);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "epoch_02.pt"));
+  EXPECT_EQ(lines("validation.csv"), 3);  // epoch 1 kept, epoch 2 appended
   const auto csv2 = io::readFileBytes((out / "losses.csv").string());
   EXPECT_GT(csv2.size(), csv.size());
   EXPECT_EQ(std::string(csv2.begin(), csv2.begin() + static_cast<long>(csv.size())), text);
@@ -50,6 +59,18 @@ TEST(GsnetCli, TrainWritesCheckpointsAndCurvesAndResumes) {
       {"train", d.root, "--out", out.string(), "--scenes", "0", "--points", "2048", "--evaluate"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(says(r, "ranking error: point")) << r.output;
+
+  // Held-out scenes that do not exist, or a negative period, are refused before training.
+  args = base;
+  args.insert(args.end(), {"--epochs", "3", "--validate-every", "1", "--validate-scenes", "7:9"});
+  r = runCli(args);
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_TRUE(says(r, "--validate-scenes")) << r.output;
+  args = base;
+  args.insert(args.end(), {"--epochs", "3", "--validate-every", "-1"});
+  r = runCli(args);
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_FALSE(fs::exists(out / "epoch_03.pt"));
 
   // Another width cannot resume these checkpoints.
   args = base;
