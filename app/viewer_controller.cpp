@@ -117,7 +117,19 @@ void ViewerController::draw(PictureRenderer& renderer) {
   uploadPicture(renderer, picture(), options_.gripper, &pending_);
   pending_ = {};
   renderer.renderer().setPointStride(pointStride_);
-  drawPicture(renderer, picture(), view());
+  const Picture& p = picture();
+  if (model_.legendArea && model_.showUi) {  // legends beside the panels, in their text size
+    PictureStyle style = p.style;
+    const PanelRect& a = *model_.legendArea;
+    style.legendArea = PixelRect{a.x, a.y, a.x + a.width, a.y + a.height};
+    style.legendTextScale = model_.legendTextScale;
+    renderer.draw(&p.points, style, view(), p.grasps ? &*p.grasps : nullptr, p.overlayStyle());
+  } else {
+    drawPicture(renderer, p, view());
+  }
+  model_.legends.clear();
+  for (const PixelRect& r : renderer.legendRects())
+    model_.legends.push_back({r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, "legend"});
 }
 
 void ViewerController::resize(int width, int height) {

@@ -94,9 +94,13 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
 void ViewerController::saveLayout(const std::string& path) {
   nlohmann::json j;
   const auto rect = [](const PanelRect& r) { return nlohmann::json{r.x, r.y, r.width, r.height}; };
+  // Panels and legends in framebuffer pixels, buttons in window coordinates (X events').
   j["panels"] = nlohmann::json::array();
   for (const PanelRect& r : model_.panels)
-    j["panels"].push_back(rect(r));
+    j["panels"].push_back({{"name", r.name}, {"rect", rect(r)}, {"scrolls", r.scrolls}});
+  j["legends"] = nlohmann::json::array();
+  for (const PanelRect& r : model_.legends)
+    j["legends"].push_back(rect(r));
   j["buttons"] = nlohmann::json::object();
   for (const auto& [name, r] : model_.buttons)
     j["buttons"][name] = rect(r);
@@ -203,7 +207,7 @@ void ViewerController::refreshModel() {
   };
   offer("rgb", "RGB", cloud.hasColors(), "the input has no colours");
   offer("depth", "depth", cloud.field("depth") != nullptr, "the input is not an RGB-D frame");
-  offer("height", "height above the table", cloud.field("height") != nullptr, "no height field");
+  offer("height", "height above table", cloud.field("height") != nullptr, "no height field");
   offer("label", "object id", cloud.field("label") != nullptr, "no label image");
   offer("graspness", "GT graspness", cloud.field("graspness") || dataset,
         "needs a dataset frame (labels)");

@@ -58,7 +58,7 @@ gtest_discover_tests(graspscope_render_tests PROPERTIES LABELS render DISCOVERY_
 
 # app tier: build/bin/graspscope end to end on real files.
 add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp app/view_window_test.cpp
-               app/view_window_input_test.cpp
+               app/view_window_input_test.cpp app/window_layout_test.cpp
                app/cli_strictness_test.cpp app/bundle_frame_test.cpp
                app/graspness_parameters_test.cpp app/annotated_frame_test.cpp
                app/output_checks_test.cpp)

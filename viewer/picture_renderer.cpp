@@ -61,6 +61,12 @@ ImageRgba8 PictureRenderer::render(const ResolvedPointStyle* style, const Pictur
   return backend_->readPixels();
 }
 
+namespace {
+LegendLayout legendLayoutOf(const PictureStyle& p) {
+  return {p.legendPlacement, p.legendArea, p.legendTextScale};
+}
+}  // namespace
+
 std::vector<LegendSpec> PictureRenderer::legendsOf(const ResolvedPointStyle* style,
                                                    const PictureStyle& picture,
                                                    const ResolvedGraspStyle* grasps,
@@ -81,7 +87,7 @@ std::vector<PixelRect> PictureRenderer::layoutLegends(const ResolvedPointStyle* 
   const std::vector<LegendSpec> legends = legendsOf(style, picture, grasps, overlay);
   if (legends.empty()) return {};
   if (!overlay_) overlay_ = std::make_unique<ui::OverlayPainter>();
-  return overlay_->layoutLegends(legends, view.width, view.height, picture.legendPlacement);
+  return overlay_->layoutLegends(legends, view.width, view.height, legendLayoutOf(picture));
 }
 
 void PictureRenderer::draw(const ResolvedPointStyle* style, const PictureStyle& picture,
@@ -92,7 +98,7 @@ void PictureRenderer::draw(const ResolvedPointStyle* style, const PictureStyle& 
   legendRects_.clear();
   if (!legends.empty()) {
     if (!overlay_) overlay_ = std::make_unique<ui::OverlayPainter>();
-    legendRects_ = overlay_->drawLegends(legends, view.width, view.height, picture.legendPlacement);
+    legendRects_ = overlay_->drawLegends(legends, view.width, view.height, legendLayoutOf(picture));
   }
 }
 

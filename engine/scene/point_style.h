@@ -45,10 +45,24 @@ struct PixelRect {
 };
 
 /// What a picture shows besides the geometry.
+/// Where and how large a picture's legends are drawn.
+struct LegendLayout {
+  LegendPlacement placement = LegendPlacement::BottomRow;
+  /// The window: the free part of the picture beside its panels. Legends stack upwards from
+  /// its bottom-left corner, one per row, and their colour bars fill its width. Unset in
+  /// headless pictures (the whole image is theirs).
+  std::optional<PixelRect> area;
+  /// Text scale (1, 2, ...); 0 derives it from the picture height (1x up to 900 px, ...). The
+  /// window uses its UI's scale, so legends match the panels' text.
+  int textScale = 0;
+};
+
 struct PictureStyle {
   PointStyle points;
   bool legend = true;  ///< Colour bar whenever points are coloured by a field.
   LegendPlacement legendPlacement = LegendPlacement::BottomRow;
+  std::optional<PixelRect> legendArea;  ///< See LegendLayout::area.
+  int legendTextScale = 0;              ///< See LegendLayout::textScale.
   Eigen::Vector3f background{0.11f, 0.11f, 0.13f};
 };
 

@@ -116,6 +116,8 @@ struct ViewerRequests {
 /// PixelRect is the corner form that picture legends use).
 struct PanelRect {
   float x = 0, y = 0, width = 0, height = 0;
+  std::string name;      ///< The ImGui window's name ("graspscope", "inspector", ...).
+  bool scrolls = false;  ///< Its content is taller than it: part of it needs scrolling.
   bool contains(float px, float py) const {
     return px >= x && py >= y && px < x + width && py < y + height;
   }
@@ -166,6 +168,12 @@ struct ViewerModel {
   /// The panels drawn last frame, in framebuffer pixels (empty with the panels hidden): the
   /// picture keeps its legends out from under them.
   std::vector<PanelRect> panels;
+  /// Where the picture may draw its legends (framebuffer pixels), chosen by the panels so no
+  /// legend hides under one; unset with the panels hidden.
+  std::optional<PanelRect> legendArea;
+  int legendTextScale = 0;  ///< The panels' text scale, for legends that match it.
+  /// The legends of the last drawn picture (framebuffer pixels), for layout checks.
+  std::vector<PanelRect> legends;
   /// Named buttons as drawn last frame, in window coordinates (what X events use), so a test
   /// can press one with real input; written by the panels.
   std::map<std::string, PanelRect> buttons;

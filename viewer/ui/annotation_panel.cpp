@@ -46,6 +46,7 @@ void drawAnnotationSection(ViewerModel& m) {
   if (ImGui::Button("export accepted grasps")) m.requests.exportGrasps = true;
   ImGui::SameLine();
   if (ImGui::Button("export point labels")) m.requests.exportPointLabels = true;
+  recordItem(m, "export point labels");
 }
 
 }  // namespace graspscope::ui

@@ -47,10 +47,11 @@ void drawGraspSection(ViewerModel& m) {
   helpMarker("graspnetAPI grasp NMS: 0.03 m translation, 30 degrees rotation");
   ImGui::SameLine();
   ImGui::Checkbox("collision filter", &s.collision);
-  ImGui::SameLine();
   ImGui::Checkbox("show collided", &s.showCollided);
+  recordItem(m, "show collided");
+  ImGui::SameLine();
   int top = static_cast<int>(s.top);
-  ImGui::SetNextItemWidth(160);
+  ImGui::SetNextItemWidth(120);
   if (ImGui::SliderInt("top K", &top, 0, 200, top == 0 ? "all" : "%d"))
     s.top = static_cast<std::size_t>(top);
   bool threshold = s.minScore.has_value();
@@ -59,14 +60,14 @@ void drawGraspSection(ViewerModel& m) {
   if (s.minScore) {
     float v = static_cast<float>(*s.minScore);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(140);
+    ImGui::SetNextItemWidth(100);
     if (ImGui::SliderFloat("##minscore", &v, 0.f, 1.f, "%.2f")) s.minScore = v;
   }
   if (m.hasVerdicts) drawVerdictControls(s);
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
   const int columns = m.hasVerdicts ? 7 : 6;
-  if (ImGui::BeginTable("grasps", columns, flags, ImVec2(0, 220))) {
+  if (ImGui::BeginTable("grasps", columns, flags, ImVec2(0, 150))) {
     ImGui::TableSetupScrollFreeze(0, 1);
     for (const char* c : {"#", "row", "score", "width", "obj", "verdict"})
       ImGui::TableSetupColumn(c);

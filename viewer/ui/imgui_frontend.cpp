@@ -50,7 +50,7 @@ void ImGuiFrontend::endFrame() {
   panels_.clear();
   for (const ImGuiWindow* w : GImGui->Windows)
     if (w->Active && !w->Hidden && !(w->Flags & ImGuiWindowFlags_NoInputs))
-      panels_.push_back({w->Pos.x, w->Pos.y, w->Size.x, w->Size.y});
+      panels_.push_back({w->Pos.x, w->Pos.y, w->Size.x, w->Size.y, w->Name, w->ScrollMax.y > 0.5f});
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 

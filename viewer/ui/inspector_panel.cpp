@@ -104,8 +104,11 @@ void drawVerdictEditor(ViewerModel& m) {
 void drawGrasp(ViewerModel& m) {
   const GraspInspection& g = *m.grasp;
   const Grasp& q = g.grasp;
-  ImGui::Text("grasp row %zu: score %.4f, width %.1f mm, depth %.1f mm, height %.1f mm", g.index,
-              q.score, q.width * 1000, q.depth * 1000, q.height * 1000);
+  ImGui::TextWrapped("grasp row %zu: score %.4f, width %.1f mm, depth %.1f mm, height %.1f mm",
+                     g.index, q.score, q.width * 1000, q.depth * 1000, q.height * 1000);
+  // The verdict first: its buttons must be on screen however long the details below are.
+  drawVerdictEditor(m);
+  ImGui::Separator();
   ImGui::Text("centre (%.4f, %.4f, %.4f), object %d", q.translation.x(), q.translation.y(),
               q.translation.z(), static_cast<int>(q.objectId));
   const Eigen::Vector3d approach = q.rotation.col(0);
@@ -128,19 +131,12 @@ void drawGrasp(ViewerModel& m) {
     }
     ImGui::TextWrapped("%s: %s", what.c_str(), verdict.c_str());
   }
-
-  ImGui::Separator();
-  drawVerdictEditor(m);
 }
 
 }  // namespace
 
-void drawInspectorWindow(ViewerModel& m) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - 8, vp->WorkPos.y + 8),
-                          ImGuiCond_FirstUseEver, ImVec2(1.f, 0.f));
-  ImGui::SetNextWindowSize(ImVec2(420, vp->WorkSize.y - 40.f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("inspector")) {
+void drawInspectorWindow(ViewerModel& m, int flags) {
+  if (ImGui::Begin("inspector", nullptr, flags)) {
     drawHover(m);
     if (m.seed || m.grasp) {
       ImGui::Separator();

@@ -44,10 +44,10 @@ OverlayPainter::~OverlayPainter() {
   if (previous != context_) ImGui::SetCurrentContext(previous);
 }
 
-void OverlayPainter::beginFrame(int width, int height) {
+void OverlayPainter::beginFrame(int width, int height, int textScale) {
   ImGui::SetCurrentContext(context_);
   ImGuiIO& io = ImGui::GetIO();
-  const int scale = std::max(1, (height + 899) / 900);
+  const int scale = textScale > 0 ? textScale : std::max(1, (height + 899) / 900);
   if (scale != fontScale_) {
     // ProggyClean is a pixel font: rasterise it at an integer multiple, never blur it.
     io.Fonts->Clear();
@@ -74,11 +74,11 @@ void OverlayPainter::endFrame() {
 
 std::vector<PixelRect> OverlayPainter::layoutLegends(const std::vector<LegendSpec>& legends,
                                                      int width, int height,
-                                                     LegendPlacement placement) {
+                                                     const LegendLayout& layout) {
   if (legends.empty()) return {};
   ImGuiContext* previous = ImGui::GetCurrentContext();
-  beginFrame(width, height);
-  std::vector<PixelRect> rects = place(legends, width, height, placement);
+  beginFrame(width, height, layout.textScale);
+  std::vector<PixelRect> rects = place(legends, width, height, layout);
   ImGui::EndFrame();
   ImGui::SetCurrentContext(previous);
   return rects;
@@ -86,31 +86,48 @@ std::vector<PixelRect> OverlayPainter::layoutLegends(const std::vector<LegendSpe
 
 std::vector<PixelRect> OverlayPainter::drawLegends(const std::vector<LegendSpec>& legends,
                                                    int width, int height,
-                                                   LegendPlacement placement) {
+                                                   const LegendLayout& layout) {
   if (legends.empty()) return {};
   ImGuiContext* previous = ImGui::GetCurrentContext();
-  beginFrame(width, height);
-  std::vector<PixelRect> rects = place(legends, width, height, placement);
+  beginFrame(width, height, layout.textScale);
+  std::vector<PixelRect> rects = place(legends, width, height, layout);
   for (std::size_t i = 0; i < legends.size(); ++i)
-    drawOne(legends[i], rects[i], width);
+    drawOne(legends[i], rects[i]);
   endFrame();
   ImGui::SetCurrentContext(previous);
   return rects;
 }
 
 std::vector<PixelRect> OverlayPainter::place(const std::vector<LegendSpec>& legends, int width,
-                                             int height, LegendPlacement placement) {
-  const float pad = 8.f * static_cast<float>(fontScale_);
+                                             int height, const LegendLayout& layout) {
+  const float s = static_cast<float>(fontScale_), pad = 8.f * s;
+  // The bar: 30 % of the picture, or (in an area) the area's width less the panel's margins.
+  const float span = layout.area ? layout.area->x1 - layout.area->x0 - 4 * pad - 2 * 8.f * s
+                                 : 0.3f * static_cast<float>(width);
+  barWidth_ = std::clamp(span, 100.f * s, 260.f * s);
   std::vector<PixelRect> rects;
   std::vector<ImVec2> sizes;
   float columnW = 0;  // a column's panels share one width: a tidy edge on both sides
   for (const auto& legend : legends) {
-    sizes.push_back(panelSize(legend, width));
+    sizes.push_back(panelSize(legend));
     columnW = std::max(columnW, sizes.back().x);
+  }
+  if (layout.area) {  // upwards from the area's bottom-left corner, a new column when full
+    const PixelRect& a = *layout.area;
+    float x = a.x0, y1 = a.y1;
+    for (const ImVec2& size : sizes) {
+      if (y1 - size.y < a.y0 && y1 < a.y1) {
+        x += columnW + pad;
+        y1 = a.y1;
+      }
+      rects.push_back({x, y1 - size.y, x + columnW, y1});
+      y1 -= size.y + pad;
+    }
+    return rects;
   }
   float x = pad, y = pad;
   for (const ImVec2& size : sizes) {
-    if (placement == LegendPlacement::RightColumn) {
+    if (layout.placement == LegendPlacement::RightColumn) {
       const float x1 = static_cast<float>(width) - pad;
       rects.push_back({x1 - columnW, y, x1, y + size.y});
       y += size.y + pad;
@@ -128,13 +145,13 @@ namespace {
 // Sizes shared by measuring and drawing, so a measured panel is the drawn one.
 struct LegendMetrics {
   float s, pad, fontSize, row, swatch, barW, barH, arrow;
-  LegendMetrics(int fontScale, int width) {
+  LegendMetrics(int fontScale, float barWidth) {
     s = static_cast<float>(fontScale);
     pad = 8.f * s;
     fontSize = ImGui::GetFontSize();
     row = fontSize + 4.f * s;
     swatch = fontSize;
-    barW = std::clamp(0.3f * static_cast<float>(width), 100.f * s, 260.f * s);
+    barW = barWidth;
     barH = 10.f * s;
     arrow = barH * 0.8f;  // length of the "values beyond the range" arrow ends
   }
@@ -150,8 +167,8 @@ constexpr std::size_t kMaxCategoryRows = 16;
 
 }  // namespace
 
-ImVec2 OverlayPainter::panelSize(const LegendSpec& legend, int width) const {
-  const LegendMetrics m(fontScale_, width);
+ImVec2 OverlayPainter::panelSize(const LegendSpec& legend) const {
+  const LegendMetrics m(fontScale_, barWidth_);
   float swatchW = 0;
   for (const auto& [label, colour] : legend.swatches)
     swatchW = std::max(swatchW, m.swatch + m.pad / 2 + ImGui::CalcTextSize(label.c_str()).x);
@@ -170,9 +187,9 @@ ImVec2 OverlayPainter::panelSize(const LegendSpec& legend, int width) const {
                 m.pad + m.row * static_cast<float>(shown + 1 + (more ? 1 : 0)) + swatchH);
 }
 
-void OverlayPainter::drawOne(const LegendSpec& legend, const PixelRect& rect, int width) {
+void OverlayPainter::drawOne(const LegendSpec& legend, const PixelRect& rect) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
-  const LegendMetrics m(fontScale_, width);
+  const LegendMetrics m(fontScale_, barWidth_);
   const float s = m.s, pad = m.pad, fontSize = m.fontSize, row = m.row, swatch = m.swatch;
   const ImU32 text = IM_COL32(235, 235, 235, 255), panel = IM_COL32(20, 20, 24, 200);
   const Colormap& map = colormap(legend.colormap);

@@ -24,27 +24,29 @@ class OverlayPainter {
 
   /// Where drawLegends would put each legend's panel (pixels, y down), without drawing.
   std::vector<PixelRect> layoutLegends(const std::vector<LegendSpec>& legends, int width,
-                                       int height, LegendPlacement placement);
-  /// Draws the legends side by side from the bottom-left corner of a width×height target, or
-  /// stacked down its right edge. Text scales with the image height (1× up to 900 px, 2× up
-  /// to 1800 px, ...). Returns the panels' rectangles.
+                                       int height, const LegendLayout& layout);
+  /// Draws the legends side by side from the bottom-left corner of a width×height target,
+  /// stacked down its right edge, or stacked upwards inside layout.area. Text scales with the
+  /// image height (1× up to 900 px, 2× up to 1800 px, ...) unless layout.textScale is set.
+  /// Returns the panels' rectangles.
   std::vector<PixelRect> drawLegends(const std::vector<LegendSpec>& legends, int width, int height,
-                                     LegendPlacement placement = LegendPlacement::BottomRow);
+                                     const LegendLayout& layout = {});
   void drawLegend(const LegendSpec& legend, int width, int height) {
     drawLegends({legend}, width, height);
   }
 
  private:
-  void beginFrame(int width, int height);
+  void beginFrame(int width, int height, int textScale);
   void endFrame();
   std::vector<PixelRect> place(const std::vector<LegendSpec>& legends, int width, int height,
-                               LegendPlacement placement);
+                               const LegendLayout& layout);
   /// The panel size of one legend (ImGui's font must be current).
-  ImVec2 panelSize(const LegendSpec& legend, int width) const;
+  ImVec2 panelSize(const LegendSpec& legend) const;
   /// Draws one legend into its panel rectangle.
-  void drawOne(const LegendSpec& legend, const PixelRect& panel, int width);
+  void drawOne(const LegendSpec& legend, const PixelRect& panel);
   ImGuiContext* context_ = nullptr;
   int fontScale_ = 0;
+  float barWidth_ = 0;  ///< Colour bar length of this frame's legends (pixels).
 };
 
 }  // namespace graspscope::ui

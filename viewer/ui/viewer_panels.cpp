@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -11,35 +12,97 @@
 
 namespace graspscope::ui {
 
+namespace {
+
+constexpr float kMargin = 8.f;
+/// Height kept free under the left panel for the picture's legends (two at 1x).
+constexpr float kLegendRoom = 130.f;
+constexpr ImGuiWindowFlags kColumnFlags =
+    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize;
+
+/// The two side columns the panels live in: fixed width, as tall as their content, so at
+/// 1280×720 every control shows without scrolling and the middle of the picture stays free.
+float columnWidth(const ImGuiViewport* vp) {
+  return std::clamp(vp->WorkSize.x * 0.28f, 330.f, 400.f);
+}
+
+/// Where the picture may put its legends, in framebuffer pixels: under the left panel when
+/// two legends fit there, else the bottom of the middle between the columns.
+PanelRect legendArea(const ImGuiViewport* vp, float leftBottom, float column) {
+  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+  const float sx = scale.x > 0 ? scale.x : 1.f, sy = scale.y > 0 ? scale.y : 1.f;
+  const float x0 = vp->WorkPos.x, y0 = vp->WorkPos.y, w = vp->WorkSize.x, h = vp->WorkSize.y;
+  PanelRect r{x0 + kMargin, leftBottom + kMargin, column, y0 + h - kMargin - leftBottom - kMargin};
+  if (r.height < kLegendRoom - kMargin) {
+    r.x = x0 + column + 2 * kMargin;
+    r.width = std::max(100.f, w - 2 * column - 4 * kMargin);
+    r.y = y0 + kMargin;
+    r.height = h - 2 * kMargin;
+  }
+  return {r.x * sx, r.y * sy, r.width * sx, r.height * sy};
+}
+
+void drawStatusToast(const ViewerModel& m, const ImGuiViewport* vp, float column) {
+  // Top middle: the legends own the bottom corners, and a message must not cover them.
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + kMargin),
+                          ImGuiCond_Always, ImVec2(0.5f, 0.f));
+  ImGui::SetNextWindowBgAlpha(0.7f);
+  ImGui::SetNextWindowSizeConstraints(
+      ImVec2(0, 0),
+      ImVec2(std::max(200.f, vp->WorkSize.x - 2 * column - 4 * kMargin), vp->WorkSize.y));
+  ImGui::Begin("##status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoNav);
+  ImGui::PushTextWrapPos(std::max(200.f, vp->WorkSize.x - 2 * column - 6 * kMargin));
+  ImGui::TextUnformatted(m.status.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::End();
+}
+
+}  // namespace
+
 void drawViewerPanels(ViewerModel& m) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + 8, vp->WorkPos.y + 8), ImGuiCond_FirstUseEver);
-  // Leave the bottom-left corner free: the picture's legends live there.
-  ImGui::SetNextWindowSize(ImVec2(360, vp->WorkSize.y - 140.f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("graspscope")) {
+  const float column = columnWidth(vp), maxH = vp->WorkSize.y - 2 * kMargin;
+  const float top = vp->WorkPos.y + kMargin;
+  float leftBottom = top;
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + kMargin, top), ImGuiCond_Always);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(column, 0),
+                                      ImVec2(column, std::max(200.f, maxH - kLegendRoom)));
+  if (ImGui::Begin("graspscope", nullptr, kColumnFlags)) {
     ImGui::TextWrapped("%s", m.title.c_str());
     ImGui::TextDisabled("%zu points, %zu grasps, %.1f ms/frame", m.points, m.grasps,
                         static_cast<double>(m.frameMs));
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) drawViewSection(m);
     if (ImGui::CollapsingHeader("Colour", ImGuiTreeNodeFlags_DefaultOpen)) drawColourSection(m);
-    if (ImGui::CollapsingHeader("Grasps", ImGuiTreeNodeFlags_DefaultOpen)) drawGraspSection(m);
-    if (ImGui::CollapsingHeader("Annotate")) drawAnnotationSection(m);
   }
+  leftBottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
   ImGui::End();
-  drawInspectorWindow(m);
+  m.legendArea = legendArea(vp, leftBottom, column);
+  m.legendTextScale = 1;  // the panels' own font size: ProggyClean at 13 px
 
-  if (!m.status.empty()) {
-    ImGui::SetNextWindowPos(
-        ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y - 8),
-        ImGuiCond_Always, ImVec2(0.5f, 1.f));
-    ImGui::SetNextWindowBgAlpha(0.7f);
-    ImGui::Begin("##status", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                     ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
-                     ImGuiWindowFlags_NoNav);
-    ImGui::TextUnformatted(m.status.c_str());
-    ImGui::End();
+  // Right column: grasps and annotation on top, the inspector under them.
+  const float right = vp->WorkPos.x + vp->WorkSize.x - kMargin;
+  ImGui::SetNextWindowPos(ImVec2(right, top), ImGuiCond_Always, ImVec2(1.f, 0.f));
+  // The inspector keeps at least a fifth of the height (its verdict buttons come first).
+  ImGui::SetNextWindowSizeConstraints(ImVec2(column, 0), ImVec2(column, maxH * 0.8f));
+  float rightBottom = top;
+  if (ImGui::Begin("grasps", nullptr, kColumnFlags)) {
+    if (ImGui::CollapsingHeader("Grasps", ImGuiTreeNodeFlags_DefaultOpen)) drawGraspSection(m);
+    if (ImGui::CollapsingHeader("Annotate", ImGuiTreeNodeFlags_DefaultOpen))
+      drawAnnotationSection(m);
   }
+  rightBottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
+  ImGui::End();
+  const float inspectorTop = rightBottom + kMargin;
+  ImGui::SetNextWindowPos(ImVec2(right, inspectorTop), ImGuiCond_Always, ImVec2(1.f, 0.f));
+  ImGui::SetNextWindowSizeConstraints(
+      ImVec2(column, 0),
+      ImVec2(column, std::max(80.f, vp->WorkPos.y + vp->WorkSize.y - kMargin - inspectorTop)));
+  drawInspectorWindow(m, kColumnFlags);
+
+  if (!m.status.empty()) drawStatusToast(m, vp, column);
   if (m.tool == ClickTool::Paint && m.cursor && !ImGui::GetIO().WantCaptureMouse) {
     const Eigen::Vector3f c = labelColour(m.brushLabel);
     const float scale = ImGui::GetIO().DisplayFramebufferScale.x > 0
@@ -72,7 +135,7 @@ void drawViewSection(ViewerModel& m) {
     if (ImGui::SmallButton(name.c_str())) m.requests.restoreView = name;
   }
   static char path[512] = "view.json";
-  ImGui::SetNextItemWidth(180);
+  ImGui::SetNextItemWidth(150);
   ImGui::InputText("##viewpath", path, sizeof path);
   ImGui::SameLine();
   if (ImGui::Button("save view JSON")) m.requests.saveViewFile = std::string(path);
@@ -81,8 +144,8 @@ void drawViewSection(ViewerModel& m) {
       "Camera, colours, grasp filters and the selection: `graspscope render INPUT --view "
       "FILE.json` draws "
       "this picture headless.");
-  ImGui::SameLine();
   if (ImGui::Button("screenshot")) m.requests.screenshot = true;
+  recordItem(m, "screenshot");
 
   if (m.dataset) {
     ImGui::Separator();
@@ -93,22 +156,29 @@ void drawViewSection(ViewerModel& m) {
       m.requests.frame = frame;
     ImGui::SameLine();
     ImGui::TextDisabled("of %d (N/P)", m.frameCount);
+    ImGui::TextUnformatted("camera");
     for (const auto& cam : m.cameras) {
       ImGui::SameLine();
       if (ImGui::RadioButton(cam.c_str(), cam == m.camera) && cam != m.camera)
         m.requests.camera = cam;
+      recordItem(m, ("camera " + cam).c_str());
     }
   }
 }
 
 void drawColourSection(ViewerModel& m) {
   PictureSettings& s = m.settings;
-  for (const FieldChoice& f : m.fields) {
-    ImGui::BeginDisabled(!f.available);
-    if (ImGui::RadioButton(f.label.c_str(), m.resolvedColor == f.name)) s.color = f.name;
-    ImGui::EndDisabled();
-    if (!f.available && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip("%s", f.why.c_str());
+  // Two columns of choices: nine fields in five rows, so the section fits a 720 px window.
+  if (ImGui::BeginTable("fields", 2, ImGuiTableFlags_SizingStretchSame)) {
+    for (const FieldChoice& f : m.fields) {
+      ImGui::TableNextColumn();
+      ImGui::BeginDisabled(!f.available);
+      if (ImGui::RadioButton(f.label.c_str(), m.resolvedColor == f.name)) s.color = f.name;
+      ImGui::EndDisabled();
+      if (!f.available && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("%s", f.why.c_str());
+    }
+    ImGui::EndTable();
   }
   if (m.resolvedColor == "rgb") {
     ImGui::Checkbox("hide background", &s.hideBackground);
@@ -135,6 +205,7 @@ void drawColourSection(ViewerModel& m) {
   if (ImGui::SliderFloat("point size", &size, 0.f, 12.f, size == 0 ? "auto" : "%.0f px"))
     s.pointSize = size;
   ImGui::Checkbox("legend", &s.legend);
+  recordItem(m, "legend");
   ImGui::SameLine();
   ImGui::Checkbox("hide background", &s.hideBackground);
 }

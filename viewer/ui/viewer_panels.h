@@ -14,7 +14,8 @@ void drawViewSection(ViewerModel& model);
 void drawColourSection(ViewerModel& model);
 void drawGraspSection(ViewerModel& model);
 void drawAnnotationSection(ViewerModel& model);
-void drawInspectorWindow(ViewerModel& model);
+/// The inspector window; the caller has set its position and size constraints.
+void drawInspectorWindow(ViewerModel& model, int imguiWindowFlags);
 /// A view sphere turned like the scene: discs coloured by value, the best view ringed, the
 /// chosen one marked; returns the view clicked, or -1.
 int drawLandscapeSphere(const LandscapeSphere& sphere, int chosen,

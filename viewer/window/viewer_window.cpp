@@ -240,6 +240,7 @@ WindowStats runViewerWindow(ViewerClient& client, const WindowOptions& options) 
     client.update();
     renderer.context().makeCurrent();
     client.draw(renderer);
+    if (!client.model().showUi) client.model().legendArea.reset();
     if (client.model().showUi) {
       frontend.beginFrame();
       ui::drawViewerPanels(client.model());
@@ -251,8 +252,8 @@ WindowStats runViewerWindow(ViewerClient& client, const WindowOptions& options) 
     if (client.model().showUi) {
       const double sx = double(fw) / std::max(1, ww), sy = double(fh) / std::max(1, wh);
       for (const PanelRect& r : frontend.panels())
-        panels.push_back(
-            {float(r.x * sx), float(r.y * sy), float(r.width * sx), float(r.height * sy)});
+        panels.push_back({float(r.x * sx), float(r.y * sy), float(r.width * sx),
+                          float(r.height * sy), r.name, r.scrolls});
     }
     if (const auto shot = client.screenshotWanted())
       client.screenshotTaken(*shot, renderer.readPixels());

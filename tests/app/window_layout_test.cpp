@@ -1,0 +1,110 @@
+// graspscope: tests/app/window_layout_test.cpp — the window's layout at the sizes people use
+// (1280×720, 1600×1000) under Xvfb: every panel fits without scrolling, no panel covers
+// another's button, and the picture's legends stay clear of the panels.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/shared_dataset.h"
+#include "tests/support/test_paths.h"
+
+namespace graspscope {
+namespace {
+namespace fs = std::filesystem;
+using test::runCli;
+
+struct Box {
+  float x0, y0, x1, y1;
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+  bool contains(float x, float y) const { return x >= x0 && y >= y0 && x < x1 && y < y1; }
+};
+
+Box box(const nlohmann::json& r) {
+  const float x = r[0], y = r[1], w = r[2], h = r[3];
+  return {x, y, x + w, y + h};
+}
+
+/// The layout the window saves after a few frames on a dataset frame with grasps.
+nlohmann::json windowLayout(const std::string& root, const fs::path& dir, int w, int h) {
+  const std::string grasps = (dir / "gt.npy").string();
+  if (!fs::exists(grasps)) {
+    const auto r = runCli({"-q", "labels-to-grasps", root, "--scene", "0", "--frame", "0",
+                           "--camera", "kinect", "-o", grasps});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+  }
+  const std::string layout = (dir / ("layout_" + std::to_string(w) + ".json")).string();
+  const std::string replay = (dir / "replay.json").string();
+  std::ofstream(replay) << R"({"version": 1, "actions": [{"wait": 3}, {"save_layout": ")" << layout
+                        << R"("}, {"quit": true}]})";
+  const auto r = runCli({"view", root, "--scene", "0", "--frame", "0", "--camera", "kinect",
+                         "--color", "graspness", "--grasps", grasps, "--width", std::to_string(w),
+                         "--height", std::to_string(h), "--replay", replay, "--hidden"},
+                        {"xvfb-run", "-a", "-s", "-screen 0 1920x1200x24"});
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(layout);
+  return nlohmann::json::parse(in);
+}
+
+const std::vector<std::string> kPanels = {"graspscope", "grasps", "inspector"};
+
+TEST(WindowLayout, EverythingFitsAt1280x720And1600x1000) {
+  const std::string root = test::sharedSyntheticDatasetCopy("window_layout");
+  const fs::path dir = fs::path(root).parent_path();
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1600, 1000}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    const nlohmann::json j = windowLayout(root, dir, w, h);
+    const Box image{0, 0, float(w), float(h)};
+    std::vector<Box> panels;
+    for (const std::string& name : kPanels) {
+      const auto it = std::find_if(j["panels"].begin(), j["panels"].end(),
+                                   [&](const auto& p) { return p["name"] == name; });
+      ASSERT_NE(it, j["panels"].end()) << name;
+      const Box b = box((*it)["rect"]);
+      EXPECT_FALSE((*it)["scrolls"].get<bool>()) << name << " needs scrolling";
+      EXPECT_TRUE(b.x0 >= 0 && b.y0 >= 0 && b.x1 <= w && b.y1 <= h) << name << " leaves the window";
+      for (const Box& other : panels)
+        EXPECT_FALSE(b.overlaps(other)) << name << " overlaps another panel";
+      panels.push_back(b);
+    }
+    // Every named button is inside exactly one panel, and inside the window.
+    ASSERT_GE(j["buttons"].size(), 6u);
+    for (const auto& [name, r] : j["buttons"].items()) {
+      const Box b = box(r);
+      const float cx = 0.5f * (b.x0 + b.x1), cy = 0.5f * (b.y0 + b.y1);
+      EXPECT_TRUE(b.x1 <= w && b.y1 <= h) << name << " is off the window";
+      const auto holders = std::count_if(panels.begin(), panels.end(),
+                                         [&](const Box& p) { return p.contains(cx, cy); });
+      EXPECT_EQ(holders, 1) << name;
+      bool clipped = true;
+      for (const Box& p : panels)
+        if (p.contains(b.x0, b.y0) && p.contains(b.x1 - 1, b.y1 - 1)) clipped = false;
+      EXPECT_FALSE(clipped) << name << " is cut off by its panel's edge";
+    }
+    // The graspness and grasp-score legends are drawn, inside the picture, under no panel.
+    ASSERT_GE(j["legends"].size(), 2u);
+    for (const auto& r : j["legends"]) {
+      const Box b = box(r);
+      EXPECT_TRUE(b.x0 >= 0 && b.y0 >= 0 && b.x1 <= w && b.y1 <= h);
+      for (const Box& p : panels)
+        EXPECT_FALSE(b.overlaps(p)) << "a legend hides under a panel";
+      (void)image;
+    }
+  }
+}
+
+TEST(WindowLayout, ATinyWindowReportsThePanelThatScrolls) {
+  // The "scrolls" flag the test above relies on is real: at 640×360 the left panel cannot
+  // show all of its controls.
+  const std::string root = test::sharedSyntheticDatasetCopy("window_layout_small");
+  const nlohmann::json j = windowLayout(root, fs::path(root).parent_path(), 640, 360);
+  bool leftScrolls = false;
+  for (const auto& p : j["panels"])
+    if (p["name"] == "graspscope") leftScrolls = p["scrolls"].get<bool>();
+  EXPECT_TRUE(leftScrolls);
+}
+
+}  // namespace
+}  // namespace graspscope
