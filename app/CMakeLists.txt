@@ -3,10 +3,12 @@
 add_library(graspscope_cli STATIC
   cli_support.cpp
   render_verb.cpp
+  render_request.cpp
   info_verb.cpp
   huge_pages.cpp
   grasp_flags.cpp
   grasp_verbs.cpp
+  grasp_requests.cpp
   synth_verb.cpp
   sdf_verb.cpp
   graspness_verb.cpp
@@ -22,6 +24,7 @@ add_library(graspscope_cli STATIC
   report_page.cpp
   gsnet_plugin.cpp
   detect_verb.cpp
+  detect_request.cpp
   train_verb.cpp
   viewer_controller.cpp
   viewer_requests.cpp

@@ -19,6 +19,12 @@ struct EvalFlags {
   io::EvalRequest request() const;
 };
 
+/// `graspscope eval` without its printing: checks the flags, evaluates, and when `output` is
+/// set writes the results JSON, NAME_accuracy.npy and (unless noVerdicts) NAME_verdicts/
+/// beside it. `onFrame` sees every frame's verdicts. Throws graspscope::Error.
+io::EvalRun runEvaluation(const EvalFlags& flags, const std::string& output, bool noVerdicts,
+                          const io::FrameCallback& onFrame = {});
+
 /// The AP table of a run on stdout.
 void printRun(const io::EvalRun& run);
 

@@ -70,6 +70,24 @@ void printRun(const io::EvalRun& run) {
   std::printf("%-22s %8.2f %8.2f %8.2f\n", "all", 100 * run.ap, 100 * run.ap08, 100 * run.ap04);
 }
 
+io::EvalRun runEvaluation(const EvalFlags& flags, const std::string& output, bool noVerdicts,
+                          const io::FrameCallback& onFrame) {
+  io::EvalRequest q = flags.request();
+  if (output.empty()) return io::evaluateDump(q, onFrame);
+  const fs::path out(output);
+  if (out.extension() != ".json") throw Error(output, "the results file must end in .json");
+  checkOutputPath(output, {q.dump}, ".json");
+  io::refuseNonRegularTarget(output);
+  // Named after the results file, so that two evaluations into one folder never share (and
+  // overwrite) each other's verdicts: DIR/name.json → DIR/name_verdicts/.
+  if (!noVerdicts)
+    q.verdictDir = (out.parent_path() / (out.stem().string() + "_verdicts")).string();
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  const io::EvalRun run = io::evaluateDump(q, onFrame);
+  io::writeEvalResults(output, run);
+  return run;
+}
+
 namespace {
 
 struct EvalOptions {
@@ -79,21 +97,14 @@ struct EvalOptions {
 };
 
 void runEval(const EvalOptions& o) {
-  io::EvalRequest q = o.eval.request();
-  const fs::path out(o.output);
-  if (out.extension() != ".json") throw Error(o.output, "the results file must end in .json");
-  checkOutputPath(o.output, {q.dump}, ".json");
-  io::refuseNonRegularTarget(o.output);
-  // Named after the results file, so that two evaluations into one folder never share (and
-  // overwrite) each other's verdicts: DIR/name.json → DIR/name_verdicts/.
-  if (!o.noVerdicts)
-    q.verdictDir = (out.parent_path() / (out.stem().string() + "_verdicts")).string();
-  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
-  const io::EvalRun run = io::evaluateDump(q);
-  io::writeEvalResults(o.output, run);
+  const io::EvalRun run = runEvaluation(o.eval, o.output, o.noVerdicts);
   printRun(run);
+  const fs::path out(o.output);
   Log::info("wrote " + o.output +
-            (q.verdictDir.empty() ? "" : " and the verdicts under " + q.verdictDir));
+            (o.noVerdicts
+                 ? ""
+                 : " and the verdicts under " +
+                       (out.parent_path() / (out.stem().string() + "_verdicts")).string()));
 }
 
 }  // namespace

@@ -6,17 +6,13 @@
 
 #include "app/cli_support.h"
 #include "app/grasp_flags.h"
+#include "app/grasp_requests.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
-#include "engine/core/stage_timer.h"
-#include "engine/grasp/grasp_nms.h"
 #include "engine/grasp/model_free_collision.h"
-#include "engine/graspness/graspness.h"
 #include "io/atomic_file.h"
-#include "io/dataset_grasps.h"
 #include "io/grasp_files.h"
-#include "io/graspnet_layout.h"
 #include "io/input.h"
 #include "io/npy.h"
 
@@ -33,9 +29,8 @@ void runNms(const NmsOptions& o) {
     throw Error("--translation and --rotation-deg must be >= 0");
   checkOutputPath(o.output, {o.input}, ".npy");
   const GraspGroup grasps = io::readGraspGroup(o.input);
-  const auto kept =
-      graspNms(grasps, {o.translation, o.rotationDeg / 180.0 * 3.14159265358979323846});
-  io::writeGraspGroup(o.output, subset(grasps, kept));
+  const GraspGroup kept = nmsGrasps(grasps, o.translation, o.rotationDeg);
+  io::writeGraspGroup(o.output, kept);
   Log::info("kept " + std::to_string(kept.size()) + " of " + std::to_string(grasps.size()) +
             " grasps; wrote " + o.output + " (float64, score descending)");
 }
@@ -91,12 +86,7 @@ void runCollide(const CollideOptions& o) {
   scene.reserve(in.cloud.size());
   for (const auto& p : in.cloud.positions)
     scene.push_back(p.cast<double>());
-  std::vector<GraspCollision> results;
-  {
-    StageTimer t("collision check");
-    const ModelFreeCollisionDetector detector(scene, o.collide.voxel, spec.detector);
-    results = detector.detect(grasps, o.collide.options());
-  }
+  const std::vector<GraspCollision> results = collideGrasps(scene, grasps, o.collide, spec);
   std::vector<std::uint8_t> mask(results.size());
   std::size_t collided = 0, empty = 0;
   for (std::size_t i = 0; i < results.size(); ++i) {
@@ -119,14 +109,8 @@ struct LabelsToGraspsOptions {
 };
 
 void runLabelsToGrasps(const LabelsToGraspsOptions& o) {
-  if (!io::GraspNetLayout::looksLikeDataset(o.root))
-    throw Error(o.root, "is not a dataset root (no scenes/ folder)");
-  if (!isValidFriction(o.friction))
-    throw Error("--friction must be in (0, 1.2] (a grasp is kept when 0 < mu <= friction), not " +
-                std::to_string(o.friction));
   checkOutputPath(o.output, {}, ".npy");
-  const GraspGroup g =
-      io::loadFrameGrasps(io::GraspNetLayout(o.root), o.scene, o.camera, o.frame, o.friction);
+  const GraspGroup g = labelsToGrasps(o.root, o.scene, o.frame, o.camera, o.friction);
   io::writeGraspGroup(o.output, g);
   Log::info(std::to_string(g.size()) + " ground-truth grasps with 0 < mu <= " +
             std::to_string(o.friction).substr(0, 4) + " and no scene collision; wrote " + o.output);

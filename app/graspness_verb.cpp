@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/cli_support.h"
+#include "app/grasp_requests.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
@@ -26,26 +27,11 @@ std::string formatNumber(double v) {
   return text.str();
 }
 
-/// Refuses parameters that would write files of nonsense, before anything is written: later
-/// renders read these files as the ground truth.
-void checkGraspnessFlags(const GraspnessFlags& f) {
-  if (!isValidFriction(f.friction))
-    throw Error("--friction must be in (0, 1.2] (a grasp counts when 0 < mu <= friction), not " +
-                formatNumber(f.friction));
-  if (f.camera != "kinect" && f.camera != "realsense")
-    throw Error("--camera must be kinect or realsense, not '" + f.camera + "'");
-}
-
 void runGraspness(const GraspnessFlags& f) {
-  checkGraspnessFlags(f);
+  const io::GraspnessOptions o = graspnessOptions(f.friction, f.measure, f.objectLevel, f.camera);
   if (!io::GraspNetLayout::looksLikeDataset(f.root))
     throw Error(f.root, "is not a dataset root (no scenes/ folder)");
   const io::GraspNetLayout layout(f.root);
-  io::GraspnessOptions o;
-  o.friction = f.friction;
-  o.sceneCollision = !f.objectLevel;
-  if (!parseGraspnessMeasure(f.measure, o.measure))
-    throw Error("--measure must be feasible, mean or max");
   const std::vector<int> scenes = parseSelection(f.scenes, layout.scenes(), "--scenes");
   std::size_t total = 0;
   std::vector<std::vector<int>> frames;

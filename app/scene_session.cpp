@@ -72,8 +72,9 @@ SceneSession::SceneSession(SessionOptions options) : options_(std::move(options)
 
 void SceneSession::load() {
   const std::string& path = options_.input.input;
-  dataset_ = io::GraspNetLayout::looksLikeDataset(path);
-  const bool bundleInput = fs::path(path).extension() == ".npz";
+  const bool preloaded = options_.preloadedInput != nullptr;
+  dataset_ = !preloaded && io::GraspNetLayout::looksLikeDataset(path);
+  const bool bundleInput = !preloaded && fs::path(path).extension() == ".npz";
   const std::string bundlePath = bundleInput ? path : options_.bundle;
   if (!bundlePath.empty()) bundle_ = io::readPredictionBundle(bundlePath, options_.bundleBatch);
   if (bundleInput) {
@@ -82,6 +83,8 @@ void SceneSession::load() {
     input_.cloud.positions = bundle_->points;
     if (input_.cloud.empty()) throw Error(path, "the bundle has no point_clouds to show");
     addHeightField(input_.cloud);
+  } else if (preloaded) {
+    input_ = *options_.preloadedInput;
   } else {
     io::InputOptions o = options_.input.options();
     o.groundTruthGraspness = options_.groundTruthGraspness && dataset_;
@@ -167,7 +170,10 @@ void SceneSession::loadGrasps() {
   const auto& in = options_.input;
   if (framesLoaded_ == 0) graspsFrame_ = FrameRef{in.scene, in.frame, in.camera};
   std::string graspFile;
-  if (!options_.grasps.empty()) {
+  if (options_.preloadedGrasps) {
+    grasps_ = *options_.preloadedGrasps;
+    graspFile = "the grasps given";
+  } else if (!options_.grasps.empty()) {
     graspFile = frameFile(options_.grasps, "grasps");
     if (graspFile.empty()) return;
     grasps_ =
@@ -177,7 +183,7 @@ void SceneSession::loadGrasps() {
   }
   if (options_.verdicts.empty()) return;
   if (grasps_.empty()) {
-    if (options_.grasps.empty() || !fs::is_directory(options_.grasps))
+    if (options_.preloadedGrasps || options_.grasps.empty() || !fs::is_directory(options_.grasps))
       throw Error(options_.verdicts,
                   "verdicts need the grasps they judge (--grasps DUMP.npy, the file that was "
                   "evaluated)");
@@ -198,6 +204,7 @@ void SceneSession::loadGrasps() {
 std::string SceneSession::annotationPath() const {
   const auto& in = options_.input;
   if (!options_.annotations.empty() && framesLoaded_ == 0) return options_.annotations;
+  if (options_.preloadedInput) return "";  // arrays have no file to keep labels beside
   if (!options_.bundle.empty()) return io::sidecarPathFor(options_.bundle);
   if (dataset_) return io::datasetSidecarPath(in.input, in.scene, in.camera, in.frame);
   if (in.input.rfind("builtin:", 0) == 0) return "";

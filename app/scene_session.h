@@ -3,6 +3,7 @@
 // frame it came from. The composition root of the CLI: io and engine meet here.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,12 @@ struct SessionOptions {
   std::string verdicts;
   bool groundTruthGraspness = false;
   std::string annotations;  ///< --annotations FILE.json (for the first frame shown)
+  /// Set by a caller that holds the input in memory (the Python module's arrays): shown instead
+  /// of loading input.input, which then only names it in messages. It has no sidecar unless
+  /// `annotations` names one, and no other frames.
+  std::shared_ptr<const io::LoadedInput> preloadedInput;
+  /// Grasps held in memory (a numpy GraspGroup), used instead of reading `grasps`.
+  std::optional<GraspGroup> preloadedGrasps;
 };
 
 /// The name of the cloud field that shows painted point labels (PointLabel values).

@@ -70,7 +70,7 @@ std::string accuracyPath(const std::string& results) {
 
 }  // namespace
 
-void writeEvalResults(const std::string& path, const EvalRun& run) {
+std::string evalResultsJson(const EvalRun& run) {
   json j;
   j["format"] = "graspscope-eval";
   j["version"] = 1;
@@ -92,7 +92,6 @@ void writeEvalResults(const std::string& path, const EvalRun& run) {
   }
   j["splits"] = splits;
   json scenesJson = json::array();
-  std::size_t maxFrames = 0;
   for (const SceneScore& s : run.scenes) {
     json sj = scores(s.ap, s.ap08, s.ap04);
     sj["scene"] = s.scene;
@@ -118,12 +117,16 @@ void writeEvalResults(const std::string& path, const EvalRun& run) {
       models[std::to_string(id)] = name;
     sj["contact_models"] = models;
     scenesJson.push_back(sj);
-    maxFrames = std::max(maxFrames, s.frames.size());
   }
   j["scenes"] = scenesJson;
   j["verdict_columns"] = verdictColumns();
-  writeFileAtomic(path, j.dump(1) + "\n");
+  return j.dump(1) + "\n";
+}
 
+std::vector<double> evalAccuracyArray(const EvalRun& run, std::array<std::size_t, 4>& shape) {
+  std::size_t maxFrames = 0;
+  for (const SceneScore& s : run.scenes)
+    maxFrames = std::max(maxFrames, s.frames.size());
   // graspnetAPI's res array: (scenes, frames, K, 6), frames padded with zeros where missing.
   std::vector<double> acc(run.scenes.size() * maxFrames * run.topK * 6, 0.0);
   for (std::size_t s = 0; s < run.scenes.size(); ++s)
@@ -132,7 +135,15 @@ void writeEvalResults(const std::string& path, const EvalRun& run) {
         for (std::size_t m = 0; m < 6; ++m)
           acc[((s * maxFrames + f) * run.topK + k) * 6 + m] =
               run.scenes[s].frames[f].accuracy[k][m];
-  writeNpy(accuracyPath(path), DType::Float64, {run.scenes.size(), maxFrames, run.topK, 6},
+  shape = {run.scenes.size(), maxFrames, run.topK, 6};
+  return acc;
+}
+
+void writeEvalResults(const std::string& path, const EvalRun& run) {
+  writeFileAtomic(path, evalResultsJson(run));
+  std::array<std::size_t, 4> shape{};
+  const std::vector<double> acc = evalAccuracyArray(run, shape);
+  writeNpy(accuracyPath(path), DType::Float64, {shape[0], shape[1], shape[2], shape[3]},
            acc.data());
 }
 
@@ -207,7 +218,7 @@ namespace {
 constexpr std::size_t kLegacyVerdictColumns = 24;
 }  // namespace
 
-void writeVerdicts(const std::string& path, const std::vector<GraspEvalVerdict>& verdicts) {
+std::vector<double> verdictRows(const std::vector<GraspEvalVerdict>& verdicts) {
   const std::size_t w = verdictColumns().size();
   std::vector<double> rows;
   rows.reserve(verdicts.size() * w);
@@ -225,8 +236,13 @@ void writeVerdicts(const std::string& path, const std::vector<GraspEvalVerdict>&
       for (int k = 0; k < 3; ++k)
         rows.push_back((*p)[k]);
   }
+  return rows;
+}
+
+void writeVerdicts(const std::string& path, const std::vector<GraspEvalVerdict>& verdicts) {
+  const std::vector<double> rows = verdictRows(verdicts);
   fs::create_directories(fs::path(path).parent_path());
-  writeNpy(path, DType::Float64, {verdicts.size(), w}, rows.data());
+  writeNpy(path, DType::Float64, {verdicts.size(), verdictColumns().size()}, rows.data());
 }
 
 std::vector<GraspEvalVerdict> readVerdicts(const std::string& path) {

@@ -61,11 +61,19 @@ FrameScore frameScore(int frame, const FrameEvaluation& e);
 /// Scene means over frames, then split means over scenes and the overall mean (of scenes).
 void summariseRun(EvalRun& run, const std::vector<SplitScore>& splits);
 
+/// The results JSON text writeEvalResults writes (AP ×100, per scene, frame and split).
+std::string evalResultsJson(const EvalRun& run);
+/// graspnetAPI's res array (scenes, frames, K, 6), frames padded with zeros; `shape` gets its
+/// four dimensions.
+std::vector<double> evalAccuracyArray(const EvalRun& run, std::array<std::size_t, 4>& shape);
+
 /// results.json, and beside it <stem>_accuracy.npy, both atomically.
 void writeEvalResults(const std::string& path, const EvalRun& run);
 EvalRun readEvalResults(const std::string& path);
 
 const std::vector<std::string>& verdictColumns();
+/// The rows of a verdict file, (N, verdictColumns().size()) row-major float64.
+std::vector<double> verdictRows(const std::vector<GraspEvalVerdict>& verdicts);
 void writeVerdicts(const std::string& path, const std::vector<GraspEvalVerdict>& verdicts);
 /// Reads a verdict file; throws graspscope::Error naming it for a wrong shape.
 std::vector<GraspEvalVerdict> readVerdicts(const std::string& path);

@@ -103,14 +103,27 @@ LoadedInput loadInput(const std::string& path, const InputOptions& options) {
     }
     if (!options.labelPath.empty())
       throw Error(options.labelPath, "--label applies to frame folders only");
-    if (options.dropNonFinite) {
-      dropNonFinite(in.cloud);
-    } else {
-      requireFinite(in.cloud, path);
-    }
-    if (in.cloud.empty()) throw Error(path, "has no finite points");
-    if (!in.cloud.field("height")) addHeightField(in.cloud);
+    std::vector<std::string> files = std::move(in.files);
+    in = cloudInput(std::move(in.cloud), path, options);
+    in.files = std::move(files);
+    return in;
   }
+  for (const auto& [name, file] : options.fields)
+    attachFieldFromNpy(in.cloud, name, file);
+  return in;
+}
+
+LoadedInput cloudInput(PointCloud cloud, const std::string& source, const InputOptions& options) {
+  LoadedInput in;
+  in.source = source;
+  in.cloud = std::move(cloud);
+  if (options.dropNonFinite) {
+    dropNonFinite(in.cloud);
+  } else {
+    requireFinite(in.cloud, source);
+  }
+  if (in.cloud.empty()) throw Error(source, "has no finite points");
+  if (!in.cloud.field("height")) addHeightField(in.cloud);
   for (const auto& [name, file] : options.fields)
     attachFieldFromNpy(in.cloud, name, file);
   return in;

@@ -47,6 +47,11 @@ struct LoadedInput {
 /// graspscope::Error naming the file and the problem.
 LoadedInput loadInput(const std::string& path, const InputOptions& options);
 
+/// A cloud already in memory (the Python module's arrays) as an INPUT, checked and completed
+/// exactly like a cloud file: NaN/inf refused or dropped (options.dropNonFinite), an empty cloud
+/// refused, the height field added, options.fields attached. `source` names it in errors.
+LoadedInput cloudInput(PointCloud cloud, const std::string& source, const InputOptions& options);
+
 /// Adds a per-point field from an .npy with one value per point ((N,) or (N, 1)).
 void attachFieldFromNpy(PointCloud& cloud, const std::string& name, const std::string& path);
 

@@ -21,6 +21,16 @@ std::vector<std::string> searchPath() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) dirs.push_back((exe.parent_path().parent_path() / "lib").string());
+  // Inside the Python module the executable is python3: look beside the shared object this
+  // code was linked into (build/python/graspscope/_graspscope*.so → build/lib) instead.
+  Dl_info self{};
+  if (::dladdr(reinterpret_cast<void*>(&searchPath), &self) && self.dli_fname) {
+    const fs::path object = fs::weakly_canonical(self.dli_fname, ec);
+    if (!ec && object != exe) {
+      dirs.push_back((object.parent_path().parent_path() / "lib").string());
+      dirs.push_back((object.parent_path().parent_path().parent_path() / "lib").string());
+    }
+  }
 #ifdef GRASPSCOPE_BUILD_PLUGIN_DIR
   dirs.emplace_back(GRASPSCOPE_BUILD_PLUGIN_DIR);
 #endif

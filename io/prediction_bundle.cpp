@@ -142,43 +142,60 @@ PredictionBundle readPredictionBundle(const std::string& path, int batch) {
   return b;
 }
 
-void writePredictionBundle(const std::string& path, const PredictionBundle& b) {
-  std::vector<NpzMember> members;
+std::vector<BundleArray> bundleArrays(const PredictionBundle& b) {
+  std::vector<BundleArray> out;
   const std::size_t n = b.points.size(), m = b.seeds.size();
-  std::vector<float> logits, widths10, top, rows;
-  if (n) members.push_back({"point_clouds", DType::Float32, {1, n, 3}, b.points.data()});
+  const auto points = [](const std::vector<Eigen::Vector3f>& p) {
+    std::vector<float> v;
+    v.reserve(3 * p.size());
+    for (const auto& x : p)
+      v.insert(v.end(), {x.x(), x.y(), x.z()});
+    return v;
+  };
+  if (n) out.push_back({"point_clouds", {1, n, 3}, points(b.points), {}});
   if (b.objectness.size() == n && n) {
-    logits.assign(2 * n, 0.f);  // logits that give back P(object): (0, log(p / (1 − p)))
+    std::vector<float> logits(2 * n, 0.f);  // logits that give back P(object): (0, log(p/(1-p)))
     for (std::size_t i = 0; i < n; ++i) {
       const double p = std::clamp<double>(b.objectness[i], 1e-7, 1 - 1e-7);
       logits[n + i] = static_cast<float>(std::log(p / (1 - p)));
     }
-    members.push_back({"objectness_score", DType::Float32, {1, 2, n}, logits.data()});
+    out.push_back({"objectness_score", {1, 2, n}, std::move(logits), {}});
   }
-  if (b.graspness.size() == n && n)
-    members.push_back({"graspness_score", DType::Float32, {1, n}, b.graspness.data()});
-  if (m) members.push_back({"xyz_graspable", DType::Float32, {1, m, 3}, b.seeds.data()});
+  if (b.graspness.size() == n && n) out.push_back({"graspness_score", {1, n}, b.graspness, {}});
+  if (m) out.push_back({"xyz_graspable", {1, m, 3}, points(b.seeds), {}});
   if (b.viewScores.size() == m * 300 && m)
-    members.push_back({"view_score", DType::Float32, {1, m, 300}, b.viewScores.data()});
+    out.push_back({"view_score", {1, m, 300}, b.viewScores, {}});
   if (b.topViews.size() == m && m) {
+    std::vector<float> top;
     for (int v : b.topViews)
       top.push_back(static_cast<float>(v));
-    members.push_back({"grasp_top_view_inds", DType::Float32, {1, m}, top.data()});
+    out.push_back({"grasp_top_view_inds", {1, m}, std::move(top), {}});
   }
   if (b.graspScores.size() == m * 48 && m)
-    members.push_back({"grasp_score_pred", DType::Float32, {1, m, 12, 4}, b.graspScores.data()});
+    out.push_back({"grasp_score_pred", {1, m, 12, 4}, b.graspScores, {}});
   if (b.graspWidths.size() == m * 48 && m) {
+    std::vector<float> widths10;
     for (float w : b.graspWidths)
       widths10.push_back(10.f * w);
-    members.push_back({"grasp_width_pred", DType::Float32, {1, m, 12, 4}, widths10.data()});
+    out.push_back({"grasp_width_pred", {1, m, 12, 4}, std::move(widths10), {}});
   }
-  std::vector<double> g;
-  for (const auto& x : b.grasps) {
-    const auto r = x.toRow();
-    g.insert(g.end(), r.begin(), r.end());
+  if (!b.grasps.empty()) {
+    std::vector<double> g;
+    for (const auto& x : b.grasps) {
+      const auto r = x.toRow();
+      g.insert(g.end(), r.begin(), r.end());
+    }
+    out.push_back({"grasps", {b.grasps.size(), 17}, {}, std::move(g)});
   }
-  if (!b.grasps.empty())
-    members.push_back({"grasps", DType::Float64, {b.grasps.size(), 17}, g.data()});
+  return out;
+}
+
+void writePredictionBundle(const std::string& path, const PredictionBundle& b) {
+  const std::vector<BundleArray> arrays = bundleArrays(b);
+  std::vector<NpzMember> members;
+  for (const BundleArray& a : arrays)
+    members.push_back({a.key, a.f64.empty() ? DType::Float32 : DType::Float64, a.shape,
+                       a.f64.empty() ? static_cast<const void*>(a.f32.data()) : a.f64.data()});
   writeNpz(path, members, true);
 }
 

@@ -43,7 +43,20 @@ struct PredictionBundle {
 /// graspscope::Error naming "file[key]" for shapes that disagree or cannot be GSNet's.
 PredictionBundle readPredictionBundle(const std::string& path, int batch = 0);
 
-/// Writes a bundle with GSNet's key names and shapes (batch dimension 1), atomically.
+/// One end_points array as writePredictionBundle stores it: float32 (`f32`) or, for the
+/// grasps, float64 (`f64`); the other vector is empty.
+struct BundleArray {
+  std::string key;
+  std::vector<std::size_t> shape;
+  std::vector<float> f32;
+  std::vector<double> f64;
+};
+
+/// The arrays of a bundle with GSNet's key names and shapes (batch dimension 1), in file
+/// order; absent or inconsistent parts are left out. The Python module's detect() returns them.
+std::vector<BundleArray> bundleArrays(const PredictionBundle& bundle);
+
+/// Writes bundleArrays(bundle) as an .npz, atomically.
 void writePredictionBundle(const std::string& path, const PredictionBundle& bundle);
 
 }  // namespace graspscope::io
