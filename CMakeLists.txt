@@ -18,6 +18,22 @@ option(GRASPSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPSCOPE_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(GRASPSCOPE_SANITIZE "Build everything with AddressSanitizer and UBSan (own build folder)" OFF)
 option(GRASPSCOPE_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; implies the sanitizers)" OFF)
+# The Python module needs pybind11 and Debian's Python (pybind11-dev, python3-dev,
+# python3-numpy): built by default when they are there, so the C++ build never depends on them.
+# Debian's /usr/bin/python3 is preferred over another python3 on PATH (pyenv, conda): its
+# numpy and pytest are the Debian packages setup.sh installs.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development NumPy QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  option(GRASPSCOPE_BUILD_PYTHON "Build the Python module (build/python/graspscope)" ON)
+else()
+  option(GRASPSCOPE_BUILD_PYTHON "Build the Python module (build/python/graspscope)" OFF)
+endif()
 set(GRASPSCOPE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with the shared data (real GraspNet frame, reference fixtures)")
 
@@ -32,6 +48,12 @@ add_subdirectory(shaders)
 add_subdirectory(assets)
 add_subdirectory(viewer)
 add_subdirectory(app)
+if(GRASPSCOPE_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "GRASPSCOPE_BUILD_PYTHON needs pybind11-dev, python3-dev and python3-numpy")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(GRASPSCOPE_BUILD_TESTS)
   enable_testing()

@@ -15,6 +15,7 @@ PACKAGES=(
   libpng-dev libstb-dev libmatio-dev libzip-dev
   libtorch-dev libopenblas0-pthread
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
   libtbb-dev libnanoflann-dev libspdlog-dev libfmt-dev
 )
 

@@ -131,3 +131,18 @@ foreach(suite eval gsnet gsnet_net)
   endif()
 endforeach()
 
+
+# python tier: the Python module's pytest suites (tests/python/test_*.py), one CTest test per
+# file, each comparing the module with build/bin/graspscope on the same inputs.
+if(GRASPSCOPE_BUILD_PYTHON)
+  file(GLOB GRASPSCOPE_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${GRASPSCOPE_PYTHON_TESTS})
+    get_filename_component(name ${file} NAME_WE)
+    string(REPLACE "test_" "python_" name ${name})
+    add_test(NAME ${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(${name} PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;GRASPSCOPE_CLI=$<TARGET_FILE:graspscope>;GRASPSCOPE_BUILD_DIR=${CMAKE_BINARY_DIR};GRASPSCOPE_SHARED_DIR=${GRASPSCOPE_SHARED_DIR};GRASPSCOPE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output;OMP_WAIT_POLICY=PASSIVE")
+  endforeach()
+endif()

@@ -1,0 +1,27 @@
+# python: the graspscope Python module. The compiled part (_graspscope, pybind11) links the same
+# app/ composition as the CLI; it and the package's __init__.py land in build/python/graspscope/,
+# so `PYTHONPATH=build/python /usr/bin/python3 -c 'import graspscope'` works from the build tree.
+# No LTO: pybind11 adds it by default, and one link then takes minutes on the 2-core VMs.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+pybind11_add_module(_graspscope
+  module.cpp
+  numpy_convert.cpp
+  frame_bindings.cpp
+  render_bindings.cpp
+  grasp_bindings.cpp
+  eval_bindings.cpp
+  gsnet_bindings.cpp
+)
+target_include_directories(_graspscope PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(_graspscope PRIVATE graspscope_cli)
+graspscope_warnings(_graspscope)
+set(GRASPSCOPE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/graspscope)
+set_target_properties(_graspscope PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GRASPSCOPE_PYTHON_DIR})
+# The pure-Python half is copied at configure time (and again whenever it changes).
+configure_file(graspscope/__init__.py ${GRASPSCOPE_PYTHON_DIR}/__init__.py COPYONLY)
+# detect() dlopens the GSNet plugin and cloud readers; build them with the module.
+foreach(plugin graspscope_gsnet_net graspscope_ply graspscope_pcd)
+  if(TARGET ${plugin})
+    add_dependencies(_graspscope ${plugin})
+  endif()
+endforeach()

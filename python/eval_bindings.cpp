@@ -1,0 +1,84 @@
+// graspscope: python/eval_bindings.cpp — graspness() and evaluate(): `graspscope graspness`
+// for one frame and `graspscope eval`, through the same app functions as the verbs.
+#include <map>
+#include <mutex>
+
+#include "app/eval_flags.h"
+#include "app/grasp_requests.h"
+#include "engine/core/error.h"
+#include "io/eval_results.h"
+#include "python/bindings.h"
+
+namespace graspscope::python {
+namespace {
+
+py::array_t<double> graspness(const std::string& root, int scene, int frame,
+                              const std::string& camera, double friction,
+                              const std::string& measure, bool objectLevel) {
+  io::FrameGraspness g;
+  {
+    py::gil_scoped_release release;
+    const io::GraspnessOptions o = app::graspnessOptions(friction, measure, objectLevel, camera);
+    g = app::frameGraspness(root, scene, frame, camera, o);
+  }
+  const auto n = static_cast<py::ssize_t>(g.values.size());
+  return ownedArray(std::move(g.values), {n, 1});  // the (N, 1) float64 the file holds
+}
+
+py::tuple evaluate(const std::string& dataset, const std::string& dump, const std::string& camera,
+                   const std::string& scenes, const std::string& frames, int top, double maxWidth,
+                   bool missingAsEmpty, const std::string& output, bool noVerdicts) {
+  app::EvalFlags flags;
+  flags.dataset = dataset;
+  flags.dump = dump;
+  flags.camera = camera;
+  flags.scenes = scenes;
+  flags.frames = frames;
+  flags.top = top;
+  flags.maxWidth = maxWidth;
+  flags.missingAsEmpty = missingAsEmpty;
+  std::map<std::pair<int, int>, std::vector<double>> verdicts;
+  std::mutex mutex;
+  io::EvalRun run;
+  {
+    py::gil_scoped_release release;
+    run = app::runEvaluation(flags, output, noVerdicts,
+                             [&](int s, int f, const GraspGroup&, const FrameEvaluation& e) {
+                               std::lock_guard lock(mutex);
+                               verdicts[{s, f}] = io::verdictRows(e.verdicts);
+                             });
+  }
+  std::array<std::size_t, 4> shape{};
+  std::vector<double> acc = io::evalAccuracyArray(run, shape);
+  py::dict v;
+  const auto columns = static_cast<py::ssize_t>(io::verdictColumns().size());
+  for (auto& [key, rows] : verdicts) {
+    const auto n = static_cast<py::ssize_t>(rows.size()) / columns;
+    v[py::make_tuple(key.first, key.second)] = ownedArray(std::move(rows), {n, columns});
+  }
+  return py::make_tuple(
+      io::evalResultsJson(run),
+      ownedArray(std::move(acc),
+                 {static_cast<py::ssize_t>(shape[0]), static_cast<py::ssize_t>(shape[1]),
+                  static_cast<py::ssize_t>(shape[2]), static_cast<py::ssize_t>(shape[3])}),
+      v, io::verdictColumns());
+}
+
+}  // namespace
+
+void bindEval(py::module_& m) {
+  m.def("graspness", &graspness, py::arg("dataset"), py::arg("scene") = 0, py::arg("frame") = 0,
+        py::arg("camera") = "kinect", py::arg("friction") = 0.8, py::arg("measure") = "feasible",
+        py::arg("object_level") = false,
+        R"(Ground-truth point graspness of one dataset frame (`graspscope graspness`): (N, 1)
+float64, one value per point of GraspNet's masked cloud (the points of
+load_frame(dataset, scene=, frame=, camera=, graspness=True)), min-max normalised. The
+values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is written.)");
+  m.def("_evaluate", &evaluate, py::arg("dataset"), py::arg("dump"), py::arg("camera"),
+        py::arg("scenes"), py::arg("frames"), py::arg("top"), py::arg("max_width"),
+        py::arg("missing_as_empty"), py::arg("output"), py::arg("no_verdicts"),
+        "evaluate() on a dump folder: (results JSON text, accuracy, {(scene, frame): verdicts}, "
+        "verdict columns).");
+}
+
+}  // namespace graspscope::python

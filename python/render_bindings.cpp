@@ -1,0 +1,61 @@
+// graspscope: python/render_bindings.cpp — render(): `graspscope render` in-process. The
+// Python side turns keyword arguments into the verb's flags; they are parsed by the verb's own
+// CLI11 options (addRenderOptions) and drawn by renderRequest, so every flag means what it
+// means on the command line and fails with the same message.
+#include <algorithm>
+
+#include "app/render_request.h"
+#include "engine/core/error.h"
+#include "python/bindings.h"
+
+namespace graspscope::python {
+namespace {
+
+/// An (H, W, 3) uint8 view of the RGBA picture: no copy, the picture lives as long as the array.
+py::array imageArray(ImageRgba8&& image) {
+  auto* owner = new ImageRgba8(std::move(image));
+  py::capsule free(owner, [](void* p) { delete static_cast<ImageRgba8*>(p); });
+  const py::ssize_t w = owner->width, h = owner->height;
+  return py::array_t<std::uint8_t>({h, w, py::ssize_t{3}}, {4 * w, py::ssize_t{4}, py::ssize_t{1}},
+                                   owner->pixels.data(), free);
+}
+
+py::tuple render(std::vector<std::string> args, const py::object& frame, const py::object& grasps) {
+  app::RenderOptions o;
+  CLI::App verb{"graspscope render", "render"};
+  verb.add_option("-o,--output", o.output, "Output PNG");
+  app::addRenderOptions(verb, o);
+  app::RenderMemory memory;
+  if (!frame.is_none()) memory.input = frame.cast<std::shared_ptr<Frame>>()->input;
+  if (!grasps.is_none()) memory.grasps = graspsFromArray(grasps, "grasps");
+  app::RenderResult result;
+  {
+    py::gil_scoped_release release;
+    std::reverse(args.begin(), args.end());  // CLI11 takes its arguments last first
+    verb.parse(args);
+    result = app::renderRequest(o, verb, memory);
+  }
+  const ViewSpec view = result.view;
+  return py::make_tuple(imageArray(std::move(result.image)),
+                        py::make_tuple(view.width, view.height));
+}
+
+}  // namespace
+
+void bindRender(py::module_& m) {
+  m.def("_render", &render, py::arg("args"), py::arg("frame") = py::none(),
+        py::arg("grasps") = py::none(),
+        "render() with the flags of `graspscope render` already spelt out (see render).");
+  m.def(
+      "_render_help",
+      [] {
+        app::RenderOptions o;
+        CLI::App verb{"graspscope render: the flags render()'s keyword arguments become", "render"};
+        verb.add_option("-o,--output", o.output, "Output PNG");
+        app::addRenderOptions(verb, o);
+        return verb.help();
+      },
+      "The flags of `graspscope render` (render()'s keywords are these, - as _).");
+}
+
+}  // namespace graspscope::python

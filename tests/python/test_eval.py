@@ -1,0 +1,66 @@
+"""graspness and evaluate against `graspscope graspness` and `graspscope eval`."""
+import json
+
+import numpy as np
+import pytest
+
+import graspscope
+from conftest import cli_error, run_cli
+
+
+def test_graspness_matches_the_written_file(dataset):
+    run_cli("graspness", dataset, "--scenes", "0", "--frames", "0")
+    written = np.load(f"{dataset}/graspness/scene_0000/kinect/0000.npy")
+    g = graspscope.graspness(dataset, scene=0, frame=0)
+    assert g.shape == written.shape and g.dtype == written.dtype
+    np.testing.assert_array_equal(g, written)
+    assert g.shape[0] == len(graspscope.load_frame(dataset, frame=0, graspness=True))
+
+
+def test_graspness_bad_parameters(tmp_path, dataset):
+    for kw, flags in [({"friction": 0}, ["--friction", "0"]),
+                      ({"measure": "median"}, ["--measure", "median"]),
+                      ({"camera": "zed"}, ["--camera", "zed"])]:
+        with pytest.raises(graspscope.Error) as e:
+            graspscope.graspness(dataset, **kw)
+        assert str(e.value) == cli_error("graspness", dataset, *flags)
+
+
+def test_evaluate_matches_the_cli(tmp_path, dataset):
+    dump = {f: graspscope.labels_to_grasps(dataset, frame=f)[::5] for f in (0, 1)}
+    for f, g in dump.items():
+        d = tmp_path / "dump" / "scene_0000" / "kinect"
+        d.mkdir(parents=True, exist_ok=True)
+        np.save(d / ("%04d.npy" % f), g)
+    run_cli("eval", dataset, "--dump", tmp_path / "dump", "-o", tmp_path / "res.json")
+    cli = json.loads((tmp_path / "res.json").read_text())
+    for result in (graspscope.evaluate(dataset, dump, scene=0),
+                   graspscope.evaluate(dataset, str(tmp_path / "dump"))):
+        acc, verdicts = result.pop("accuracy"), result.pop("verdicts")
+        result.pop("dump"), cli.pop("dump", None)
+        assert result == {k: v for k, v in cli.items()}
+        np.testing.assert_array_equal(acc, np.load(tmp_path / "res_accuracy.npy"))
+        for f in (0, 1):
+            np.testing.assert_array_equal(
+                verdicts[(0, f)],
+                np.load(tmp_path / "res_verdicts" / "scene_0000" / "kinect" / ("%04d.npy" % f)))
+    assert result["overall"]["ap"] > 0
+
+
+def test_evaluate_writes_the_clis_files(tmp_path, dataset):
+    dump = {0: graspscope.labels_to_grasps(dataset, frame=0)[:30]}
+    r = graspscope.evaluate(dataset, dump, scene=0, output=str(tmp_path / "o" / "r.json"))
+    on_disk = json.loads((tmp_path / "o" / "r.json").read_text())
+    assert on_disk["overall"] == r["overall"]
+    assert (tmp_path / "o" / "r_verdicts" / "scene_0000" / "kinect" / "0000.npy").exists()
+
+
+def test_evaluate_bad_inputs(tmp_path, dataset):
+    with pytest.raises(graspscope.Error) as e:
+        graspscope.evaluate(dataset, str(tmp_path / "none"), top=0)
+    assert str(e.value) == cli_error("eval", dataset, "--dump", tmp_path / "none", "--top", "0",
+                                     "-o", tmp_path / "r.json")
+    with pytest.raises(graspscope.Error, match="needs scene="):
+        graspscope.evaluate(dataset, {0: np.zeros((0, 17))})
+    with pytest.raises(graspscope.Error, match="grasp array is"):
+        graspscope.evaluate(dataset, {(0, 0): np.zeros((2, 3))})
