@@ -58,7 +58,9 @@ FramedPicture renderFramedPicture(PictureRenderer& renderer, SceneSession& sessi
   // (zooming in only thins it in metres), so framing with it leaves the drawn grippers inside.
   const DrawingGripper framing = p.drawnGripper ? *p.drawnGripper : composer.gripper().drawing;
   out.view = fitViewToContent(camera, framedContent(session, p, framing), out.sceneArea);
-  settings.pointSize = spriteSizeFor(out.view, session);
+  // Automatic sprites close the frame's pixels at the new zoom; an explicit --point-size wins
+  // (a bundle's ~15k sampled points need larger discs than the frame's own pixels).
+  if (!(settings.pointSize > 0)) settings.pointSize = spriteSizeFor(out.view, session);
   compose(out.view);
   out.image = renderPicture(renderer, composer.picture(), out.view, composer.gripper());
   out.legends = renderer.legendRects();

@@ -26,7 +26,8 @@ std::vector<Eigen::Vector3d> framedContent(const SceneSession& session, const Pi
 
 /// Renders `settings` from `camera`'s eye and direction, zoomed and shifted so that
 /// framedContent fills the picture left of the legend column (legends stacked down the right
-/// edge). Point sprites grow with the zoom so the frame's pixels stay closed.
+/// edge). Point sprites grow with the zoom so the frame's pixels stay closed, unless
+/// settings.pointSize is set (--point-size).
 FramedPicture renderFramedPicture(PictureRenderer& renderer, SceneSession& session,
                                   PictureComposer& composer, PictureSettings settings,
                                   const ViewSpec& camera);
