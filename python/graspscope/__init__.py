@@ -35,6 +35,8 @@ from ._graspscope import (Error, Frame, cloud, collide, detect, graspness,  # no
                           write_png)
 from . import _graspscope
 
+Error.__module__ = __name__  # tracebacks say graspscope.Error
+
 __all__ = ["Error", "Frame", "load_frame", "cloud", "render", "read_png", "write_png", "nms",
            "collide", "labels_to_grasps", "graspness", "evaluate", "detect", "set_log_level",
            "render_flags"]
