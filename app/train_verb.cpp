@@ -30,7 +30,7 @@ extern "C" void onInterrupt(int) {
 struct TrainOptions {
   std::string dataset, camera = "kinect", out, scenes, width = "small";
   int epochs = 10, batch = 4, repeat = 1;
-  std::size_t points = 15000;
+  std::size_t points = 15000, cacheMb = 4096;
   double learningRate = 1e-3;
   std::string validateScenes;
   int validateEvery = 0;
@@ -131,6 +131,7 @@ void runTrain(const TrainOptions& o) {
   const std::vector<int> scenes = trainingScenes(o, layout);
   io::GsnetTrainingOptions to;
   to.numPoints = o.points;
+  to.cacheBytes = o.cacheMb << 20;
   auto data = std::make_shared<io::GsnetTrainingData>(o.dataset, o.camera, scenes, to);
   if (o.evaluate) return runEvaluate(o, *data, scenes);
   const bool augment = !o.noAugment;
@@ -251,6 +252,10 @@ void addTrainVerb(CLI::App& root) {
                    "(e.g. --scenes 0:0 --repeat 300 overfits one scene to check the pipeline)")
       ->capture_default_str();
   verb->add_option("--points", o->points, "Points per sample (GSNet: 15000)")
+      ->capture_default_str();
+  verb->add_option("--cache-mb", o->cacheMb,
+                   "Memory for scene labels and prepared frames (a synthetic scene needs ~100 "
+                   "MB, a GraspNet scene gigabytes); beyond it scenes are read again")
       ->capture_default_str();
   verb->add_option("--width", o->width, "small (widths / 4) or paper (C = 512)")
       ->capture_default_str();

@@ -76,11 +76,28 @@ std::uint32_t draw32(SplitMix64& rng) {
 
 }  // namespace
 
+/// What sampling needs of a frame, independent of the draw: the masked cloud, each point's
+/// pixel, graspness and label value, and the meta file's objects.
+struct GsnetTrainingData::FrameData {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<std::int32_t> pixels;
+  std::vector<float> graspness;
+  std::vector<std::int32_t> labels;
+  std::vector<int> clsIndexes;
+  std::vector<Eigen::Matrix<double, 3, 4>> poses;
+  std::size_t bytes() const {
+    return points.size() * sizeof(Eigen::Vector3f) +
+           points.size() * (sizeof(std::int32_t) * 2 + sizeof(float)) +
+           poses.size() * sizeof(poses[0]);
+  }
+};
+
 struct GsnetTrainingData::SceneCache {
   int id = 0;
   std::vector<int> modelIds;                          // object_id_list.txt order
   std::vector<std::unique_ptr<ObjectLabels>> labels;  // loaded on first use, per list index
   std::unique_ptr<SceneGraspness> graspness;          // only when a graspness file is missing
+  std::map<int, std::unique_ptr<FrameData>> frames;   // prepared on first use
 };
 
 GsnetTrainingData::GsnetTrainingData(const std::string& datasetRoot, const std::string& camera,
@@ -115,9 +132,12 @@ GsnetTrainingData::SceneCache& GsnetTrainingData::scene(int id) {
   if (entry->modelIds.empty()) throw Error(layout_.objectIdListPath(id), "lists no objects");
   entry->labels.resize(entry->modelIds.size());
   cache_.push_front(std::move(entry));
-  while (cache_.size() > std::max<std::size_t>(1, options_.cachedScenes))
-    cache_.pop_back();
   return *cache_.front();
+}
+
+void GsnetTrainingData::evictBeyondBudget() {
+  while (cache_.size() > 1 && cacheBytes() > options_.cacheBytes)
+    cache_.pop_back();
 }
 
 std::size_t GsnetTrainingData::cacheBytes() const {
@@ -130,16 +150,17 @@ std::size_t GsnetTrainingData::cacheBytes() const {
     if (s->graspness)
       for (const auto& o : s->graspness->objects())
         bytes += o.points.size() * (sizeof(Eigen::Vector3f) + sizeof(double));
+    for (const auto& [f, d] : s->frames)
+      bytes += d->bytes();
   }
   return bytes;
 }
 
-GsnetSample GsnetTrainingData::sample(std::size_t index, std::uint64_t seed, bool augment) {
-  const auto [s, f] = sceneFrame(index);
-  SceneCache& sc = scene(s);
-
-  // Step 1: the masked cloud and its graspness rows (the file, else computed as §5 does). The
-  // label image is optional for frame loading but not here: the mask and every label need it.
+const GsnetTrainingData::FrameData& GsnetTrainingData::frameData(SceneCache& sc, int f) {
+  if (const auto it = sc.frames.find(f); it != sc.frames.end()) return *it->second;
+  const int s = sc.id;
+  // The masked cloud and its graspness rows (the file, else computed as §5 does). The label
+  // image is optional for frame loading but not here: the mask and every label need it.
   const std::string labelPath = layout_.labelPath(s, camera_, f);
   if (!std::filesystem::exists(labelPath)) throw Error(labelPath, "no such file");
   const std::string graspnessPath = layout_.graspnessPath(s, camera_, f);
@@ -171,6 +192,26 @@ GsnetSample GsnetTrainingData::sample(std::size_t index, std::uint64_t seed, boo
   if (g.frame.poses.size() != g.frame.clsIndexes.size())
     throw Error(metaPath, "has " + std::to_string(g.frame.poses.size()) + " poses for " +
                               std::to_string(g.frame.clsIndexes.size()) + " cls_indexes");
+  auto d = std::make_unique<FrameData>();
+  d->points = std::move(g.points);
+  d->pixels = std::move(g.pixels);
+  d->graspness.reserve(g.values.size());
+  for (double v : g.values)
+    d->graspness.push_back(static_cast<float>(v));
+  d->labels.reserve(d->pixels.size());
+  for (std::int32_t p : d->pixels)
+    d->labels.push_back(g.frame.label[static_cast<std::size_t>(p)]);
+  d->clsIndexes = g.frame.clsIndexes;
+  for (const auto& pose : g.frame.poses)
+    d->poses.push_back(pose);
+  return *sc.frames.emplace(f, std::move(d)).first->second;
+}
+
+GsnetSample GsnetTrainingData::sample(std::size_t index, std::uint64_t seed, bool augment) {
+  const auto [s, f] = sceneFrame(index);
+  SceneCache& sc = scene(s);
+  const FrameData& d = frameData(sc, f);
+  const std::string metaPath = layout_.metaPath(s, camera_, f);
 
   // Every draw happens whether or not `augment` is set, so both variants share them.
   SplitMix64 rng = sampleRng(index, seed);
@@ -182,22 +223,21 @@ GsnetSample GsnetTrainingData::sample(std::size_t index, std::uint64_t seed, boo
   GsnetSample out;
   out.scene = s;
   out.frame = f;
-  out.cloudRows = gsnet::samplePointIndices(g.points.size(), options_.numPoints, pointSeed);
+  out.cloudRows = gsnet::samplePointIndices(d.points.size(), options_.numPoints, pointSeed);
   std::map<int, int> labelCounts;
   for (int row : out.cloudRows) {
     const auto r = static_cast<std::size_t>(row);
-    const std::int32_t pixel = g.pixels[r];
-    const int label = g.frame.label[static_cast<std::size_t>(pixel)];
-    out.points.push_back(g.points[r]);
-    out.pixels.push_back(pixel);
-    out.graspness.push_back(static_cast<float>(g.values[r]));
+    const int label = d.labels[r];
+    out.points.push_back(d.points[r]);
+    out.pixels.push_back(d.pixels[r]);
+    out.graspness.push_back(d.graspness[r]);
     out.objectness.push_back(label > 0 ? 1 : 0);
     ++labelCounts[label];
   }
 
   // Step 5: objects with enough sampled points, in cls_indexes order (label value = id + 1).
-  for (std::size_t k = 0; k < g.frame.clsIndexes.size(); ++k) {
-    const int cls = g.frame.clsIndexes[k];
+  for (std::size_t k = 0; k < d.clsIndexes.size(); ++k) {
+    const int cls = d.clsIndexes[k];
     const std::uint32_t subsetSeed = draw32(rng);
     if (labelCounts[cls] < options_.minObjectPoints) continue;
     const auto it = std::find(sc.modelIds.begin(), sc.modelIds.end(), cls - 1);
@@ -211,7 +251,7 @@ GsnetSample GsnetTrainingData::sample(std::size_t index, std::uint64_t seed, boo
     const std::size_t want = std::max(np / 4, static_cast<std::size_t>(options_.minLabelPoints));
     GsnetObjectSample o;
     o.modelId = cls - 1;
-    o.pose = g.frame.poses[k].cast<float>();
+    o.pose = d.poses[k].cast<float>();
     o.labelRows = gsnet::samplePointIndices(np, std::min(want, np), subsetSeed);
     o.scores.resize(o.labelRows.size() * kG);
     o.widths.resize(o.labelRows.size() * kG);
@@ -223,6 +263,7 @@ GsnetSample GsnetTrainingData::sample(std::size_t index, std::uint64_t seed, boo
     }
     out.objects.push_back(std::move(o));
   }
+  evictBeyondBudget();
 
   // Step 6: mirror x with p = 0.5, then rotate about the camera x axis. Poses are
   // left-multiplied like the points, so a mirrored pose has det R = −1 (as the reference).

@@ -21,9 +21,11 @@ struct GsnetTrainingOptions {
   std::size_t numPoints = 15000;  ///< --num_point
   int minObjectPoints = 50;       ///< an object needs this many sampled points of its label
   int minLabelPoints = 300;       ///< subset size min(max(⌊Np/4⌋, this), Np)
-  /// Scenes whose labels stay in memory (least recently used goes first). One GraspNet scene
-  /// holds ~Np·115 KB per object, i.e. gigabytes: keep this small.
-  std::size_t cachedScenes = 1;
+  /// Bytes of scene labels and prepared frames kept in memory; beyond it the least recently
+  /// used scenes go first (the current one always stays). One GraspNet scene holds
+  /// ~Np·115 KB per object, i.e. gigabytes; a synthetic scene ~100 MB, so a whole synthetic
+  /// training set fits and no label or image is decoded twice.
+  std::size_t cacheBytes = std::size_t{4} << 30;
   /// When a frame has no graspness file (or one whose rows do not match the masked cloud),
   /// compute it as generate_graspness.py would (§5); false: throw instead.
   bool computeMissingGraspness = true;
@@ -65,8 +67,9 @@ struct GsnetSample {
 /// collision file is the i-th object of object_id_list.txt (§1.6), looked up by model id, which
 /// equals GSNet's cls_indexes position whenever the dataset's orders agree. A mirrored sample's
 /// poses have det R = −1, as the reference's: reflected label frames, not rotations.
-/// Scene labels are read once per scene visit; shuffling across scenes with cachedScenes = 1
-/// re-reads them at every scene change, so order samples scene by scene where possible.
+/// Scene labels and each frame's masked cloud (points, pixels, graspness, label per point) are
+/// read once and kept while they fit options.cacheBytes; a budget smaller than the set re-reads
+/// them when a shuffled order comes back to an evicted scene.
 class GsnetTrainingData {
  public:
   /// Counts the frames of each scene (files in depth/); throws graspscope::Error when a scene
@@ -91,7 +94,11 @@ class GsnetTrainingData {
 
  private:
   struct SceneCache;
+  struct FrameData;
   SceneCache& scene(int id);
+  /// The frame's masked cloud with its graspness and labels, from the cache or the files.
+  const FrameData& frameData(SceneCache& scene, int frame);
+  void evictBeyondBudget();
 
   GraspNetLayout layout_;
   std::string camera_;

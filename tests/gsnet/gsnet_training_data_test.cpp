@@ -230,7 +230,34 @@ TEST(GsnetTrainingData, GraspnessFileRowsAreUsedAndChecked) {
   EXPECT_NE(errorOf([&] { d.sample(1, 1, false); }).find(layout.graspnessPath(0, "kinect", 1)),
             std::string::npos);
   writeGraspnessFile(layout.graspnessPath(0, "kinect", 0), std::vector<double>(n - 1, 0.5));
-  EXPECT_NE(errorOf([&] { d.sample(0, 1, false); }).find("rows"), std::string::npos);
+  // The loader keeps the frame it prepared; a new one reads the damaged file and refuses it.
+  EXPECT_NO_THROW(d.sample(0, 2, false));
+  EXPECT_NE(errorOf([&] { data(root, strict).sample(0, 1, false); }).find("rows"),
+            std::string::npos);
+}
+
+TEST(GsnetTrainingData, AFrameIsReadOnceAndThenDrawnFromMemory) {
+  const std::string root = linkedRoot("cached");
+  const GraspNetLayout layout(root);
+  GsnetTrainingData d = data(root);
+  const GsnetSample first = d.sample(0, 1, false);
+  const std::size_t bytes = d.cacheBytes();
+  // Without its depth image the frame can no longer be read, but it need not be: the next
+  // draws of it come from memory, and equal what a loader reading the files gives.
+  const std::string depth = layout.depthPath(0, "kinect", 0);
+  const std::string aside = depth + ".aside";
+  fs::rename(depth, aside);
+  const GsnetSample again = d.sample(0, 1, false);
+  EXPECT_EQ(again.cloudRows, first.cloudRows);
+  EXPECT_EQ(again.graspness, first.graspness);
+  EXPECT_EQ(d.sample(0, 7, true).points.size(), first.points.size());
+  EXPECT_EQ(d.cacheBytes(), bytes);
+  EXPECT_FALSE(errorOf([&] { data(root).sample(0, 1, false); }).empty());
+  fs::rename(aside, depth);
+  // A budget of nothing still keeps the scene being drawn.
+  GsnetTrainingOptions tiny;
+  tiny.cacheBytes = 0;
+  EXPECT_EQ(data(root, tiny).sample(0, 1, false).cloudRows, first.cloudRows);
 }
 
 TEST(GsnetTrainingData, BadInputsNameTheFile) {
