@@ -1,16 +1,18 @@
 // graspscope: io/npy_stream.cpp
 #include "io/npy_stream.h"
 
-#include <cstdio>
+#include "io/zip_member_size.h"
+
 #include <unistd.h>
 #include <zip.h>
+#include <cstdio>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 
-#include "io/atomic_file.h"
 #include "engine/core/error.h"
+#include "io/atomic_file.h"
 
 namespace graspscope::io {
 
@@ -111,8 +113,12 @@ NpzMemberStream::NpzMemberStream(const std::string& npzPath, const std::string& 
   int err = 0;
   impl_->archive = zip_open(npzPath.c_str(), ZIP_RDONLY, &err);
   if (!impl_->archive) throw Error(npzPath, "is not a readable .npz (zip) archive");
+  if (zip_name_locate(impl_->archive, (name + ".npy").c_str(), 0) < 0)
+    throw Error(npzPath, "has no array '" + name + "'");
+  const std::uint64_t memberSize = checkedMemberSize(impl_->archive, name + ".npy", source_);
   impl_->file = zip_fopen(impl_->archive, (name + ".npy").c_str(), 0);
-  if (!impl_->file) throw Error(npzPath, "has no array '" + name + "'");
+  if (!impl_->file)
+    throw Error(source_, "cannot open member (unsupported compression or encryption)");
   // Magic, version and the header length field; then the header itself.
   std::vector<std::uint8_t> head(10);
   readExactly(head.data(), 10);
@@ -132,6 +138,19 @@ NpzMemberStream::NpzMemberStream(const std::string& npzPath, const std::string& 
   if (h.bigEndian) throw Error(source_, "big-endian arrays cannot be streamed");
   dtype_ = h.dtype;
   shape_ = h.shape;
+  // The shape must describe exactly the member's bytes; rows are allocated from it.
+  std::uint64_t elements = 1;
+  for (std::size_t d : shape_)
+    if (d != 0 && elements > memberSize / d) {
+      elements = memberSize + 1;  // more than the member can hold, without overflow
+      break;
+    } else {
+      elements *= d;
+    }
+  const std::uint64_t dataBytes = memberSize - std::min<std::uint64_t>(memberSize, head.size());
+  if (elements > dataBytes || elements * dtypeSize(dtype_) != dataBytes)
+    throw Error(source_, "its header's shape does not match the member's " +
+                             std::to_string(dataBytes) + " data bytes");
 }
 
 NpzMemberStream::~NpzMemberStream() = default;

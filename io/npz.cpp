@@ -1,6 +1,8 @@
 // graspscope: io/npz.cpp
 #include "io/npz.h"
 
+#include "io/zip_member_size.h"
+
 #include <unistd.h>
 #include <zip.h>
 
@@ -63,19 +65,23 @@ NpyArray NpzReader::read(const std::string& name) const {
     throw Error(path_, "has no array '" + name +
                            "' (it holds: " + (known.empty() ? "nothing" : known) + ")");
   }
+  const std::uint64_t size = checkedMemberSize(impl_->archive, member, source);
   zip_file_t* file = zip_fopen(impl_->archive, member.c_str(), 0);
   if (!file) throw Error(source, "cannot open member (unsupported compression or encryption)");
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(st.size));
-  zip_int64_t done = 0;
-  while (done < static_cast<zip_int64_t>(bytes.size())) {
-    const zip_int64_t n =
-        zip_fread(file, bytes.data() + done, bytes.size() - static_cast<std::size_t>(done));
+  // Grown as data arrives: even a plausible declared size is only believed once it is read.
+  constexpr std::uint64_t kChunk = std::uint64_t{16} << 20;
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(static_cast<std::size_t>(std::min(size, kChunk * 4)));
+  while (bytes.size() < size) {
+    const std::size_t at = bytes.size();
+    const auto chunk = static_cast<std::size_t>(std::min(size - at, kChunk));
+    bytes.resize(at + chunk);
+    const zip_int64_t n = zip_fread(file, bytes.data() + at, chunk);
+    bytes.resize(at + static_cast<std::size_t>(std::max<zip_int64_t>(n, 0)));
     if (n <= 0) break;
-    done += n;
   }
   zip_fclose(file);
-  if (done != static_cast<zip_int64_t>(bytes.size()))
-    throw Error(source, "member is truncated or corrupt");
+  if (bytes.size() != size) throw Error(source, "member is truncated or corrupt");
   return parseNpy(bytes.data(), bytes.size(), source);
 }
 

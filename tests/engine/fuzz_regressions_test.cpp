@@ -14,6 +14,8 @@
 #include "io/cloud_files.h"
 #include "io/grasp_files.h"
 #include "io/npy.h"
+#include "io/npy_stream.h"
+#include "io/npz.h"
 #include "io/replay_script.h"
 #include "io/view_spec_json.h"
 
@@ -56,6 +58,20 @@ const std::map<std::string, Reader>& readers() {
                           const std::string&) { io::parseGripperSpec(b, s); }},
       {"pcd", [](const std::string&, const std::string&,
                  const std::string& path) { (void)io::readPcd(path); }},
+      {"npz",  // whole members, then streamed row by row as the label readers do
+       [](const std::string&, const std::string&, const std::string& path) {
+         const io::NpzReader npz(path);
+         for (const std::string& name : npz.names()) {
+           try {
+             (void)npz.read(name);
+           } catch (const Error&) {
+           }
+           io::NpzMemberStream stream(path, name);
+           std::vector<std::uint8_t> rows;
+           while (stream.rowsLeft() > 0)
+             stream.readRows(1, rows);
+         }
+       }},
   };
   return r;
 }
