@@ -83,6 +83,57 @@ MatFile::~MatFile() {
   if (impl_->mat) Mat_Close(impl_->mat);
 }
 
+namespace {
+/// Bytes per element of a numeric class (0: not a plain numeric array).
+std::uint64_t classBytes(matio_classes c) {
+  switch (c) {
+    case MAT_C_DOUBLE:
+    case MAT_C_INT64:
+    case MAT_C_UINT64:
+      return 8;
+    case MAT_C_SINGLE:
+    case MAT_C_INT32:
+    case MAT_C_UINT32:
+      return 4;
+    case MAT_C_INT16:
+    case MAT_C_UINT16:
+      return 2;
+    case MAT_C_INT8:
+    case MAT_C_UINT8:
+      return 1;
+    default:
+      return 0;
+  }
+}
+}  // namespace
+
+// matio allocates a variable's data from the dimensions in its header before reading it, so
+// a damaged file declaring 10^12 elements ends in bad_alloc (found by the meta.mat fuzzer).
+// The data must come from the file: at most its size, or ~1100x it for zlib-compressed data.
+void MatFile::checkDeclaredSize(const std::string& name) const {
+  matvar_t* info = Mat_VarReadInfo(impl_->mat, name.c_str());
+  if (!info) return;  // get() reports the missing variable
+  const std::uint64_t element = classBytes(info->class_type);
+  std::uint64_t count = 1;
+  bool overflow = false;
+  std::string dims;
+  for (int i = 0; i < info->rank; ++i) {
+    const auto d = static_cast<std::uint64_t>(info->dims[i]);
+    dims += (i ? "x" : "") + std::to_string(d);
+    if (d != 0 && count > (std::uint64_t{1} << 56) / d) overflow = true;
+    count = overflow ? count : count * d;
+  }
+  const bool compressed = info->compression != MAT_COMPRESSION_NONE;
+  Mat_VarFree(info);
+  if (element == 0) return;
+  std::error_code ec;
+  const std::uint64_t fileBytes = std::filesystem::file_size(path_, ec);
+  const std::uint64_t most = compressed ? fileBytes * 1100 + 4096 : fileBytes;
+  if (overflow || count * element > most)
+    throw Error(path_, "variable '" + name + "' declares dimensions " + dims +
+                           ", more data than the file holds: the file is damaged");
+}
+
 bool MatFile::has(const std::string& name) const {
   matvar_t* info = Mat_VarReadInfo(impl_->mat, name.c_str());
   const bool found = info != nullptr;
@@ -91,6 +142,7 @@ bool MatFile::has(const std::string& name) const {
 }
 
 MatArray MatFile::get(const std::string& name) const {
+  checkDeclaredSize(name);
   matvar_t* var = Mat_VarRead(impl_->mat, name.c_str());
   if (!var) throw Error(path_, "has no variable '" + name + "'");
   MatArray a;

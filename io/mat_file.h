@@ -41,6 +41,8 @@ class MatFile {
   const std::string& path() const { return path_; }
 
  private:
+  /// Refuses a numeric variable whose dimensions claim more data than the file can hold.
+  void checkDeclaredSize(const std::string& name) const;
   std::string path_;
   struct Impl;
   std::unique_ptr<Impl> impl_;

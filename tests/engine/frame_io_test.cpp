@@ -107,6 +107,21 @@ TEST_P(BrokenFrame, ErrorNamesTheFileAndTheProblem) {
 INSTANTIATE_TEST_SUITE_P(AllDefects, BrokenFrame, ::testing::ValuesIn(test::allFrameDefects()),
                          [](const auto& info) { return info.param.name; });
 
+TEST(MatFile, DimensionsBeyondTheFileAreRefusedBeforeAllocating) {
+  // 20000 x 10000 doubles (1.6 GB) declared in a 200-byte file: matio would allocate it all.
+  const std::string path =
+      std::string(GRASPSCOPE_SOURCE_DIR) + "/tests/fuzz/regressions/mat_dims_beyond_data.mat";
+  const io::MatFile mat(path);
+  ASSERT_TRUE(mat.has("poses"));
+  try {
+    (void)mat.get("poses");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("20000x10000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
 TEST(MatFile, RoundTripsColumnMajorArrays) {
   const fs::path dir = test::freshOutputDir("mat_roundtrip");
   io::MatArray a;

@@ -13,6 +13,7 @@
 #include "io/atomic_file.h"
 #include "io/cloud_files.h"
 #include "io/grasp_files.h"
+#include "io/mat_file.h"
 #include "io/npy.h"
 #include "io/npy_stream.h"
 #include "io/npz.h"
@@ -58,6 +59,12 @@ const std::map<std::string, Reader>& readers() {
                           const std::string&) { io::parseGripperSpec(b, s); }},
       {"pcd", [](const std::string&, const std::string&,
                  const std::string& path) { (void)io::readPcd(path); }},
+      {"mat",  // meta.mat's variables
+       [](const std::string&, const std::string&, const std::string& path) {
+         const io::MatFile mat(path);
+         for (const char* name : {"poses", "cls_indexes", "intrinsic_matrix", "factor_depth"})
+           if (mat.has(name)) (void)mat.get(name);
+       }},
       {"npz",  // whole members, then streamed row by row as the label readers do
        [](const std::string&, const std::string&, const std::string& path) {
          const io::NpzReader npz(path);
