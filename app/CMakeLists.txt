@@ -20,6 +20,7 @@ add_library(graspscope_cli STATIC
   framed_picture.cpp
   report_verb.cpp
   report_page.cpp
+  merge_verb.cpp
   gsnet_plugin.cpp
   detect_verb.cpp
   train_verb.cpp

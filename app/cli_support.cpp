@@ -7,6 +7,8 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
+#include "engine/core/shard.h"
+#include "io/graspnet_layout.h"
 
 namespace graspscope::app {
 namespace {
@@ -139,6 +141,24 @@ std::vector<int> parseSelection(const std::string& text, const std::vector<int>&
     if (v >= a && v < b) out.push_back(v);
   if (out.empty()) throw Error(std::string(option) + " " + text + " selects nothing that exists");
   return out;
+}
+
+std::vector<std::pair<int, int>> datasetFrames(const std::string& root, const std::string& camera,
+                                               const std::string& scenes, const std::string& frames,
+                                               const std::string& shard) {
+  if (!io::GraspNetLayout::looksLikeDataset(root))
+    throw Error(root, "is not a dataset root (no scenes/ folder)");
+  const io::GraspNetLayout layout(root);
+  std::vector<std::pair<int, int>> items;
+  for (int s : parseSelection(scenes, layout.scenes(), "--scenes")) {
+    std::vector<int> all(static_cast<std::size_t>(layout.frameCount(s, camera)));
+    for (std::size_t i = 0; i < all.size(); ++i)
+      all[i] = static_cast<int>(i);
+    if (all.empty()) throw Error(layout.cameraDir(s, camera), "has no frames");
+    for (int f : parseSelection(frames, all, "--frames"))
+      items.emplace_back(s, f);
+  }
+  return shard.empty() ? items : parseShard(shard).pick(items);
 }
 
 }  // namespace graspscope::app

@@ -22,6 +22,14 @@ ColormapId parseColormap(const std::string& name);
 std::vector<int> parseSelection(const std::string& text, const std::vector<int>& available,
                                 const char* option);
 
+/// The frames (scene, frame) of `camera` that --scenes `scenes` and --frames `frames` select in a
+/// dataset, in the unsharded order (scene by scene, frames ascending), or shard `shard`'s block
+/// of them ("I/N", engine/core/shard.h; empty: all). Throws graspscope::Error for a bad
+/// selection, a scene without frames or a bad --shard.
+std::vector<std::pair<int, int>> datasetFrames(const std::string& root, const std::string& camera,
+                                               const std::string& scenes, const std::string& frames,
+                                               const std::string& shard);
+
 /// Refuses an output file that would destroy an input or hold the wrong format: `output` the
 /// same file as any of `inputs` (compared by identity when both exist, else by normalised
 /// path), or a name that does not end in `extension` (".png", ".npy", ...; case-insensitive).

@@ -10,6 +10,7 @@
 #include "engine/core/log.h"
 #include "io/atomic_file.h"
 #include "io/eval_run.h"
+#include "io/shard_manifest.h"
 
 namespace graspscope::app {
 namespace fs = std::filesystem;
@@ -30,6 +31,41 @@ void EvalFlags::add(CLI::App& verb) {
   verb.add_flag(
       "--missing-as-empty", missingAsEmpty,
       "Score a frame whose dump file is missing as zero (with a warning) instead of failing");
+  verb.add_option(
+      "--shard", shard,
+      shardHelp("frames", "graspscope merge " +
+                              std::string(verb.get_name() == "eval" ? "NAME.json" : "REPORT_DIR")));
+}
+
+std::string shardHelp(const std::string& items, const std::string& merge) {
+  return "Do only shard I/N of the work (0-based: 0/N .. N-1/N, Slurm's SLURM_ARRAY_TASK_ID of "
+         "--array=0-(N-1)): the " +
+         items +
+         " in the unsharded order, cut into N contiguous blocks whose sizes differ by at most one; "
+         "writes only this shard's files, atomically, and can be rerun" +
+         (merge.empty() ? std::string(".") : "; then " + merge + " writes the shared files.");
+}
+
+std::optional<ShardSpec> EvalFlags::shardSpec() const {
+  if (shard.empty()) return std::nullopt;
+  return parseShard(shard);
+}
+
+std::map<std::string, std::string> EvalFlags::parameters(const io::EvalRequest& q) {
+  std::string scenes;
+  for (int s : q.scenes)
+    scenes += (scenes.empty() ? "" : ",") + std::to_string(s);
+  char width[32];
+  std::snprintf(width, sizeof width, "%.17g", q.options.maxWidth);
+  return {{"dataset", q.dataset},
+          {"dump", q.dump},
+          {"camera", q.camera},
+          {"scenes", scenes},
+          {"frames", std::to_string(q.firstFrame) + ":" + std::to_string(q.endFrame)},
+          {"top", std::to_string(q.options.topK)},
+          {"max_width", width},
+          {"missing_as_empty", q.missingAsEmpty ? "yes" : "no"},
+          {"verdicts", q.verdictDir.empty() ? "no" : "yes"}};
 }
 
 io::EvalRequest EvalFlags::request() const {
@@ -56,6 +92,7 @@ io::EvalRequest EvalFlags::request() const {
   if (!(maxWidth > 0)) throw Error("--max-width must be positive");
   q.options.maxWidth = maxWidth;
   q.missingAsEmpty = missingAsEmpty;
+  if (const auto s = shardSpec()) q.shard = *s;
   return q;
 }
 
@@ -68,6 +105,30 @@ void printRun(const io::EvalRun& run) {
     std::printf("%-22s %8.2f %8.2f %8.2f  (%zu scenes)\n", s.name.c_str(), 100 * s.ap, 100 * s.ap08,
                 100 * s.ap04, s.scenes.size());
   std::printf("%-22s %8.2f %8.2f %8.2f\n", "all", 100 * run.ap, 100 * run.ap08, 100 * run.ap04);
+}
+
+io::ShardManifest startEvalShard(const io::EvalRequest& q, const std::string& manifestDir,
+                                 const std::string& verb,
+                                 const std::map<std::string, std::string>& extra) {
+  io::ShardManifest m;
+  m.verb = verb;
+  m.shard = q.shard;
+  m.parameters = EvalFlags::parameters(q);
+  for (const auto& [key, value] : extra)
+    m.parameters[key] = value;
+  const std::vector<io::EvalItem> all = io::evalFrames(q);
+  m.itemsTotal = all.size();
+  m.items = q.shard.pick(all);
+  // A rerun first withdraws the shard's old manifest: should it fail half-way, merge must see
+  // the shard as unfinished rather than combine old scores with new verdict files.
+  std::error_code ec;
+  fs::remove(io::shardManifestPath(manifestDir, q.shard), ec);
+  return m;
+}
+
+std::string evalShardDir(const std::string& results) {
+  const fs::path out(results);
+  return (out.parent_path() / (out.stem().string() + "_shards")).string();
 }
 
 namespace {
@@ -89,6 +150,20 @@ void runEval(const EvalOptions& o) {
   if (!o.noVerdicts)
     q.verdictDir = (out.parent_path() / (out.stem().string() + "_verdicts")).string();
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  if (o.eval.shardSpec()) {
+    // Only this shard's verdicts and its manifest; results.json is merge's to write.
+    const std::string dir = evalShardDir(o.output);
+    io::ShardManifest m = startEvalShard(q, dir, "eval", {});
+    m.run = io::evaluateDump(q);
+    io::writeShardManifest(dir, m);
+    Log::info("shard " + q.shard.text() + ": " + std::to_string(m.items.size()) + " of " +
+              std::to_string(m.itemsTotal) + " frames evaluated; wrote " +
+              io::shardManifestPath(dir, q.shard) +
+              "; when every shard is done, run graspscope "
+              "merge " +
+              o.output);
+    return;
+  }
   const io::EvalRun run = io::evaluateDump(q);
   io::writeEvalResults(o.output, run);
   printRun(run);

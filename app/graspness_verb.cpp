@@ -2,9 +2,11 @@
 // dataset frames, written where graspness_implementation writes it.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/cli_support.h"
+#include "app/eval_flags.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
@@ -15,7 +17,7 @@ namespace graspscope::app {
 namespace {
 
 struct GraspnessFlags {
-  std::string root, camera = "kinect", scenes, frames, measure = "feasible";
+  std::string root, camera = "kinect", scenes, frames, measure = "feasible", shard;
   double friction = 0.8;
   bool objectLevel = false, resume = false;
 };
@@ -46,35 +48,27 @@ void runGraspness(const GraspnessFlags& f) {
   o.sceneCollision = !f.objectLevel;
   if (!parseGraspnessMeasure(f.measure, o.measure))
     throw Error("--measure must be feasible, mean or max");
-  const std::vector<int> scenes = parseSelection(f.scenes, layout.scenes(), "--scenes");
-  std::size_t total = 0;
-  std::vector<std::vector<int>> frames;
-  for (int s : scenes) {
-    std::vector<int> all(static_cast<std::size_t>(layout.frameCount(s, f.camera)));
-    for (std::size_t i = 0; i < all.size(); ++i)
-      all[i] = static_cast<int>(i);
-    if (all.empty()) throw Error(layout.cameraDir(s, f.camera), "has no frames");
-    frames.push_back(parseSelection(f.frames, all, "--frames"));
-    total += frames.back().size();
-  }
-  Progress progress("graspness (" + f.camera + ")", total);
+  // The unsharded order, or this shard's contiguous block of it (engine/core/shard.h).
+  const std::vector<std::pair<int, int>> items =
+      datasetFrames(f.root, f.camera, f.scenes, f.frames, f.shard);
+  if (!f.shard.empty())
+    Log::info("shard " + f.shard + ": " + std::to_string(items.size()) + " frames");
+  Progress progress("graspness (" + f.camera + ")", items.size());
   std::size_t written = 0, skipped = 0, constant = 0;
-  for (std::size_t k = 0; k < scenes.size(); ++k) {
-    const io::SceneGraspness scene(layout, scenes[k], o);  // once per scene, reused by every frame
-    for (int frame : frames[k]) {
-      const std::string path = layout.graspnessPath(scenes[k], f.camera, frame);
-      if (f.resume && std::filesystem::exists(path)) {
-        ++skipped;
-        progress.advance();
-        continue;
-      }
-      const io::FrameGraspness g = io::computeFrameGraspness(layout, scene, f.camera, frame);
-      io::writeGraspnessFile(path,
-                             g.values);  // atomic: an interrupted run leaves no truncated file
-      constant += g.constant ? 1 : 0;
-      ++written;
+  std::optional<io::SceneGraspness> scene;  // once per scene, reused by every frame
+  for (const auto& [s, frame] : items) {
+    const std::string path = layout.graspnessPath(s, f.camera, frame);
+    if (f.resume && std::filesystem::exists(path)) {
+      ++skipped;
       progress.advance();
+      continue;
     }
+    if (!scene || scene->scene() != s) scene.emplace(layout, s, o);
+    const io::FrameGraspness g = io::computeFrameGraspness(layout, *scene, f.camera, frame);
+    io::writeGraspnessFile(path, g.values);  // atomic: an interrupted run leaves no truncated file
+    constant += g.constant ? 1 : 0;
+    ++written;
+    progress.advance();
   }
   progress.finish();
   if (written > 0 && constant == written)
@@ -105,6 +99,10 @@ void addGraspnessVerb(CLI::App& root) {
                    "feasible (ratio of feasible grasps), mean or max (score 1.1 - mu)")
       ->capture_default_str();
   verb->add_flag("--resume", f->resume, "Keep graspness files that already exist");
+  verb->add_option("--shard", f->shard,
+                   shardHelp("frames (scene by scene)", "") +
+                       " Graspness files are per frame, so the shards together "
+                       "write exactly the unsharded run's files; no merge is needed.");
   verb->callback([f] { runGraspness(*f); });
 }
 

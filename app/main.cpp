@@ -1,8 +1,8 @@
 // graspscope: app/main.cpp — the one thin CLI: `graspscope <verb> ...`.
-#include <filesystem>
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "app/huge_pages.h"
 #include "app/verbs.h"
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   app::addReportVerb(root);
   app::addDetectVerb(root);
   app::addTrainVerb(root);
+  app::addMergeVerb(root);
 
   try {
     root.parse(argc, argv);

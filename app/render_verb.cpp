@@ -1,10 +1,12 @@
 // graspscope: app/render_verb.cpp — `graspscope render`: one headless PNG of an input.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "app/cli_support.h"
+#include "app/eval_flags.h"
 #include "app/framed_picture.h"
 #include "app/grasp_flags.h"
 #include "app/landscape_picture.h"
@@ -14,6 +16,7 @@
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "engine/core/progress.h"
 #include "engine/core/stage_timer.h"
 #include "io/atomic_file.h"
 #include "io/png_io.h"
@@ -28,6 +31,8 @@ struct RenderOptions {
   PictureFlags picture;
   LandscapeFlags landscape;
   std::string view, saveView, output;
+  std::string scenes, frames, shard;  ///< --all-frames: the frames to draw
+  bool allFrames = false, resume = false;
   std::string glPlatform = "auto";
   int width = 0, height = 0;
   double azimuth = 25, elevation = 35, zoom = 1;
@@ -188,6 +193,34 @@ void runRender(const RenderOptions& o, const CLI::App& verb) {
             " points, colour " + colour + ")");
 }
 
+/// --all-frames: one picture per selected dataset frame, DIR/scene_XXXX_<camera>_NNNN.png, each
+/// drawn exactly as `render ROOT --scene S --frame F` draws it.
+void runRenderBatch(const RenderOptions& o, const CLI::App& verb) {
+  if (!o.saveView.empty() || !o.landscape.json.empty() || !o.landscape.closeup.empty())
+    throw Error(
+        "--all-frames draws one picture per frame: --save-view, --landscape-json and "
+        "--closeup name a single file");
+  const std::vector<std::pair<int, int>> items =
+      datasetFrames(o.input.input, o.input.camera, o.scenes, o.frames, o.shard);
+  std::error_code ec;
+  if (std::filesystem::exists(o.output, ec) && !std::filesystem::is_directory(o.output, ec))
+    throw Error(o.output, "is a file; with --all-frames, -o names the folder of pictures");
+  std::filesystem::create_directories(o.output);
+  Progress progress("render " + o.input.camera, items.size());
+  for (const auto& [scene, frame] : items) {
+    char name[96];
+    std::snprintf(name, sizeof name, "scene_%04d_%s_%04d.png", scene, o.input.camera.c_str(),
+                  frame);
+    RenderOptions one = o;
+    one.allFrames = false;
+    one.input.scene = scene;
+    one.input.frame = frame;
+    one.output = (std::filesystem::path(o.output) / name).string();
+    if (!(o.resume && std::filesystem::exists(one.output))) runRender(one, verb);
+    progress.advance();
+  }
+}
+
 }  // namespace
 
 void addRenderVerb(CLI::App& root) {
@@ -214,7 +247,26 @@ void addRenderVerb(CLI::App& root) {
                    "EGL platform: auto (GPU device, else surfaceless), device, surfaceless");
   o->picture.add(*verb);
   o->landscape.add(*verb);
-  verb->callback([o, verb] { runRender(*o, *verb); });
+  verb->add_flag("--all-frames", o->allFrames,
+                 "INPUT is a dataset root: draw every frame of --camera that --scenes and "
+                 "--frames select, -o DIR gets DIR/scene_XXXX_<camera>_NNNN.png");
+  verb->add_option("--scenes", o->scenes, "With --all-frames: scenes A:B (B excluded) or one id");
+  verb->add_option("--frames", o->frames, "With --all-frames: frames A:B (B excluded) or one id");
+  verb->add_flag("--resume", o->resume, "With --all-frames: keep pictures that already exist");
+  verb->add_option("--shard", o->shard,
+                   shardHelp("frames (scene by scene)", "") +
+                       " With --all-frames; the pictures are per frame, so no merge is needed.");
+  verb->callback([o, verb] {
+    if (o->allFrames) {
+      runRenderBatch(*o, *verb);
+      return;
+    }
+    if (!o->shard.empty() || !o->scenes.empty() || !o->frames.empty() || o->resume)
+      throw Error(
+          "--shard, --scenes, --frames and --resume select dataset frames: they need "
+          "--all-frames");
+    runRender(*o, *verb);
+  });
 }
 
 }  // namespace graspscope::app

@@ -59,6 +59,12 @@ const char* kStyle =
 
 }  // namespace
 
+std::string reportFrameName(int scene, const std::string& camera, int frame) {
+  char name[96];
+  std::snprintf(name, sizeof name, "frames/scene_%04d_%s_%04d.png", scene, camera.c_str(), frame);
+  return name;
+}
+
 std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,
                        const std::string& resultsFile) {
   std::string h =

@@ -16,6 +16,9 @@ struct ReportFrame {
   std::string image;  ///< relative to the page
 };
 
+/// "frames/scene_XXXX_<camera>_NNNN.png": where a frame's picture goes, relative to the page.
+std::string reportFrameName(int scene, const std::string& camera, int frame);
+
 /// The page: overall and split APs, per-scene APs, then per frame the picture, AP, AP0.8,
 /// AP0.4, the stage counts and how the evaluated grasps ended, and the verdict colours.
 std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "app/eval_flags.h"
@@ -94,6 +95,33 @@ void renderFrame(PictureRenderer& renderer, const ReportOptions& o, const io::Ev
   io::writeFileAtomic(fs::path(png).replace_extension(".json").string(), layoutJson(picture));
 }
 
+// Every option that changes a picture: shards of one report must agree on them.
+std::map<std::string, std::string> pictureParameters(const ReportOptions& o) {
+  return {{"show", o.show}, {"color", o.color}, {"width", std::to_string(o.width)}};
+}
+
+/// One picture per frame of `run` (in its order) under `dir`/frames.
+std::vector<ReportFrame> renderFrames(const ReportOptions& o, const io::EvalRequest& q,
+                                      const io::EvalRun& run, const fs::path& dir) {
+  std::size_t total = 0;
+  for (const auto& s : run.scenes)
+    total += s.frames.size();
+  std::vector<ReportFrame> frames;
+  if (total == 0) return frames;  // an empty shard needs no GL context
+  PictureRenderer renderer;
+  std::string color = o.color;
+  Progress progress("report pictures", total);
+  for (const auto& s : run.scenes)
+    for (const auto& f : s.frames) {
+      const std::string name = reportFrameName(s.scene, q.camera, f.frame);
+      renderFrame(renderer, o, q, s.scene, f.frame, (dir / name).string(), color);
+      frames.push_back({s.scene, f, name});
+      progress.advance();
+    }
+  progress.finish();
+  return frames;
+}
+
 void runReport(const ReportOptions& o) {
   io::EvalRequest q = o.eval.request();
   if (o.width < 64 || o.width > 4096) throw Error("--width must be between 64 and 4096");
@@ -104,28 +132,24 @@ void runReport(const ReportOptions& o) {
     throw Error(o.output, "is a file; -o names the report folder");
   fs::create_directories(dir / "frames");
   q.verdictDir = (dir / "verdicts").string();
+  if (o.eval.shardSpec()) {
+    // This shard's verdicts and pictures, then its manifest; results.json and index.html are
+    // merge's to write.
+    const std::string shards = (dir / "shards").string();
+    io::ShardManifest m = startEvalShard(q, shards, "report", pictureParameters(o));
+    m.run = io::evaluateDump(q);
+    renderFrames(o, q, m.run, dir);
+    io::writeShardManifest(shards, m);
+    Log::info("shard " + q.shard.text() + ": " + std::to_string(m.items.size()) + " of " +
+              std::to_string(m.itemsTotal) + " frames evaluated and drawn; when every shard is " +
+              "done, run graspscope merge " + o.output);
+    return;
+  }
   const io::EvalRun run = io::evaluateDump(q);
   const std::string results = (dir / "results.json").string();
   io::writeEvalResults(results, run);
   printRun(run);
-
-  std::size_t total = 0;
-  for (const auto& s : run.scenes)
-    total += s.frames.size();
-  PictureRenderer renderer;
-  std::vector<ReportFrame> frames;
-  std::string color = o.color;
-  Progress progress("report pictures", total);
-  for (const auto& s : run.scenes)
-    for (const auto& f : s.frames) {
-      char name[96];
-      std::snprintf(name, sizeof name, "frames/scene_%04d_%s_%04d.png", s.scene, q.camera.c_str(),
-                    f.frame);
-      renderFrame(renderer, o, q, s.scene, f.frame, (dir / name).string(), color);
-      frames.push_back({s.scene, f, name});
-      progress.advance();
-    }
-  progress.finish();
+  const std::vector<ReportFrame> frames = renderFrames(o, q, run, dir);
   const std::string page = (dir / "index.html").string();
   io::writeFileAtomic(page, reportHtml(run, frames, "results.json"));
   Log::info("wrote " + page + " (" + std::to_string(frames.size()) + " frames), " + results +

@@ -16,5 +16,6 @@ void addEvalVerb(CLI::App& root);
 void addReportVerb(CLI::App& root);
 void addDetectVerb(CLI::App& root);
 void addTrainVerb(CLI::App& root);
+void addMergeVerb(CLI::App& root);
 
 }  // namespace graspscope::app

@@ -3,6 +3,7 @@ add_library(graspscope_engine STATIC
   core/log.cpp
   core/progress.cpp
   core/reference_sort.cpp
+  core/shard.cpp
 
   cloud/point_cloud.cpp
   geometry/plane_fit.cpp

@@ -24,6 +24,7 @@ add_library(graspscope_io STATIC
   eval_dataset.cpp
   eval_results.cpp
   eval_run.cpp
+  shard_manifest.cpp
   grasp_files.cpp
   graspnet_layout.cpp
   annotation_xml.cpp

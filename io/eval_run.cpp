@@ -21,28 +21,45 @@ std::string verdictPath(const std::string& verdictDir, int scene, const std::str
   return (fs::path(verdictDir) / rel).string();
 }
 
-EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
+std::vector<EvalItem> evalFrames(const EvalRequest& q) {
   const GraspNetLayout layout(q.dataset);
   if (!GraspNetLayout::looksLikeDataset(q.dataset))
     throw Error(q.dataset, "is not a dataset root in the GraspNet layout (scenes/, models/)");
-  if (!fs::is_directory(q.dump))
-    throw Error(q.dump, "is not a folder of predictions (scene_XXXX/<camera>/NNNN.npy)");
   const std::vector<int> scenes = q.scenes.empty() ? layout.scenes() : q.scenes;
   if (scenes.empty()) throw Error(q.dataset, "has no scenes");
-  struct Job {
-    int scene, first, end;
-  };
-  std::vector<Job> jobs;
-  std::size_t total = 0;
+  std::vector<EvalItem> items;
   for (int s : scenes) {
     const int count = layout.frameCount(s, q.camera);
     const int end = q.endFrame < 0 ? count : std::min(q.endFrame, count);
     if (q.firstFrame >= end)
       throw Error(layout.cameraDir(s, q.camera),
                   "has " + std::to_string(count) + " frames; none in the range asked for");
-    jobs.push_back({s, q.firstFrame, end});
-    total += static_cast<std::size_t>(end - q.firstFrame);
+    for (int f = q.firstFrame; f < end; ++f)
+      items.emplace_back(s, f);
   }
+  return items;
+}
+
+EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
+  const GraspNetLayout layout(q.dataset);
+  const std::vector<EvalItem> all = evalFrames(q);
+  if (!fs::is_directory(q.dump))
+    throw Error(q.dump, "is not a folder of predictions (scene_XXXX/<camera>/NNNN.npy)");
+  std::vector<int> scenes;
+  for (const EvalItem& item : all)
+    if (scenes.empty() || scenes.back() != item.first) scenes.push_back(item.first);
+  // A shard's block of the (scene, frame) list meets each scene in one run of frames.
+  struct Job {
+    int scene, first, end;
+  };
+  std::vector<Job> jobs;
+  const std::vector<EvalItem> mine = q.shard.pick(all);
+  for (const EvalItem& item : mine) {
+    if (jobs.empty() || jobs.back().scene != item.first)
+      jobs.push_back({item.first, item.second, item.second});
+    jobs.back().end = item.second + 1;
+  }
+  const std::size_t total = mine.size();
   EvalRun run;
   run.dataset = q.dataset;
   run.dump = q.dump;
@@ -93,7 +110,7 @@ EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
     run.scenes.push_back({job.scene, 0, 0, 0, std::move(frames), models.contactModels()});
   }
   progress.finish();
-  summariseRun(run, datasetSplits(q.dataset, scenes));
+  summariseRun(run, datasetSplits(q.dataset, scenes));  // a shard keeps the whole job's splits
   return run;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/shard.h"
 #include "engine/eval/grasp_evaluation.h"
 #include "io/eval_results.h"
 
@@ -19,13 +20,23 @@ struct EvalRequest {
   bool missingAsEmpty =
       false;               ///< score a missing dump file zero (with a warning) instead of failing
   std::string verdictDir;  ///< write verdicts/scene_XXXX/<camera>/NNNN.npy here (empty: none)
+  ShardSpec shard;         ///< evaluate only this shard's block of evalFrames() (default: all)
 };
+
+/// A frame of an evaluation: (scene, frame).
+using EvalItem = std::pair<int, int>;
+
+/// Every frame an unsharded run of `request` evaluates, in its order (scenes as requested,
+/// frames ascending): the work items `request.shard` splits. Throws graspscope::Error for a
+/// scene with no frame in the range asked for.
+std::vector<EvalItem> evalFrames(const EvalRequest& request);
 
 /// Called once per frame (in any order, one call at a time) with what was evaluated.
 using FrameCallback =
     std::function<void(int scene, int frame, const GraspGroup& dump, const FrameEvaluation&)>;
 
-/// Evaluates every requested frame with a progress bar; frames run in parallel. Throws
+/// Evaluates every requested frame of the request's shard with a progress bar; frames run in
+/// parallel. The run holds only the shard's scenes and frames (its means are the shard's). Throws
 /// graspscope::Error naming the file at fault (a malformed or missing dump, a missing model).
 EvalRun evaluateDump(const EvalRequest& request, const FrameCallback& onFrame = {});
 

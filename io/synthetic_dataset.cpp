@@ -57,9 +57,10 @@ bool sdfIsCurrent(const std::string& path, const Mesh& mesh, const SdfBuildOptio
 }
 
 void writeModels(const GraspNetLayout& layout, const std::vector<ObjectModel>& library,
-                 const SynthOptions& o, SynthSummary& summary) {
-  Progress progress("models (mesh, points, SDF)", library.size());
-  for (const auto& m : library) {
+                 const std::vector<int>& ids, const SynthOptions& o, SynthSummary& summary) {
+  Progress progress("models (mesh, points, SDF)", ids.size());
+  for (int id : ids) {
+    const ObjectModel& m = library[static_cast<std::size_t>(id)];
     if (!fs::exists(layout.modelPlyPath(m.id)) || !fs::exists(layout.modelObjPath(m.id))) {
       const auto samples = sampleSurfaceEven(m.mesh, o.modelPointSpacing,
                                              mix(o.seed, 1, static_cast<std::uint64_t>(m.id)));
@@ -259,8 +260,6 @@ SynthSummary generateSyntheticDataset(const SynthOptions& options) {
   fs::create_directories(o.out);
 
   const std::vector<ObjectModel> library = makeObjectLibrary(o.libraryModels, o.seed);
-  writeModels(layout, library, o, summary);
-
   std::vector<std::vector<PlacedObject>> layouts;
   for (int s = 0; s < o.scenes; ++s) {
     SplitMix64 rng(mix(o.seed, 5, static_cast<std::uint64_t>(s)));
@@ -269,10 +268,27 @@ SynthSummary generateSyntheticDataset(const SynthOptions& options) {
     lo.maxObjects = o.maxObjects;
     layouts.push_back(layoutScene(library, lo, rng));
   }
+  // Every layout is drawn (they are cheap and fix which models a scene uses); only this
+  // shard's scenes are filmed and labelled.
+  std::vector<int> scenes(static_cast<std::size_t>(o.scenes));
+  for (int s = 0; s < o.scenes; ++s)
+    scenes[static_cast<std::size_t>(s)] = s;
+  if (o.shard) scenes = o.shard->pick(scenes);
+  std::vector<int> used;
+  for (int s : scenes)
+    for (const auto& p : layouts[static_cast<std::size_t>(s)])
+      if (std::find(used.begin(), used.end(), p.modelId) == used.end()) used.push_back(p.modelId);
+  std::sort(used.begin(), used.end());
+  std::vector<int> models = used;
+  if (!o.shard) {
+    models.clear();
+    for (const auto& m : library)
+      models.push_back(m.id);
+  }
+  writeModels(layout, library, models, o, summary);
 
-  Progress frames("frames", static_cast<std::size_t>(o.scenes) * o.cameras.size() *
-                                static_cast<std::size_t>(o.frames));
-  for (int s = 0; s < o.scenes; ++s) {
+  Progress frames("frames", scenes.size() * o.cameras.size() * static_cast<std::size_t>(o.frames));
+  for (int s : scenes) {
     std::vector<int> ids;
     for (const auto& p : layouts[s])
       ids.push_back(p.modelId);
@@ -295,14 +311,9 @@ SynthSummary generateSyntheticDataset(const SynthOptions& options) {
     writeTransforms(layout.rsWrtKnPath(s), rsWrtKn);
   }
   frames.finish();
-  writeSplits(o.out, o.scenes);
+  if (!o.shard) writeSplits(o.out, o.scenes);
   if (!o.labelsWanted) return summary;
 
-  std::vector<int> used;
-  for (const auto& l : layouts)
-    for (const auto& p : l)
-      if (std::find(used.begin(), used.end(), p.modelId) == used.end()) used.push_back(p.modelId);
-  std::sort(used.begin(), used.end());
   for (int id : used) {
     if (fs::exists(layout.graspLabelPath(id))) {
       ++summary.labelsSkipped;
@@ -311,7 +322,7 @@ SynthSummary generateSyntheticDataset(const SynthOptions& options) {
     writeGraspLabels(layout, library[static_cast<std::size_t>(id)], o);
     ++summary.labelsWritten;
   }
-  for (int s = 0; s < o.scenes; ++s) {
+  for (int s : scenes) {
     if (fs::exists(layout.collisionLabelPath(s))) continue;
     writeCollisionLabels(layout, s, library, layouts[s], o);
     ++summary.collisionLabelsWritten;

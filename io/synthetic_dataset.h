@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/core/shard.h"
 #include "engine/geometry/sdf_builder.h"
 #include "engine/synth/grasp_labeler.h"
 
@@ -27,6 +29,10 @@ struct SynthOptions {
   /// models/NNN/textured.sdf, the grid the labels are graded on and the evaluator reads.
   SdfBuildOptions sdf;
   bool labelsWanted = true;
+  /// Only this shard's block of the scenes (with the models and grasp labels they use), and no
+  /// dataset-level file (splits.json, unused models): those are the unsharded run's, which
+  /// `graspscope merge` performs once every shard is done (it then finds all else present).
+  std::optional<ShardSpec> shard;
 };
 
 /// What a run did (files already present are kept, which makes interrupted runs resumable).
@@ -38,7 +44,9 @@ struct SynthSummary {
 
 /// Generates (or completes) the dataset under options.out. Deterministic for a seed: every
 /// scene, frame and label depends only on (seed, its own indices), so a resumed run writes the
-/// same bytes as an uninterrupted one. Every file is written atomically.
+/// same bytes as an uninterrupted one. Every file is written atomically. Shards of one dataset
+/// may share models: each writes the ones its scenes need (skipping those present), and since
+/// their bytes depend only on (seed, model id), shards that race on one write the same file.
 SynthSummary generateSyntheticDataset(const SynthOptions& options);
 
 }  // namespace graspscope::io

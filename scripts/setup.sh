@@ -16,6 +16,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev libnanoflann-dev libspdlog-dev libfmt-dev
+  slurm-wlm munge  # the cluster test (tests/cluster/slurm_local_test.sh): ~3.5 MB
 )
 
 missing=()

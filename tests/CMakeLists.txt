@@ -38,6 +38,7 @@ add_executable(graspscope_engine_tests
   engine/grasp_io_test.cpp
   engine/prediction_bundle_test.cpp
   engine/progress_test.cpp
+  engine/shard_test.cpp
   engine/fuzz_regressions_test.cpp
 )
 
@@ -131,3 +132,17 @@ foreach(suite eval gsnet gsnet_net)
   endif()
 endforeach()
 
+
+# Sharded batch jobs end to end (shell scripts on build/bin/graspscope): N = 3 shards as local
+# processes, and (label cluster, root only, else skipped) a real one-node Slurm started by the
+# test with a job array and its dependent merge job.
+add_test(NAME ShardLocalProcesses
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/shard_local_test.sh
+                 $<TARGET_FILE:graspscope> ${CMAKE_BINARY_DIR}/test-output/shard_local)
+set_tests_properties(ShardLocalProcesses PROPERTIES LABELS app TIMEOUT 900)
+add_test(NAME SlurmLocalCluster
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_local_test.sh
+                 $<TARGET_FILE:graspscope> ${CMAKE_BINARY_DIR}/test-output/slurm_local)
+# RUN_SERIAL: its daemons and jobs want the machine's cores to themselves.
+set_tests_properties(SlurmLocalCluster PROPERTIES LABELS cluster TIMEOUT 1800 SKIP_RETURN_CODE 77
+                     RUN_SERIAL TRUE)
