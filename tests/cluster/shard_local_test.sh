@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # graspscope: tests/cluster/shard_local_test.sh — `--shard I/N` and `merge` with N = 3 shards
-# run as parallel local processes: synth, graspness, eval and report give exactly the files of
-# an unsharded run; merge refuses a missing shard, mismatched parameters and mixed shard sets
+# run as parallel local processes: synth, graspness, eval, report, detect --dump and
+# render --all-frames give exactly the files of an unsharded run; merge refuses a missing shard, mismatched parameters and mixed shard sets
 # without touching its outputs; rerunning a shard is safe.
 #   shard_local_test.sh BUILD/bin/graspscope WORK_DIR
 set -euo pipefail
@@ -66,6 +66,15 @@ echo "rerunning a shard is safe"
 "$GS" -q "${EVAL[@]}" -o "$T/sharded/res.json" --shard 1/3
 "$GS" -q merge "$T/sharded/res.json" >/dev/null
 same "$T/full" "$T/sharded"
+
+echo "detect --dump and render --all-frames: unsharded and 3 shards (per-frame files, no merge)"
+"$GS" -q detect "$T/ds" --camera kinect --collision --dump "$T/detect_full"
+shards detect "$T/ds" --camera kinect --collision --dump "$T/detect_sharded"
+same "$T/detect_full" "$T/detect_sharded"
+"$GS" -q render "$T/ds" --all-frames --camera kinect --width 160 -o "$T/render_full"
+shards render "$T/ds" --all-frames --camera kinect --width 160 -o "$T/render_sharded"
+same "$T/render_full" "$T/render_sharded"
+[[ $(ls "$T/render_sharded"/*.png | wc -l) == 6 ]] || fail "expected 6 pictures"
 
 echo "report: unsharded, then 3 shards and merge"
 "$GS" -q report "$T/ds" --dump "$T/dump" --camera kinect --width 160 -o "$T/report_full" >/dev/null
