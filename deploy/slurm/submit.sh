@@ -17,7 +17,8 @@ fi
 n=$1 target=$2
 shift 2
 # shellcheck disable=SC2086
-array=$(sbatch --parsable ${SBATCH_ARGS:-} --array=0-$((n - 1)) "$here/shard.sbatch" "$@")
+array=$(GRASPSCOPE_SHARDS=$n sbatch --parsable ${SBATCH_ARGS:-} --array=0-$((n - 1)) \
+  "$here/shard.sbatch" "$@")
 array=${array%%;*}
 echo "array job $array: $n shards of graspscope $1"
 if [[ $target != - ]]; then

@@ -2,7 +2,8 @@
 # graspscope: tests/cluster/slurm_local_test.sh — the Slurm job scripts on a real one-node
 # Slurm (Debian's slurm-wlm and munge, started here as root and stopped on exit): a 3-task
 # synth array and a 3-task report array, each followed by its dependent merge job
-# (deploy/slurm/submit.sh), give exactly the files of unsharded runs.
+# (deploy/slurm/submit.sh), give exactly the files of unsharded runs; so does one report shard
+# resubmitted alone.
 #   slurm_local_test.sh BUILD/bin/graspscope WORK_DIR
 # Exit 77 (CTest: skipped) when not root or when Slurm/munge are not installed
 # (scripts/setup.sh installs them).
@@ -58,6 +59,16 @@ REPORT=(report "$T/ds" --dump "$T/dump" --camera kinect --width 160)
 "$GS" -q "${REPORT[@]}" -o "$T/report_full" >/dev/null
 submit_and_wait 3 "$T/report_slurm" "${REPORT[@]}" -o "$T/report_slurm"
 [[ -e $T/report_slurm/index.html ]] || fail "the report merge job did not run"
+same "$T/report_full" "$T/report_slurm"
+
+echo "report: shard 1 lost and resubmitted alone (GRASPSCOPE_SHARDS=3, --array=1), merged again"
+rm "$T/report_slurm/shards/shard-1-of-3.json" "$T/report_slurm/index.html"
+rerun=$(GRASPSCOPE_SHARDS=3 sbatch --parsable $SBATCH_ARGS --array=1 \
+  "$repo/deploy/slurm/shard.sbatch" "${REPORT[@]}" -o "$T/report_slurm")
+merge=$(sbatch --parsable $SBATCH_ARGS --dependency=afterok:"${rerun%%;*}" \
+  "$repo/deploy/slurm/merge.sbatch" "$T/report_slurm")
+wait_for_jobs 600 "${rerun%%;*}" "${merge%%;*}" || fail "the rerun did not finish"
+[[ -e $T/report_slurm/index.html ]] || fail "the merge after the rerun did not run"
 same "$T/report_full" "$T/report_slurm"
 ls "$T/slurm/jobs"
 echo "PASS"
