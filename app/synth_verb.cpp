@@ -182,7 +182,7 @@ void addSynthVerb(CLI::App& root) {
   verb->add_option("--shard", f->shard,
                    shardHelp("scenes (with the models and grasp labels they use; scenes, not "
                              "frames, because a scene's frames share its collision labels)",
-                             "graspscope merge DIR writes splits.json and the unused models"));
+                             "graspscope merge DIR"));
   verb->callback([f] { runSynth(*f); });
 }
 

@@ -10,8 +10,10 @@
 # node never drains for "low CPU count"; AuthInfo points every daemon and client at our own
 # munged socket; ports are picked free so a real cluster on the machine is not disturbed.
 
+# A port nothing listens on: the kernel's pick through python3, else a random high one.
 free_port() {
-  python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'
+  python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])' \
+    2>/dev/null || echo $((20000 + RANDOM % 20000))
 }
 
 start_local_slurm() {
