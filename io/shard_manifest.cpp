@@ -122,7 +122,7 @@ ShardManifest readShardManifest(const std::string& path) {
 
 std::vector<ShardManifest> readCompleteShardSet(const std::string& dir) {
   // Names only: temporary files of a shard still writing (NAME.tmp.*) are not manifests.
-  static const std::regex name("shard-([0-9]+)-of-([0-9]+)\\.json");
+  static const std::regex name("shard-([0-9]{1,6})-of-([0-9]{1,6})\\.json");
   std::set<int> counts;
   std::error_code ec;
   if (!fs::is_directory(dir, ec))

@@ -39,6 +39,7 @@ add_executable(graspscope_engine_tests
   engine/prediction_bundle_test.cpp
   engine/progress_test.cpp
   engine/shard_test.cpp
+  engine/shard_manifest_test.cpp
   engine/fuzz_regressions_test.cpp
 )
 
