@@ -5,13 +5,13 @@
 #include <memory>
 
 #include "app/cli_support.h"
+#include "app/detect_request.h"
 #include "app/eval_flags.h"
 #include "app/gsnet_plugin.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
-#include "engine/grasp/model_free_collision.h"
 #include "io/atomic_file.h"
 #include "io/eval_dataset.h"
 #include "io/grasp_files.h"
@@ -22,50 +22,10 @@ namespace fs = std::filesystem;
 
 struct DetectOptions {
   InputFlags input;
-  std::string model, output, grasps, dump, scenes, frames, shard;
-  std::size_t points = 15000;
-  std::uint32_t seed = 0;
-  bool collision = false, uniformSeeds = false, asSampled = false, resume = false;
-  double collisionVoxel = 0.01;
+  std::string output, grasps, dump, scenes, frames, shard;
+  bool resume = false;
+  DetectRequest request;
 };
-
-struct Detection {
-  io::PredictionBundle bundle;
-  gsnet::GsnetOutput raw;
-  std::size_t collided = 0;
-};
-
-/// GSNet on one input, then (with --collision) graspness_implementation's test-time filter:
-/// the model-free detector on the input cloud (voxel 0.01, approach 0.05, threshold 0.01),
-/// collided grasps dropped.
-Detection detect(const DetectOptions& o, const std::string& model, const InputFlags& input) {
-  const io::LoadedInput in = io::loadInput(input.input, input.options());
-  const std::vector<Eigen::Vector3f> cloud = networkInput(in, input);
-  gsnet::InferenceOptions opt;
-  opt.points = o.points;
-  opt.seed = o.seed;
-  opt.uniformSeeds = o.uniformSeeds;
-  opt.asSampled = o.asSampled;
-  Detection d;
-  d.bundle = predictBundle(model, cloud, opt, &d.raw);
-  if (o.collision && !d.bundle.grasps.empty()) {
-    std::vector<Eigen::Vector3d> scene;
-    for (const auto& p : cloud)
-      scene.push_back(p.cast<double>());
-    const ModelFreeCollisionDetector detector(scene, o.collisionVoxel,
-                                              io::defaultGripperSpec().detector);
-    const auto verdicts = detector.detect(d.bundle.grasps);
-    GraspGroup kept;
-    for (std::size_t i = 0; i < verdicts.size(); ++i) {
-      if (verdicts[i].collides)
-        ++d.collided;
-      else
-        kept.push_back(d.bundle.grasps[i]);
-    }
-    d.bundle.grasps = std::move(kept);
-  }
-  return d;
-}
 
 /// --dump: every selected frame of a dataset (or this shard's block of them) to
 /// DUMP/scene_XXXX/<camera>/NNNN.npy, the layout eval reads.
@@ -74,7 +34,7 @@ void runDetectDataset(const DetectOptions& o) {
     throw Error("--dump writes one GraspGroup per frame; -o and --grasps are for one input");
   const std::vector<std::pair<int, int>> items =
       datasetFrames(o.input.input, o.input.camera, o.scenes, o.frames, o.shard);
-  const std::string model = resolveModelPath(o.model);
+  resolveModelPath(o.request.model);  // a missing model is reported before any frame is read
   Progress progress("detect " + o.input.camera, items.size());
   std::size_t written = 0, kept = 0;
   for (const auto& [scene, frame] : items) {
@@ -83,9 +43,10 @@ void runDetectDataset(const DetectOptions& o) {
       InputFlags input = o.input;
       input.scene = scene;
       input.frame = frame;
-      const Detection d = detect(o, model, input);
+      const io::LoadedInput in = io::loadInput(input.input, input.options());
+      const DetectResult r = detectGrasps(o.request, networkInput(in, input));
       fs::create_directories(fs::path(path).parent_path());
-      io::writeGraspGroup(path, d.bundle.grasps);  // atomic
+      io::writeGraspGroup(path, r.bundle.grasps);  // atomic
       ++written;
     } else {
       ++kept;
@@ -98,7 +59,7 @@ void runDetectDataset(const DetectOptions& o) {
 }
 
 void runDetect(const DetectOptions& o) {
-  if (o.points < 1024 || o.points > 200000) throw Error("--points must be between 1024 and 200000");
+  checkDetectRequest(o.request);
   if (!o.dump.empty()) {
     runDetectDataset(o);
     return;
@@ -109,18 +70,19 @@ void runDetect(const DetectOptions& o) {
   if (o.output.size() < 4 || o.output.substr(o.output.size() - 4) != ".npz")
     throw Error(o.output, "the bundle must be an .npz file");
   // Before the network runs: a bad output would only fail after the whole forward pass.
-  checkOutputPath(o.output, {o.input.input, o.model}, ".npz");
+  checkOutputPath(o.output, {o.input.input, o.request.model}, ".npz");
   io::refuseNonRegularTarget(o.output);
   if (!o.grasps.empty()) {
-    checkOutputPath(o.grasps, {o.input.input, o.model, o.output}, ".npy");
+    checkOutputPath(o.grasps, {o.input.input, o.request.model, o.output}, ".npy");
     io::refuseNonRegularTarget(o.grasps);
   }
-  const std::string model = resolveModelPath(o.model);
-  const gsnet::ModelInfo info = describeModel(model);
-  Detection d = detect(o, model, o.input);
-  io::PredictionBundle& bundle = d.bundle;
-  const gsnet::GsnetOutput& raw = d.raw;
-  const std::size_t collided = d.collided;
+  resolveModelPath(o.request.model);  // a missing model is reported before the input is read
+  const io::LoadedInput in = io::loadInput(o.input.input, o.input.options());
+  const DetectResult r = detectGrasps(o.request, networkInput(in, o.input));
+  const io::PredictionBundle& bundle = r.bundle;
+  const gsnet::GsnetOutput& raw = r.raw;
+  const gsnet::ModelInfo& info = r.info;
+  const std::size_t collided = r.collided;
   for (const std::string& file : {o.output, o.grasps})
     if (const fs::path dir = fs::path(file).parent_path(); !file.empty() && !dir.empty())
       fs::create_directories(dir);
@@ -132,7 +94,8 @@ void runDetect(const DetectOptions& o) {
       "decode %.0f\n",
       info.width.c_str(), info.seedDim, info.format.c_str(), raw.points.size(), raw.graspableCount,
       raw.seeds.size(), bundle.grasps.size(),
-      o.collision ? (" after dropping " + std::to_string(collided) + " collided").c_str() : "",
+      o.request.collision ? (" after dropping " + std::to_string(collided) + " collided").c_str()
+                          : "",
       raw.msSample, raw.msBackbone, raw.msFps, raw.msView, raw.msGroup, raw.msOperation,
       raw.msDecode);
   if (raw.seeds.empty())
@@ -147,18 +110,18 @@ void addDetectVerb(CLI::App& root) {
   CLI::App* verb = root.add_subcommand(
       "detect", "GSNet grasp detection (LibTorch, CPU) on an input, to a prediction bundle");
   o->input.add(*verb);
-  verb->add_option("--model", o->model,
+  verb->add_option("--model", o->request.model,
                    "Weights written by graspscope train, or a graspness_implementation "
                    "checkpoint (torch.save .tar) (default: assets/models/gsnet_small.pt)");
-  verb->add_option("--points", o->points, "Points sampled from the cloud (GSNet: 15000)")
+  verb->add_option("--points", o->request.points, "Points sampled from the cloud (GSNet: 15000)")
       ->capture_default_str();
-  verb->add_option("--seed", o->seed, "Seed of that sampling")->capture_default_str();
-  verb->add_flag("--collision", o->collision,
+  verb->add_option("--seed", o->request.seed, "Seed of that sampling")->capture_default_str();
+  verb->add_flag("--collision", o->request.collision,
                  "Drop grasps the model-free collision detector rejects (voxel 0.01)");
-  verb->add_flag("--as-sampled", o->asSampled,
+  verb->add_flag("--as-sampled", o->request.asSampled,
                  "The input already is the network's input (e.g. a reference's sampled "
                  "points): feed every point in order, no sampling (--points, --seed ignored)");
-  verb->add_flag("--uniform-seeds", o->uniformSeeds,
+  verb->add_flag("--uniform-seeds", o->request.uniformSeeds,
                  "Ablation: FPS seeds over all points instead of the graspable ones");
   verb->add_option("-o,--output", o->output,
                    "Prediction bundle .npz (GSNet end_points keys); required unless --dump");

@@ -37,6 +37,14 @@ io::ShardManifest startEvalShard(const io::EvalRequest& q, const std::string& ma
                                  const std::map<std::string, std::string>& extra);
 /// Where the shards of `eval -o DIR/NAME.json` keep their manifests: DIR/NAME_shards/.
 std::string evalShardDir(const std::string& results);
+/// `graspscope eval` without its printing: checks the flags, evaluates, and when `output` is
+/// set writes the results JSON, NAME_accuracy.npy and (unless noVerdicts) NAME_verdicts/
+/// beside it. `onFrame` sees every frame's verdicts. With --shard (which needs `output`) it
+/// evaluates only the shard's frames, writes their verdicts and the shard's manifest into
+/// NAME_shards/ (results.json and the .npy are merge's to write) and returns the shard's run.
+/// Throws graspscope::Error.
+io::EvalRun runEvaluation(const EvalFlags& flags, const std::string& output, bool noVerdicts,
+                          const io::FrameCallback& onFrame = {});
 
 /// The AP table of a run on stdout.
 void printRun(const io::EvalRun& run);

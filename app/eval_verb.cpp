@@ -131,6 +131,40 @@ std::string evalShardDir(const std::string& results) {
   return (out.parent_path() / (out.stem().string() + "_shards")).string();
 }
 
+io::EvalRun runEvaluation(const EvalFlags& flags, const std::string& output, bool noVerdicts,
+                          const io::FrameCallback& onFrame) {
+  io::EvalRequest q = flags.request();
+  if (output.empty()) {
+    if (flags.shardSpec())
+      throw Error("--shard needs an output: the shard's manifest goes beside the results file");
+    return io::evaluateDump(q, onFrame);
+  }
+  const fs::path out(output);
+  if (out.extension() != ".json") throw Error(output, "the results file must end in .json");
+  checkOutputPath(output, {q.dump}, ".json");
+  io::refuseNonRegularTarget(output);
+  // Named after the results file, so that two evaluations into one folder never share (and
+  // overwrite) each other's verdicts: DIR/name.json → DIR/name_verdicts/.
+  if (!noVerdicts)
+    q.verdictDir = (out.parent_path() / (out.stem().string() + "_verdicts")).string();
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  if (flags.shardSpec()) {
+    // Only this shard's verdicts and its manifest; results.json is merge's to write.
+    const std::string dir = evalShardDir(output);
+    io::ShardManifest m = startEvalShard(q, dir, "eval", {});
+    m.run = io::evaluateDump(q, onFrame);
+    io::writeShardManifest(dir, m);
+    Log::info("shard " + q.shard.text() + ": " + std::to_string(m.items.size()) + " of " +
+              std::to_string(m.itemsTotal) + " frames evaluated; wrote " +
+              io::shardManifestPath(dir, q.shard) +
+              "; when every shard is done, run graspscope merge " + output);
+    return m.run;
+  }
+  const io::EvalRun run = io::evaluateDump(q, onFrame);
+  io::writeEvalResults(output, run);
+  return run;
+}
+
 namespace {
 
 struct EvalOptions {
@@ -140,35 +174,15 @@ struct EvalOptions {
 };
 
 void runEval(const EvalOptions& o) {
-  io::EvalRequest q = o.eval.request();
-  const fs::path out(o.output);
-  if (out.extension() != ".json") throw Error(o.output, "the results file must end in .json");
-  checkOutputPath(o.output, {q.dump}, ".json");
-  io::refuseNonRegularTarget(o.output);
-  // Named after the results file, so that two evaluations into one folder never share (and
-  // overwrite) each other's verdicts: DIR/name.json → DIR/name_verdicts/.
-  if (!o.noVerdicts)
-    q.verdictDir = (out.parent_path() / (out.stem().string() + "_verdicts")).string();
-  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
-  if (o.eval.shardSpec()) {
-    // Only this shard's verdicts and its manifest; results.json is merge's to write.
-    const std::string dir = evalShardDir(o.output);
-    io::ShardManifest m = startEvalShard(q, dir, "eval", {});
-    m.run = io::evaluateDump(q);
-    io::writeShardManifest(dir, m);
-    Log::info("shard " + q.shard.text() + ": " + std::to_string(m.items.size()) + " of " +
-              std::to_string(m.itemsTotal) + " frames evaluated; wrote " +
-              io::shardManifestPath(dir, q.shard) +
-              "; when every shard is done, run graspscope "
-              "merge " +
-              o.output);
-    return;
-  }
-  const io::EvalRun run = io::evaluateDump(q);
-  io::writeEvalResults(o.output, run);
+  const io::EvalRun run = runEvaluation(o.eval, o.output, o.noVerdicts);
+  if (o.eval.shardSpec()) return;  // runEvaluation reported the shard's manifest
   printRun(run);
+  const fs::path out(o.output);
   Log::info("wrote " + o.output +
-            (q.verdictDir.empty() ? "" : " and the verdicts under " + q.verdictDir));
+            (o.noVerdicts
+                 ? ""
+                 : " and the verdicts under " +
+                       (out.parent_path() / (out.stem().string() + "_verdicts")).string()));
 }
 
 }  // namespace

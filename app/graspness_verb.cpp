@@ -7,6 +7,7 @@
 
 #include "app/cli_support.h"
 #include "app/eval_flags.h"
+#include "app/grasp_requests.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
@@ -28,26 +29,11 @@ std::string formatNumber(double v) {
   return text.str();
 }
 
-/// Refuses parameters that would write files of nonsense, before anything is written: later
-/// renders read these files as the ground truth.
-void checkGraspnessFlags(const GraspnessFlags& f) {
-  if (!isValidFriction(f.friction))
-    throw Error("--friction must be in (0, 1.2] (a grasp counts when 0 < mu <= friction), not " +
-                formatNumber(f.friction));
-  if (f.camera != "kinect" && f.camera != "realsense")
-    throw Error("--camera must be kinect or realsense, not '" + f.camera + "'");
-}
-
 void runGraspness(const GraspnessFlags& f) {
-  checkGraspnessFlags(f);
+  const io::GraspnessOptions o = graspnessOptions(f.friction, f.measure, f.objectLevel, f.camera);
   if (!io::GraspNetLayout::looksLikeDataset(f.root))
     throw Error(f.root, "is not a dataset root (no scenes/ folder)");
   const io::GraspNetLayout layout(f.root);
-  io::GraspnessOptions o;
-  o.friction = f.friction;
-  o.sceneCollision = !f.objectLevel;
-  if (!parseGraspnessMeasure(f.measure, o.measure))
-    throw Error("--measure must be feasible, mean or max");
   // The unsharded order, or this shard's contiguous block of it (engine/core/shard.h).
   const std::vector<std::pair<int, int>> items =
       datasetFrames(f.root, f.camera, f.scenes, f.frames, f.shard);

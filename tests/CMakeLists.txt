@@ -60,7 +60,7 @@ gtest_discover_tests(graspscope_render_tests PROPERTIES LABELS render DISCOVERY_
 
 # app tier: build/bin/graspscope end to end on real files.
 add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp app/view_window_test.cpp
-               app/view_window_input_test.cpp
+               app/view_window_input_test.cpp app/window_layout_test.cpp
                app/cli_strictness_test.cpp app/bundle_frame_test.cpp
                app/graspness_parameters_test.cpp app/annotated_frame_test.cpp
                app/output_checks_test.cpp)
@@ -147,3 +147,18 @@ add_test(NAME SlurmLocalCluster
 # RUN_SERIAL: its daemons and jobs want the machine's cores to themselves.
 set_tests_properties(SlurmLocalCluster PROPERTIES LABELS cluster TIMEOUT 1800 SKIP_RETURN_CODE 77
                      RUN_SERIAL TRUE)
+
+# python tier: the Python module's pytest suites (tests/python/test_*.py), one CTest test per
+# file, each comparing the module with build/bin/graspscope on the same inputs.
+if(GRASPSCOPE_BUILD_PYTHON)
+  file(GLOB GRASPSCOPE_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${GRASPSCOPE_PYTHON_TESTS})
+    get_filename_component(name ${file} NAME_WE)
+    string(REPLACE "test_" "python_" name ${name})
+    add_test(NAME ${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(${name} PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;GRASPSCOPE_CLI=$<TARGET_FILE:graspscope>;GRASPSCOPE_BUILD_DIR=${CMAKE_BINARY_DIR};GRASPSCOPE_SHARED_DIR=${GRASPSCOPE_SHARED_DIR};GRASPSCOPE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output;OMP_WAIT_POLICY=PASSIVE")
+  endforeach()
+endif()
