@@ -6,11 +6,14 @@
 
 #include "app/cli_support.h"
 #include "app/detect_request.h"
+#include "app/eval_flags.h"
 #include "app/gsnet_plugin.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "engine/core/progress.h"
 #include "io/atomic_file.h"
+#include "io/eval_dataset.h"
 #include "io/grasp_files.h"
 
 namespace graspscope::app {
@@ -19,14 +22,53 @@ namespace fs = std::filesystem;
 
 struct DetectOptions {
   InputFlags input;
-  std::string output, grasps;
+  std::string output, grasps, dump, scenes, frames, shard;
+  bool resume = false;
   DetectRequest request;
 };
 
+/// --dump: every selected frame of a dataset (or this shard's block of them) to
+/// DUMP/scene_XXXX/<camera>/NNNN.npy, the layout eval reads.
+void runDetectDataset(const DetectOptions& o) {
+  if (!o.output.empty() || !o.grasps.empty())
+    throw Error("--dump writes one GraspGroup per frame; -o and --grasps are for one input");
+  const std::vector<std::pair<int, int>> items =
+      datasetFrames(o.input.input, o.input.camera, o.scenes, o.frames, o.shard);
+  resolveModelPath(o.request.model);  // a missing model is reported before any frame is read
+  Progress progress("detect " + o.input.camera, items.size());
+  std::size_t written = 0, kept = 0;
+  for (const auto& [scene, frame] : items) {
+    const std::string path = io::dumpPath(o.dump, scene, o.input.camera, frame);
+    if (!(o.resume && fs::exists(path))) {
+      InputFlags input = o.input;
+      input.scene = scene;
+      input.frame = frame;
+      const io::LoadedInput in = io::loadInput(input.input, input.options());
+      const DetectResult r = detectGrasps(o.request, networkInput(in, input));
+      fs::create_directories(fs::path(path).parent_path());
+      io::writeGraspGroup(path, r.bundle.grasps);  // atomic
+      ++written;
+    } else {
+      ++kept;
+    }
+    progress.advance();
+  }
+  progress.finish();
+  Log::info("wrote " + std::to_string(written) + " GraspGroups under " + o.dump + " (" +
+            std::to_string(kept) + " kept)");
+}
+
 void runDetect(const DetectOptions& o) {
+  checkDetectRequest(o.request);
+  if (!o.dump.empty()) {
+    runDetectDataset(o);
+    return;
+  }
+  if (!o.shard.empty() || !o.scenes.empty() || !o.frames.empty())
+    throw Error("--shard, --scenes and --frames select dataset frames: they need --dump");
+  if (o.output.empty()) throw Error("-o BUNDLE.npz is required (or --dump DIR for a dataset)");
   if (o.output.size() < 4 || o.output.substr(o.output.size() - 4) != ".npz")
     throw Error(o.output, "the bundle must be an .npz file");
-  checkDetectRequest(o.request);
   // Before the network runs: a bad output would only fail after the whole forward pass.
   checkOutputPath(o.output, {o.input.input, o.request.model}, ".npz");
   io::refuseNonRegularTarget(o.output);
@@ -81,8 +123,17 @@ void addDetectVerb(CLI::App& root) {
                  "points): feed every point in order, no sampling (--points, --seed ignored)");
   verb->add_flag("--uniform-seeds", o->request.uniformSeeds,
                  "Ablation: FPS seeds over all points instead of the graspable ones");
-  verb->add_option("-o,--output", o->output, "Prediction bundle .npz (GSNet end_points keys)")
-      ->required();
+  verb->add_option("-o,--output", o->output,
+                   "Prediction bundle .npz (GSNet end_points keys); required unless --dump");
+  verb->add_option("--dump", o->dump,
+                   "INPUT is a dataset root: detect every frame (of --camera, --scenes, --frames) "
+                   "into DUMP/scene_XXXX/<camera>/NNNN.npy, the GraspGroup layout eval reads");
+  verb->add_option("--scenes", o->scenes, "With --dump: scenes A:B (B excluded) or one id");
+  verb->add_option("--frames", o->frames, "With --dump: frames A:B (B excluded) or one id");
+  verb->add_flag("--resume", o->resume, "With --dump: keep GraspGroups that already exist");
+  verb->add_option("--shard", o->shard,
+                   shardHelp("frames (scene by scene)", "") +
+                       " With --dump; the files are per frame, so no merge is needed.");
   verb->add_option("--grasps", o->grasps, "Also write the grasps as a GraspGroup .npy");
   verb->callback([o] { runDetect(*o); });
 }

@@ -1,10 +1,53 @@
-// graspscope: app/render_verb.cpp — `graspscope render`: one headless PNG of an input.
+// graspscope: app/render_verb.cpp — `graspscope render`: one headless PNG of an input, or (with
+// --all-frames) one per frame of a dataset, each drawn by renderRequest.
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 
+#include "app/cli_support.h"
+#include "app/eval_flags.h"
 #include "app/render_request.h"
 #include "app/verbs.h"
+#include "engine/core/error.h"
+#include "engine/core/progress.h"
 
 namespace graspscope::app {
+namespace {
+
+/// The verb's own flags, on top of RenderOptions (the Python module draws one picture a call).
+struct RenderBatch {
+  std::string scenes, frames, shard;  ///< --all-frames: the frames to draw
+  bool allFrames = false, resume = false;
+};
+
+/// --all-frames: one picture per selected dataset frame, DIR/scene_XXXX_<camera>_NNNN.png, each
+/// drawn exactly as `render ROOT --scene S --frame F` draws it.
+void runRenderBatch(const RenderOptions& o, const RenderBatch& b, const CLI::App& verb) {
+  if (!o.saveView.empty() || !o.landscape.json.empty() || !o.landscape.closeup.empty())
+    throw Error(
+        "--all-frames draws one picture per frame: --save-view, --landscape-json and "
+        "--closeup name a single file");
+  const std::vector<std::pair<int, int>> items =
+      datasetFrames(o.input.input, o.input.camera, b.scenes, b.frames, b.shard);
+  std::error_code ec;
+  if (std::filesystem::exists(o.output, ec) && !std::filesystem::is_directory(o.output, ec))
+    throw Error(o.output, "is a file; with --all-frames, -o names the folder of pictures");
+  std::filesystem::create_directories(o.output);
+  Progress progress("render " + o.input.camera, items.size());
+  for (const auto& [scene, frame] : items) {
+    char name[96];
+    std::snprintf(name, sizeof name, "scene_%04d_%s_%04d.png", scene, o.input.camera.c_str(),
+                  frame);
+    RenderOptions one = o;
+    one.input.scene = scene;
+    one.input.frame = frame;
+    one.output = (std::filesystem::path(o.output) / name).string();
+    if (!(b.resume && std::filesystem::exists(one.output))) renderRequest(one, verb);
+    progress.advance();
+  }
+}
+
+}  // namespace
 
 void addRenderOptions(CLI::App& verb, RenderOptions& o) {
   o.input.add(verb);
@@ -29,11 +72,32 @@ void addRenderOptions(CLI::App& verb, RenderOptions& o) {
 
 void addRenderVerb(CLI::App& root) {
   auto o = std::make_shared<RenderOptions>();
+  auto b = std::make_shared<RenderBatch>();
   CLI::App* verb =
       root.add_subcommand("render", "Render an input to a PNG without a display (EGL)");
-  verb->add_option("-o,--output", o->output, "Output PNG")->required();
+  verb->add_option("-o,--output", o->output, "Output PNG (with --all-frames: a folder)")
+      ->required();
   addRenderOptions(*verb, *o);
-  verb->callback([o, verb] { renderRequest(*o, *verb); });
+  verb->add_flag("--all-frames", b->allFrames,
+                 "INPUT is a dataset root: draw every frame of --camera that --scenes and "
+                 "--frames select, -o DIR gets DIR/scene_XXXX_<camera>_NNNN.png");
+  verb->add_option("--scenes", b->scenes, "With --all-frames: scenes A:B (B excluded) or one id");
+  verb->add_option("--frames", b->frames, "With --all-frames: frames A:B (B excluded) or one id");
+  verb->add_flag("--resume", b->resume, "With --all-frames: keep pictures that already exist");
+  verb->add_option("--shard", b->shard,
+                   shardHelp("frames (scene by scene)", "") +
+                       " With --all-frames; the pictures are per frame, so no merge is needed.");
+  verb->callback([o, b, verb] {
+    if (b->allFrames) {
+      runRenderBatch(*o, *b, *verb);
+      return;
+    }
+    if (!b->shard.empty() || !b->scenes.empty() || !b->frames.empty() || b->resume)
+      throw Error(
+          "--shard, --scenes, --frames and --resume select dataset frames: they need "
+          "--all-frames");
+    renderRequest(*o, *verb);
+  });
 }
 
 }  // namespace graspscope::app

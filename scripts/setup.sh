@@ -17,6 +17,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   libtbb-dev libnanoflann-dev libspdlog-dev libfmt-dev
+  slurm-wlm munge  # the cluster test (tests/cluster/slurm_local_test.sh): ~3.5 MB
 )
 
 missing=()
