@@ -8,7 +8,7 @@ namespace graspscope::ui {
 
 void recordItem(ViewerModel& model, const char* name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  model.buttons[name] = PanelRect{a.x, a.y, b.x - a.x, b.y - a.y};
+  model.buttons[name] = PanelRect{a.x, a.y, b.x - a.x, b.y - a.y, name, false};
 }
 
 void helpMarker(const char* text) {

@@ -32,14 +32,15 @@ PanelRect legendArea(const ImGuiViewport* vp, float leftBottom, float column) {
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
   const float sx = scale.x > 0 ? scale.x : 1.f, sy = scale.y > 0 ? scale.y : 1.f;
   const float x0 = vp->WorkPos.x, y0 = vp->WorkPos.y, w = vp->WorkSize.x, h = vp->WorkSize.y;
-  PanelRect r{x0 + kMargin, leftBottom + kMargin, column, y0 + h - kMargin - leftBottom - kMargin};
+  PanelRect r{x0 + kMargin, leftBottom + kMargin, column,
+              y0 + h - kMargin - leftBottom - kMargin, "legends", false};
   if (r.height < kLegendRoom - kMargin) {
     r.x = x0 + column + 2 * kMargin;
     r.width = std::max(100.f, w - 2 * column - 4 * kMargin);
     r.y = y0 + kMargin;
     r.height = h - 2 * kMargin;
   }
-  return {r.x * sx, r.y * sy, r.width * sx, r.height * sy};
+  return {r.x * sx, r.y * sy, r.width * sx, r.height * sy, "legends", false};
 }
 
 void drawStatusToast(const ViewerModel& m, const ImGuiViewport* vp, float column) {
