@@ -1,6 +1,8 @@
 // graspscope: app/cli_support.cpp
 #include "app/cli_support.h"
 
+#include "app/eval_flags.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -159,6 +161,16 @@ std::vector<std::pair<int, int>> datasetFrames(const std::string& root, const st
       items.emplace_back(s, f);
   }
   return shard.empty() ? items : parseShard(shard).pick(items);
+}
+
+void addFrameBatchFlags(CLI::App& verb, FrameBatchFlags& f, const std::string& mode,
+                        const std::string& outputs) {
+  verb.add_option("--scenes", f.scenes, "With " + mode + ": scenes A:B (B excluded) or one id");
+  verb.add_option("--frames", f.frames, "With " + mode + ": frames A:B (B excluded) or one id");
+  verb.add_flag("--resume", f.resume, "With " + mode + ": keep " + outputs + " that already exist");
+  verb.add_option("--shard", f.shard,
+                  shardHelp("frames (scene by scene)", "") + " With " + mode + "; the " + outputs +
+                      " are per frame, so no merge is needed.");
 }
 
 }  // namespace graspscope::app

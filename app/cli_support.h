@@ -30,6 +30,19 @@ std::vector<std::pair<int, int>> datasetFrames(const std::string& root, const st
                                                const std::string& scenes, const std::string& frames,
                                                const std::string& shard);
 
+/// The selection of a per-frame batch mode over a dataset (detect --dump, render --all-frames):
+/// its outputs are one file per frame, so shards need no merge.
+struct FrameBatchFlags {
+  std::string scenes, frames, shard;
+  bool resume = false;  ///< keep outputs that already exist
+  bool any() const { return !scenes.empty() || !frames.empty() || !shard.empty(); }
+};
+
+/// --scenes, --frames, --resume and --shard for the batch mode `mode` (e.g. "--dump"), whose
+/// per-frame outputs are `outputs` (e.g. "GraspGroups").
+void addFrameBatchFlags(CLI::App& verb, FrameBatchFlags& flags, const std::string& mode,
+                        const std::string& outputs);
+
 /// Refuses an output file that would destroy an input or hold the wrong format: `output` the
 /// same file as any of `inputs` (compared by identity when both exist, else by normalised
 /// path), or a name that does not end in `extension` (".png", ".npy", ...; case-insensitive).

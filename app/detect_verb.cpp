@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 
 struct DetectOptions {
   InputFlags input;
-  std::string output, grasps, dump, scenes, frames, shard;
-  bool resume = false;
+  std::string output, grasps, dump;
+  FrameBatchFlags batch;  ///< with --dump
   DetectRequest request;
 };
 
@@ -33,13 +33,13 @@ void runDetectDataset(const DetectOptions& o) {
   if (!o.output.empty() || !o.grasps.empty())
     throw Error("--dump writes one GraspGroup per frame; -o and --grasps are for one input");
   const std::vector<std::pair<int, int>> items =
-      datasetFrames(o.input.input, o.input.camera, o.scenes, o.frames, o.shard);
+      datasetFrames(o.input.input, o.input.camera, o.batch.scenes, o.batch.frames, o.batch.shard);
   resolveModelPath(o.request.model);  // a missing model is reported before any frame is read
   Progress progress("detect " + o.input.camera, items.size());
   std::size_t written = 0, kept = 0;
   for (const auto& [scene, frame] : items) {
     const std::string path = io::dumpPath(o.dump, scene, o.input.camera, frame);
-    if (!(o.resume && fs::exists(path))) {
+    if (!(o.batch.resume && fs::exists(path))) {
       InputFlags input = o.input;
       input.scene = scene;
       input.frame = frame;
@@ -64,7 +64,7 @@ void runDetect(const DetectOptions& o) {
     runDetectDataset(o);
     return;
   }
-  if (!o.shard.empty() || !o.scenes.empty() || !o.frames.empty())
+  if (o.batch.any())
     throw Error("--shard, --scenes and --frames select dataset frames: they need --dump");
   if (o.output.empty()) throw Error("-o BUNDLE.npz is required (or --dump DIR for a dataset)");
   if (o.output.size() < 4 || o.output.substr(o.output.size() - 4) != ".npz")
@@ -128,12 +128,7 @@ void addDetectVerb(CLI::App& root) {
   verb->add_option("--dump", o->dump,
                    "INPUT is a dataset root: detect every frame (of --camera, --scenes, --frames) "
                    "into DUMP/scene_XXXX/<camera>/NNNN.npy, the GraspGroup layout eval reads");
-  verb->add_option("--scenes", o->scenes, "With --dump: scenes A:B (B excluded) or one id");
-  verb->add_option("--frames", o->frames, "With --dump: frames A:B (B excluded) or one id");
-  verb->add_flag("--resume", o->resume, "With --dump: keep GraspGroups that already exist");
-  verb->add_option("--shard", o->shard,
-                   shardHelp("frames (scene by scene)", "") +
-                       " With --dump; the files are per frame, so no merge is needed.");
+  addFrameBatchFlags(*verb, o->batch, "--dump", "GraspGroups");
   verb->add_option("--grasps", o->grasps, "Also write the grasps as a GraspGroup .npy");
   verb->callback([o] { runDetect(*o); });
 }

@@ -15,9 +15,8 @@ namespace graspscope::app {
 namespace {
 
 /// The verb's own flags, on top of RenderOptions (the Python module draws one picture a call).
-struct RenderBatch {
-  std::string scenes, frames, shard;  ///< --all-frames: the frames to draw
-  bool allFrames = false, resume = false;
+struct RenderBatch : FrameBatchFlags {  ///< --all-frames: the frames to draw
+  bool allFrames = false;
 };
 
 /// --all-frames: one picture per selected dataset frame, DIR/scene_XXXX_<camera>_NNNN.png, each
@@ -81,18 +80,13 @@ void addRenderVerb(CLI::App& root) {
   verb->add_flag("--all-frames", b->allFrames,
                  "INPUT is a dataset root: draw every frame of --camera that --scenes and "
                  "--frames select, -o DIR gets DIR/scene_XXXX_<camera>_NNNN.png");
-  verb->add_option("--scenes", b->scenes, "With --all-frames: scenes A:B (B excluded) or one id");
-  verb->add_option("--frames", b->frames, "With --all-frames: frames A:B (B excluded) or one id");
-  verb->add_flag("--resume", b->resume, "With --all-frames: keep pictures that already exist");
-  verb->add_option("--shard", b->shard,
-                   shardHelp("frames (scene by scene)", "") +
-                       " With --all-frames; the pictures are per frame, so no merge is needed.");
+  addFrameBatchFlags(*verb, *b, "--all-frames", "pictures");
   verb->callback([o, b, verb] {
     if (b->allFrames) {
       runRenderBatch(*o, *b, *verb);
       return;
     }
-    if (!b->shard.empty() || !b->scenes.empty() || !b->frames.empty() || b->resume)
+    if (b->any() || b->resume)
       throw Error(
           "--shard, --scenes, --frames and --resume select dataset frames: they need "
           "--all-frames");
