@@ -117,6 +117,16 @@ if(GRASPSCOPE_GSNET_NET_SOURCES)
   if(TARGET graspscope_gsnet)
     target_link_libraries(graspscope_gsnet_net PUBLIC graspscope_gsnet)
   endif()
+  # at::parallel_for is a header template: without -fopenmp in *our* translation units it runs
+  # every range inline on the calling thread (Debian's LibTorch uses the OpenMP backend), and the
+  # sparse convolution's row split used one core of two. libgomp is what LibTorch links already.
+  find_package(OpenMP COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(graspscope_gsnet_net PRIVATE OpenMP::OpenMP_CXX)
+  else()
+    message(WARNING "graspscope: no OpenMP for ${CMAKE_CXX_COMPILER_ID}: GSNet's sparse "
+                    "convolution will run on one thread")
+  endif()
   set_target_properties(graspscope_gsnet_net PROPERTIES POSITION_INDEPENDENT_CODE ON
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 endif()

@@ -60,6 +60,8 @@ torch::Tensor applyKernelMapNoGrad(const torch::Tensor& feats, const torch::Tens
   const std::int64_t threads = std::max(1, at::get_num_threads());
   const std::int64_t grain = std::max<std::int64_t>(64, (outRows + threads - 1) / threads);
   at::parallel_for(0, outRows, grain, [&](std::int64_t u0, std::int64_t u1) {
+    // Grad mode is thread-local and OpenMP's workers do not inherit the caller's guard.
+    torch::NoGradGuard noGradHere;
     // Each thread starts its own rows at the bias (or 0): no separate pass over the output.
     if (b.defined()) {
       const float* bp = b.data_ptr<float>();
