@@ -7,6 +7,7 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/interaction/picking.h"
+#include "engine/scene/level_of_detail.h"
 #include "io/png_io.h"
 #include "io/view_spec_json.h"
 #include "viewer/picture_renderer.h"
@@ -73,7 +74,15 @@ void ViewerController::update() {
   const bool moving = previousView_ && !(*previousView_ == view());
   previousView_ = view();
   const std::size_t budget = options_.interactivePointBudget, n = session_->cloud().size();
-  pointStride_ = moving && budget > 0 && n > budget && !screenshot_ ? (n + budget - 1) / budget : 1;
+  if (movingBudget_ == 0 || movingBudget_ > budget) movingBudget_ = budget;
+  // The previous frame's time says what its level of detail cost (only if it was moving too).
+  if (moving && wasMoving_ && budget > 0 && options_.interactiveFrameMs > 0)
+    movingBudget_ = nextPointBudget(
+        movingBudget_, n, model_.frameMs,
+        {std::min<std::size_t>(4000, budget), budget, options_.interactiveFrameMs});
+  wasMoving_ = moving;
+  pointStride_ = moving && budget > 0 && !screenshot_ ? pointStrideFor(n, movingBudget_) : 1;
+  model_.pointStride = pointStride_;
   model_.cameraRotation = camera_.orientation.toRotationMatrix();
   model_.viewWidth = camera_.width;
   model_.viewHeight = camera_.height;

@@ -29,6 +29,9 @@ struct ViewerOptions {
   /// While the camera moves the window draws at most about this many points (every k-th
   /// point, a deterministic subset); the frame after it stops is exact again. 0: always exact.
   std::size_t interactivePointBudget = 60000;
+  /// While the camera moves, the budget follows the measured frame time towards this many
+  /// milliseconds (between 4,000 points and interactivePointBudget); 0: a fixed budget.
+  double interactiveFrameMs = 1000.0 / 60.0;
   GripperSpec gripper;
   std::string annotations;  ///< sidecar path (default: beside the input)
   bool zUp = false;
@@ -111,6 +114,8 @@ class ViewerController final : public ViewerClient {
   std::uint64_t uploadedGeneration_ = ~0ull;
   std::optional<ViewSpec> previousView_;  ///< the camera of the previous frame
   std::size_t pointStride_ = 1;
+  std::size_t movingBudget_ = 0;  ///< points drawn while moving (adapts to the frame time)
+  bool wasMoving_ = false;
   // Annotations.
   std::unique_ptr<AnnotationSession> annotations_;
   std::unique_ptr<io::Autosaver> autosaver_;

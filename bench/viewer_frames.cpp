@@ -4,7 +4,8 @@
 // and without 50 grasps, and while the colouring switches field every frame. The full frame
 // runs twice: with the window's level-of-detail draw while the camera moves, and without it.
 //
-// usage: xvfb-run -a -s "-screen 0 1400x900x24" bench_viewer_frames [FRAME_DIR] [STEPS]
+// usage: xvfb-run -a -s "-screen 0 1400x900x24" bench_viewer_frames [FRAME_DIR] [STEPS] [FILTER]
+// (FILTER: run only the cases whose name contains it, e.g. under perf)
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -25,8 +26,9 @@ namespace {
 
 // An orbit drag of `steps` mouse moves; with two fields, the colouring alternates between them
 // on every frame instead (while the mouse hovers across the picture).
-std::string script(int steps, const std::string& fieldA = "", const std::string& fieldB = "") {
-  std::string actions;
+std::string script(int steps, const std::string& fieldA = "", const std::string& fieldB = "",
+                   bool panels = true) {
+  std::string actions = panels ? "" : "{\"ui\": false},";
   if (fieldA.empty()) {
     // Right of the left panel: replayed input goes through the panels as a person's does.
     actions += "{\"drag\": {\"from\": [450, 400], \"to\": [1050, 330], \"steps\": " +
@@ -40,7 +42,8 @@ std::string script(int steps, const std::string& fieldA = "", const std::string&
   return "{\"version\": 1, \"actions\": [" + actions + "{\"quit\": true}]}";
 }
 
-void run(const std::string& name, app::ViewerOptions o, const std::string& script) {
+WindowStats play(const std::string& name, app::ViewerOptions o, const std::string& script,
+                 bool stageTimes, std::size_t* points = nullptr) {
   o.replay = io::parseReplayScript(script, name);
   o.width = 1280;
   o.height = 720;
@@ -48,11 +51,41 @@ void run(const std::string& name, app::ViewerOptions o, const std::string& scrip
   WindowOptions w;
   w.visible = false;
   w.continuous = true;
-  const WindowStats s = runViewerWindow(controller, w);
+  w.stageTimes = stageTimes;
+  WindowStats s = runViewerWindow(controller, w);
+  if (points) *points = controller.session().cloud().size();
+  return s;
+}
+
+// Where a frame's time goes: the same replay with the GPU waited for after each stage.
+void runStages(const std::string& filter, const std::string& name, const app::ViewerOptions& o,
+               const std::string& script) {
+  if (name.find(filter) == std::string::npos) return;
+  const WindowStats s = play(name, o, script, true);
+  std::vector<double> update, scene, panels, swap, total;
+  for (std::size_t i = 5; i < s.stages.size(); ++i) {
+    const FrameStages& f = s.stages[i];
+    update.push_back(f.update);
+    scene.push_back(f.scene);
+    panels.push_back(f.panels);
+    swap.push_back(f.swap);
+    total.push_back(f.update + f.scene + f.panels + f.swap);
+  }
+  std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.1f |\n", name.c_str(), bench::median(update),
+              bench::median(scene), bench::median(panels), bench::median(swap),
+              bench::median(total));
+  std::fflush(stdout);
+}
+
+void run(const std::string& filter, const std::string& name, const app::ViewerOptions& o,
+         const std::string& script) {
+  if (name.find(filter) == std::string::npos) return;
+  std::size_t points = 0;
+  const WindowStats s = play(name, o, script, false, &points);
   // The first frames compile shaders, upload and JIT: reported apart.
   const std::vector<double> steady(s.frameMs.begin() + 5, s.frameMs.end());
   std::printf("| %s | %zu | %.1f | %.1f | %.0f | %.1f | %zu |\n", name.c_str(),
-              controller.session().cloud().size(), s.frameMs.front(), bench::median(steady),
+              points, s.frameMs.front(), bench::median(steady),
               1000.0 / bench::median(steady), *std::max_element(steady.begin(), steady.end()),
               steady.size());
   std::fflush(stdout);
@@ -65,6 +98,7 @@ int main(int argc, char** argv) {
   Log::setLevel(LogLevel::Quiet);
   const std::string frame = argc > 1 ? argv[1] : GRASPSCOPE_SHARED_DIR "/data/graspnet-baseline";
   const int steps = argc > 2 ? std::atoi(argv[2]) : 150;
+  const std::string filter = argc > 3 ? argv[3] : "";
   const fs::path tmp = fs::temp_directory_path() / "graspscope_bench_viewer";
   fs::create_directories(tmp);
 
@@ -100,19 +134,37 @@ int main(int argc, char** argv) {
   full.session.input.input = frame;
   full.settings.color = "rgb";
   full.gripper = io::defaultGripperSpec();
-  run("real frame, RGB, panels, camera moving (level of detail)", full, script(steps));
+  run(filter, "real frame, RGB, panels, camera moving (level of detail)", full, script(steps));
   app::ViewerOptions exact = full;
   exact.interactivePointBudget = 0;  // every point in every frame, as before the LOD draw
-  run("real frame, RGB, panels, camera moving, every point", exact, script(steps));
+  run(filter, "real frame, RGB, panels, camera moving, every point", exact, script(steps));
   app::ViewerOptions small = full;
   small.session.bundle = bundlePath;
   small.settings.color = "graspness_pred";
-  run("20k bundle points, predicted graspness, panels", small, script(steps));
+  run(filter, "20k bundle points, predicted graspness, panels", small, script(steps));
   app::ViewerOptions withGrasps = small;
   withGrasps.session.grasps = graspPath;
-  run("20k points + 50 grasps, panels", withGrasps, script(steps));
-  run("20k points, colouring switches every frame", small,
+  run(filter, "20k points + 50 grasps, panels", withGrasps, script(steps));
+  app::ViewerOptions everyPoint = withGrasps;
+  everyPoint.interactivePointBudget = 0;  // all 20,000 points in every moving frame
+  run(filter, "20k points + 50 grasps, panels, every point while moving", everyPoint,
+      script(steps));
+  run(filter, "20k points, colouring switches every frame", small,
       script(steps, "graspness_pred", "objectness"));
-  run("real frame, colouring switches every frame", full, script(steps, "depth", "height"));
+  run(filter, "real frame, colouring switches every frame", full, script(steps, "depth", "height"));
+  run(filter, "20k points + 50 grasps, no panels, every point", everyPoint,
+      script(steps, "", "", false));
+
+  std::printf(
+      "\nstages (median ms, GPU waited for after each)\n\n| scene | update | scene draw | "
+      "panels | swap | sum |\n|---|---|---|---|---|---|\n");
+  // Exact draws (every point): the stages of the picture itself, not of a level of detail.
+  runStages(filter, "stages: 20k points + 50 grasps, panels", everyPoint, script(steps));
+  runStages(filter, "stages: 20k points + 50 grasps, no panels", everyPoint,
+            script(steps, "", "", false));
+  app::ViewerOptions smallEvery = small;
+  smallEvery.interactivePointBudget = 0;
+  runStages(filter, "stages: 20k bundle points, panels", smallEvery, script(steps));
+  runStages(filter, "stages: real frame, camera moving (level of detail)", full, script(steps));
   return 0;
 }

@@ -17,6 +17,7 @@ add_library(graspscope_engine STATIC
   scene/overlay_style.cpp
   scene/picture_settings.cpp
   scene/histogram.cpp
+  scene/level_of_detail.cpp
 
 
   scene/procedural_scene.cpp

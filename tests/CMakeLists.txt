@@ -24,6 +24,7 @@ add_executable(graspscope_engine_tests
   engine/colormap_test.cpp
   engine/view_spec_test.cpp
   engine/picture_framing_test.cpp
+  engine/level_of_detail_test.cpp
   engine/back_projection_test.cpp
   engine/point_cloud_test.cpp
   engine/renderer_mock_test.cpp

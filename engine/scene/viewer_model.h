@@ -164,6 +164,7 @@ struct ViewerModel {
 
   std::string status;  ///< last message (error or what was written)
   float frameMs = 0;
+  std::size_t pointStride = 1;  ///< > 1: this moving frame draws every k-th point
   bool showUi = true;
   /// The panels drawn last frame, in framebuffer pixels (empty with the panels hidden): the
   /// picture keeps its legends out from under them.

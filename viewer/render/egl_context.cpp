@@ -189,6 +189,15 @@ std::unique_ptr<GlContext> createHeadlessContext(HeadlessPlatform platform) {
               "); install libegl1 and libgl1-mesa-dri (Mesa llvmpipe) or a GPU driver");
 }
 
+void useNearestSampling(unsigned texture) {
+  GLint previous = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
+}
+
 std::string currentGlRenderer() {
   const auto* s = glGetString(GL_RENDERER);
   return s ? reinterpret_cast<const char*>(s) : "unknown";

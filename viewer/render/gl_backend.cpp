@@ -154,8 +154,15 @@ class GlBackend final : public Backend {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, colormapTexture(d.colormap));
     glUniform1i(grippers_->uniform("u_colormap"), 0);
+    // The boxes are closed and wound outwards (create_mesh_box's order), and grasp rotations
+    // are proper (validateGraspRows refuses det != 1): the back faces never show, and on a
+    // software rasteriser skipping them saves a good part of the grippers' cost.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
     glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(d.templateVertexCount),
                           static_cast<GLsizei>(d.instanceCount));
+    glDisable(GL_CULL_FACE);
     glBindVertexArray(0);
     ++counters_.gripperDraws;
   }

@@ -7,6 +7,10 @@
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include <cstdint>
+
+#include "viewer/render/gl_context.h"
+
 namespace graspscope::ui {
 
 ImGuiFrontend::ImGuiFrontend(GLFWwindow* window) : window_(window) {
@@ -17,6 +21,8 @@ ImGuiFrontend::ImGuiFrontend(GLFWwindow* window) : window_(window) {
   io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 4.f;
+  // Anti-aliased lines as geometry, not from the atlas: the atlas is sampled nearest.
+  ImGui::GetStyle().AntiAliasedLinesUseTex = false;
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 }
@@ -30,7 +36,12 @@ ImGuiFrontend::~ImGuiFrontend() {
 
 void ImGuiFrontend::beginFrame() {
   ImGui::SetCurrentContext(context_);
-  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplOpenGL3_NewFrame();  // builds the font atlas texture on the first frame
+  const auto atlas = static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  if (atlas != nearestAtlas_) {
+    render::useNearestSampling(atlas);
+    nearestAtlas_ = atlas;
+  }
   ImGui_ImplGlfw_NewFrame();
   if (scripted_) {
     ImGuiIO& io = ImGui::GetIO();

@@ -47,6 +47,7 @@ class ImGuiFrontend {
   ImGuiContext* context_ = nullptr;
   GLFWwindow* window_ = nullptr;
   std::vector<PanelRect> panels_;
+  unsigned nearestAtlas_ = 0;  ///< the font texture set to nearest sampling
   bool scripted_ = false;
   double scriptX_ = 0, scriptY_ = 0;
   std::array<bool, 3> scriptDown_{};

@@ -5,8 +5,11 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+
+#include "viewer/render/gl_context.h"
 
 namespace graspscope::ui {
 namespace {
@@ -32,6 +35,7 @@ OverlayPainter::OverlayPainter() {
   io.IniFilename = nullptr;  // headless pictures must not depend on (or write) imgui.ini
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
+  ImGui::GetStyle().AntiAliasedLinesUseTex = false;  // as in the window: the atlas is sampled nearest
   ImGui_ImplOpenGL3_Init("#version 330 core");
   ImGui::SetCurrentContext(previous ? previous : context_);
 }
@@ -63,7 +67,13 @@ void OverlayPainter::beginFrame(int width, int height, int textScale) {
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DisplayFramebufferScale = ImVec2(1.f, 1.f);
   io.DeltaTime = 1.f / 60.f;  // fixed: the picture must not depend on wall-clock time
-  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplOpenGL3_NewFrame();  // builds the font atlas texture on the first frame
+  const auto atlas =
+      static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  if (atlas != nearestAtlas_) {
+    render::useNearestSampling(atlas);  // the window's panels sample it the same way
+    nearestAtlas_ = atlas;
+  }
   ImGui::NewFrame();
 }
 

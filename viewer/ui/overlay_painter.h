@@ -46,6 +46,7 @@ class OverlayPainter {
   void drawOne(const LegendSpec& legend, const PixelRect& panel);
   ImGuiContext* context_ = nullptr;
   int fontScale_ = 0;
+  unsigned nearestAtlas_ = 0;  ///< the font texture set to nearest sampling
   float barWidth_ = 0;  ///< Colour bar length of this frame's legends (pixels).
 };
 

@@ -75,6 +75,11 @@ void drawViewerPanels(ViewerModel& m) {
     ImGui::TextWrapped("%s", m.title.c_str());
     ImGui::TextDisabled("%zu points, %zu grasps, %.1f ms/frame", m.points, m.grasps,
                         static_cast<double>(m.frameMs));
+    // Said while it happens: a moving frame may draw a subset, the still one never does.
+    if (m.pointStride > 1) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(moving: 1/%zu)", m.pointStride);
+    }
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) drawViewSection(m);
     if (ImGui::CollapsingHeader("Colour", ImGuiTreeNodeFlags_DefaultOpen)) drawColourSection(m);
   }

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "viewer/picture_renderer.h"
+#include "viewer/render/backend.h"
 #include "viewer/render/glfw_context.h"
 #include "viewer/ui/imgui_frontend.h"
 #include "viewer/ui/viewer_panels.h"
@@ -236,16 +237,27 @@ WindowStats runViewerWindow(ViewerClient& client, const WindowOptions& options) 
     glfwGetFramebufferSize(window, &fw, &fh);
     glfwGetWindowSize(window, &ww, &wh);
     if (fw <= 0 || fh <= 0) continue;  // minimised
+    FrameStages stage;
+    auto lap = [&, t = t0](double& into) mutable {
+      if (!options.stageTimes) return;
+      renderer.backend().finish();
+      const auto now = Clock::now();
+      into = std::chrono::duration<double, std::milli>(now - t).count();
+      t = now;
+    };
     client.resize(fw, fh);
     client.update();
     renderer.context().makeCurrent();
+    lap(stage.update);
     client.draw(renderer);
+    lap(stage.scene);
     if (!client.model().showUi) client.model().legendArea.reset();
     if (client.model().showUi) {
       frontend.beginFrame();
       ui::drawViewerPanels(client.model());
       frontend.endFrame();
     }
+    lap(stage.panels);
     // Where the panels are, in framebuffer pixels: the picture keeps its legends clear of them.
     std::vector<PanelRect>& panels = client.model().panels;
     panels.clear();
@@ -258,6 +270,10 @@ WindowStats runViewerWindow(ViewerClient& client, const WindowOptions& options) 
     if (const auto shot = client.screenshotWanted())
       client.screenshotTaken(*shot, renderer.readPixels());
     glfwSwapBuffers(window);
+    if (options.stageTimes) {
+      lap(stage.swap);
+      stats.stages.push_back(stage);
+    }
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     stats.frameMs.push_back(ms);
     client.model().frameMs = static_cast<float>(ms);

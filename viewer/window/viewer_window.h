@@ -16,11 +16,20 @@ struct WindowOptions {
   bool visible = true;
   /// Redraw continuously (replays, benchmarks) instead of waiting for input.
   bool continuous = false;
+  /// Waits for the GPU after each stage of a frame and records WindowStats::stages (benchmarks
+  /// only: the waits cost the overlap of CPU and GPU work, so frames get slower).
+  bool stageTimes = false;
+};
+
+/// Milliseconds of one frame's stages (WindowOptions::stageTimes).
+struct FrameStages {
+  double update = 0, scene = 0, panels = 0, swap = 0;
 };
 
 /// Frame times (update + draw + panels + swap) of every frame drawn, in milliseconds.
 struct WindowStats {
   std::vector<double> frameMs;
+  std::vector<FrameStages> stages;  ///< with WindowOptions::stageTimes
   std::string glRenderer;
 };
 
