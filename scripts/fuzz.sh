@@ -5,17 +5,14 @@
 # a crash leaves its input in out/fuzz/<harness>/ and fails the script.
 #
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]     e.g. scripts/fuzz.sh 600 npy npz
+#   GRASPSCOPE_FUZZ_RUNS=1000000 scripts/fuzz.sh 0 npy    a fixed number of inputs, no time limit
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-10}
 shift || true
 BUILD=${GRASPSCOPE_FUZZ_BUILD:-build-fuzz}
-JOBS=${JOBS:-$(nproc)}
-if [[ ! -f $BUILD/CMakeCache.txt ]]; then
-  cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DGRASPSCOPE_FUZZ=ON \
-    -DGRASPSCOPE_BUILD_TESTS=OFF -DGRASPSCOPE_BUILD_BENCH=OFF \
-    -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
-fi
+JOBS=${GRASPSCOPE_JOBS:-2}
+bash scripts/configure_hardening.sh "$BUILD"  # the same folder as scripts/test_hardening.sh
 cmake --build "$BUILD" --target graspscope_fuzzers -j"$JOBS"
 
 HARNESSES=("$@")
@@ -23,22 +20,30 @@ if [[ ${#HARNESSES[@]} -eq 0 ]]; then
   for exe in "$BUILD"/bin/fuzz_*; do HARNESSES+=("${exe##*/fuzz_}"); done
 fi
 # Leaks count as failures; libFuzzer's own -detect_leaks is on by default under ASan.
+SUPP=$PWD/tests/sanitizer
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SUPP/lsan.supp:print_suppressions=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp}
+limit=(-max_total_time="$SECONDS_EACH")
+if [[ -n ${GRASPSCOPE_FUZZ_RUNS:-} ]]; then limit=(-runs="$GRASPSCOPE_FUZZ_RUNS"); fi
 failed=()
-printf '%-14s %12s %8s %8s\n' harness execs edges corpus
+printf '%-14s %12s %8s %8s %8s %s\n' harness execs exec/s edges corpus result
 for h in "${HARNESSES[@]}"; do
   work=out/fuzz/$h
   mkdir -p "$work/corpus"
   log=$work/last_run.log
-  if ! "$BUILD/bin/fuzz_$h" "$work/corpus" "tests/fuzz/corpus/$h" -max_total_time="$SECONDS_EACH" \
+  result=ok
+  if ! "$BUILD/bin/fuzz_$h" "$work/corpus" "tests/fuzz/corpus/$h" "${limit[@]}" \
       -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$work/" >"$log" 2>&1; then
     failed+=("$h")
+    result=FAILED
   fi
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   edges=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
-  printf '%-14s %12s %8s %8s\n' "$h" "${execs:-?}" "${edges:-?}" "$(ls "$work/corpus" | wc -l)"
+  printf '%-14s %12s %8s %8s %8s %s\n' "$h" "${execs:-?}" "${rate:-?}" "${edges:-?}" \
+    "$(ls "$work/corpus" | wc -l)" "$result"
 done
 if [[ ${#failed[@]} -gt 0 ]]; then
   echo "fuzz: FAILED: ${failed[*]} (inputs and logs in out/fuzz/<harness>/)" >&2

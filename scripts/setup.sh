@@ -18,6 +18,9 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   libtbb-dev libnanoflann-dev libspdlog-dev libfmt-dev
   slurm-wlm munge  # the cluster test (tests/cluster/slurm_local_test.sh): ~3.5 MB
+  # The hardening phase (scripts/test_hardening.sh, scripts/fuzz.sh): clang with its ASan, UBSan
+  # and libFuzzer runtimes, and llvm-symbolizer (llvm-14) so reports name files and lines.
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()

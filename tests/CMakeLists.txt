@@ -46,7 +46,10 @@ add_executable(graspscope_engine_tests
 target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render GTest::gtest_main)
 gtest_discover_tests(graspscope_engine_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
-# render tier: EGL (Mesa llvmpipe in CI), golden PNGs through the one tolerance helper.
+# render tier: EGL (Mesa llvmpipe in CI), golden PNGs through the one tolerance helper. Not in
+# the sanitizer build (build-fuzz, GRASPSCOPE_SANITIZE): Mesa's llvmpipe JIT is not instrumented,
+# and the tier's logic is already covered by the mock renderer of the engine tier.
+if(NOT GRASPSCOPE_SANITIZE)
 add_executable(graspscope_render_tests
   render/shader_compile_test.cpp
   render/golden_render_test.cpp
@@ -57,6 +60,7 @@ add_executable(graspscope_render_tests
 )
 target_link_libraries(graspscope_render_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)
 gtest_discover_tests(graspscope_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+endif()
 
 # app tier: build/bin/graspscope end to end on real files.
 add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp app/view_window_test.cpp
@@ -111,8 +115,14 @@ target_link_libraries(graspscope_viewer_tests PRIVATE graspscope_test_support gr
 gtest_discover_tests(graspscope_viewer_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
 # engine tier, one target per folder of *_test.cpp files: eval (GraspNet evaluation), gsnet
-# (GSNet's torch-free pieces), gsnet_net (the LibTorch network).
-foreach(suite eval gsnet gsnet_net)
+# (GSNet's torch-free pieces), gsnet_net (the LibTorch network). The sanitizer build leaves out
+# gsnet_net: Debian's LibTorch is not instrumented, and its suite (training steps on two cores)
+# would take most of CI's time under ASan; the plain build runs it.
+set(GRASPSCOPE_FOLDER_SUITES eval gsnet gsnet_net)
+if(GRASPSCOPE_SANITIZE)
+  list(REMOVE_ITEM GRASPSCOPE_FOLDER_SUITES gsnet_net)
+endif()
+foreach(suite ${GRASPSCOPE_FOLDER_SUITES})
   file(GLOB GRASPSCOPE_${suite}_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   if(GRASPSCOPE_${suite}_TEST_SOURCES)
     add_executable(graspscope_${suite}_tests ${GRASPSCOPE_${suite}_TEST_SOURCES})

@@ -15,5 +15,8 @@ if(TARGET graspscope_gsnet_net)
   target_link_libraries(fuzz_weights PRIVATE graspscope_gsnet_net)
   target_link_options(fuzz_weights PRIVATE -fsanitize=fuzzer)
   list(APPEND GRASPSCOPE_FUZZ_TARGETS fuzz_weights)
+  # Not a harness: writes the graspscope-format seed of fuzz_weights (see its header).
+  add_executable(make_weights_seed make_weights_seed.cpp)
+  target_link_libraries(make_weights_seed PRIVATE graspscope_gsnet_net)
 endif()
 add_custom_target(graspscope_fuzzers DEPENDS ${GRASPSCOPE_FUZZ_TARGETS})

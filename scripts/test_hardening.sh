@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The hardening phase of CI, after scripts/test.sh: one clang build folder (build-fuzz, every
+# target compiled with ASan + UBSan and libFuzzer's coverage, see cmake/sanitizers.cmake) runs
+# the engine and app tiers under the sanitizers, then every libFuzzer harness for SECONDS
+# (default 10) through scripts/fuzz.sh. One folder serves both, so CI compiles the tree twice
+# (plain + instrumented), not three times.
+#
+#   scripts/test_hardening.sh [SECONDS]      SECONDS=0 skips the fuzzers
+#
+# Not instrumented here (they run in the plain build of scripts/test.sh): the render tier (Mesa's
+# llvmpipe), the LibTorch network suite, the Python module and the Slurm cluster test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+FUZZ_SECONDS=${1:-10}
+BUILD=${GRASPSCOPE_FUZZ_BUILD:-build-fuzz}
+JOBS=${GRASPSCOPE_JOBS:-2}
+bash scripts/configure_hardening.sh "$BUILD"
+cmake --build "$BUILD" -j"$JOBS"
+
+# Reports stop the test (halt_on_error): a passing suite means zero reports. Leaks count too;
+# the few known ones in libraries we do not build are listed, with reasons, in lsan.supp.
+SUPP=$PWD/tests/sanitizer
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SUPP/lsan.supp:print_suppressions=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp}
+# The instrumented CLI is 2-3x slower: the per-test timeouts are CTest's, unchanged.
+ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L 'engine|app'
+
+if [[ $FUZZ_SECONDS != 0 ]]; then
+  GRASPSCOPE_FUZZ_BUILD=$BUILD bash scripts/fuzz.sh "$FUZZ_SECONDS"
+fi
+echo "test_hardening: sanitizer tests and fuzzers passed"
