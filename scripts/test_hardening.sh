@@ -14,15 +14,15 @@ cd "$(dirname "$0")/.."
 FUZZ_SECONDS=${1:-10}
 BUILD=${GRASPSCOPE_FUZZ_BUILD:-build-fuzz}
 JOBS=${GRASPSCOPE_JOBS:-2}
-bash scripts/configure_hardening.sh "$BUILD"
-cmake --build "$BUILD" -j"$JOBS"
-
 # Reports stop the test (halt_on_error): a passing suite means zero reports. Leaks count too;
 # the few known ones in libraries we do not build are listed, with reasons, in lsan.supp.
 SUPP=$PWD/tests/sanitizer
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SUPP/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp}
+# Exported before the build: gtest_discover_tests runs each test binary once at build time.
+bash scripts/configure_hardening.sh "$BUILD"
+cmake --build "$BUILD" -j"$JOBS"
 # The instrumented CLI is 2-3x slower: the per-test timeouts are CTest's, unchanged.
 ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L 'engine|app'
 

@@ -4,6 +4,9 @@ files (plus a few near-misses) in each format graspscope reads. Standard library
 runs on a bare Debian; the output is checked in, this script says how it was made.
 
     tests/fuzz/make_corpus.py [DATASET_ROOT]   (a synthetic dataset for meta.mat seeds)
+
+The one seed made elsewhere is weights/graspscope_header.pt, graspscope's own weight format:
+torch's archive writer makes it (tests/fuzz/make_weights_seed.cpp, built in build-fuzz).
 """
 import io, json, os, pickle, struct, sys, zipfile, zlib
 
