@@ -1,6 +1,12 @@
 // graspscope: tests/fuzz/weights_fuzz.cpp — GSNet weight files: graspscope's own LibTorch
 // archives and graspness_implementation's torch.save checkpoints (our zip + pickle reader),
 // through describeGsnetFile, which `graspscope info`/`detect --model` call first.
+//
+// The same bytes also go to the unpickler directly: inside a zip, almost every mutation of
+// data.pkl breaks the member's CRC and stops at the container, so the pickle seeds
+// (corpus/weights/*.pkl) reach the stack machine this way.
+#include <vector>
+
 #include "engine/gsnet/net/gsnet_model.h"
 #include "engine/gsnet/net/gsnet_training.h"
 #include "engine/gsnet/net/torch_pickle.h"
@@ -13,6 +19,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)graspscope::gsnet::describeGsnetFile(path);
   } catch (const graspscope::Error&) {
   } catch (const graspscope::gsnet::GsnetFileError&) {
+  } catch (const graspscope::gsnet::TorchSaveError&) {
+  }
+  // Storages as readTorchSave hands them out: a 1-D tensor of numel elements (bounded here,
+  // where readTorchSave compares numel with the record's size).
+  const auto storage = [](const std::string& key, at::ScalarType dtype, std::int64_t numel) {
+    if (numel < 0 || numel > (1 << 16))
+      throw graspscope::gsnet::TorchSaveError("fuzz: storage " + key + " too large");
+    return at::zeros({numel}, at::TensorOptions().dtype(dtype));
+  };
+  try {
+    const std::vector<char> bytes(data, data + size);
+    (void)graspscope::gsnet::unpickle(bytes, "fuzz input", storage);
   } catch (const graspscope::gsnet::TorchSaveError&) {
   }
   return 0;

@@ -361,10 +361,17 @@ ModelInfo describeGsnetFile(const std::string& path) {
   }
   const GsnetConfig config = readGsnetConfig(path);  // throws naming the file
   torch::serialize::InputArchive a;
-  a.load_from(path);
+  a.load_from(path);  // readGsnetConfig has just read it
   torch::Tensor epoch;
   int epochs = 0;
-  if (a.try_read(kEpochKey, epoch)) epochs = static_cast<int>(epoch.item<std::int64_t>());
+  if (a.try_read(kEpochKey, epoch)) {
+    // item() of anything but one integer is a c10::Error, which the CLI would call internal.
+    if (epoch.numel() != 1 || !c10::isIntegralType(epoch.scalar_type(), /*includeBool=*/false))
+      throw GsnetFileError("gsnet: " + path + ": bad epoch record (" +
+                           std::to_string(epoch.numel()) + " values of " +
+                           std::string(c10::toString(epoch.scalar_type())) + ")");
+    epochs = static_cast<int>(epoch.item<std::int64_t>());
+  }
   return describeModel(config, epochs);
 }
 

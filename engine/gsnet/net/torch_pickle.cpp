@@ -16,6 +16,7 @@
 #include <fstream>
 #include <map>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace graspscope::gsnet {
 namespace {
@@ -137,7 +138,34 @@ class Unpickler {
     t->items = std::move(items);
     return t;
   }
+  // True when `target` is `from` or inside it. Values are shared_ptr nodes: a container put
+  // into itself (possible through the memo: BINGET of a list, then APPEND) would be a reference
+  // cycle that is never freed. torch.save never writes one, so it is refused as damage.
+  static bool reaches(const PyRef& from, const PyValue* target) {
+    std::vector<const PyValue*> todo{from.get()};
+    std::unordered_set<const PyValue*> seen;
+    while (!todo.empty()) {
+      const PyValue* v = todo.back();
+      todo.pop_back();
+      if (v == target) return true;
+      if (!seen.insert(v).second) continue;
+      for (const PyRef& item : v->items)
+        todo.push_back(item.get());
+      for (const auto& [key, value] : v->entries) {
+        todo.push_back(key.get());
+        todo.push_back(value.get());
+      }
+    }
+    return false;
+  }
+  void refuseCycle(const PyRef& container, const std::vector<PyRef>& items, std::size_t at) const {
+    for (const PyRef& item : items)
+      if (reaches(item, container.get()))
+        fail(at, "a " + container->typeName() + " that holds itself (not a torch.save checkpoint)");
+  }
+
   void append(PyRef& list, std::vector<PyRef> items, std::size_t at) {
+    refuseCycle(list, items, at);
     if (list->kind == PyValue::Kind::List) {
       list->items.insert(list->items.end(), items.begin(), items.end());
     } else if (list->kind != PyValue::Kind::Object) {  // objects' extend() is not modelled
@@ -148,6 +176,7 @@ class Unpickler {
     if (kv.size() % 2 != 0) fail(at, "odd number of SETITEMS values");
     if (dict->kind == PyValue::Kind::Object) return;  // a __setitem__ we do not model
     if (dict->kind != PyValue::Kind::Dict) fail(at, "SETITEM on a " + dict->typeName());
+    refuseCycle(dict, kv, at);
     for (std::size_t i = 0; i < kv.size(); i += 2)
       dict->entries.emplace_back(kv[i], kv[i + 1]);
   }
@@ -577,11 +606,15 @@ PyRef readTorchSave(const std::string& path) {
     const std::string name = "data/" + key;
     if (!zip->hasRecord(name)) throw TorchSaveError(path + ": the archive has no " + name);
     const std::vector<char> raw = readRecord(*zip, name, path);
-    const auto want = static_cast<std::size_t>(std::max<std::int64_t>(numel, 0)) *
-                      c10::elementSize(dtype);
-    if (numel < 0 || raw.size() != want)
+    // Compared by division first: numel comes from the pickle, and numel × element size can
+    // wrap around to the record's size (then at::empty would be asked for exabytes).
+    const std::size_t element = c10::elementSize(dtype);
+    const bool fits = numel >= 0 && static_cast<std::uint64_t>(numel) <= raw.size() / element;
+    const std::size_t want = fits ? static_cast<std::size_t>(numel) * element : 0;
+    if (!fits || raw.size() != want)
       throw TorchSaveError(path + ": " + name + " holds " + std::to_string(raw.size()) +
-                           " bytes, expected " + std::to_string(want));
+                           " bytes, expected " + std::to_string(numel) + " elements of " +
+                           std::to_string(element) + " bytes");
     at::Tensor t = at::empty({numel}, at::TensorOptions().dtype(dtype));
     if (want > 0) std::memcpy(t.data_ptr(), raw.data(), want);
     return storages[key] = t;
