@@ -110,6 +110,14 @@ endif()
 # engine/gsnet/net: the network on LibTorch (sparse convolution, backbone, heads, losses). Torch
 # stays inside these sources; compiling one TU that includes torch costs ~25 s, so keep them few.
 file(GLOB GRASPSCOPE_GSNET_NET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gsnet/net/*.cpp)
+# Debian 12's LibTorch 1.13 headers do not compile with clang 14 in C++20: ATen/core/List.h moves
+# a std::vector<c10::IValue> while IValue is still incomplete, and libstdc++ 12's constexpr vector
+# makes clang instantiate that move on the spot (GCC defers it). Our sources need C++20 (std::span,
+# std::erase_if), so a clang build (build-fuzz) has no network plugin: no `detect`, no fuzz_weights.
+if(GRASPSCOPE_GSNET_NET_SOURCES AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(STATUS "graspscope: the GSNet network (LibTorch) is not built with clang; see engine/CMakeLists.txt")
+  set(GRASPSCOPE_GSNET_NET_SOURCES "")
+endif()
 if(GRASPSCOPE_GSNET_NET_SOURCES)
   find_package(Torch REQUIRED GLOBAL)
   add_library(graspscope_gsnet_net SHARED ${GRASPSCOPE_GSNET_NET_SOURCES})

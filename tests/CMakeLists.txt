@@ -115,11 +115,11 @@ target_link_libraries(graspscope_viewer_tests PRIVATE graspscope_test_support gr
 gtest_discover_tests(graspscope_viewer_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
 # engine tier, one target per folder of *_test.cpp files: eval (GraspNet evaluation), gsnet
-# (GSNet's torch-free pieces), gsnet_net (the LibTorch network). The sanitizer build leaves out
-# gsnet_net: Debian's LibTorch is not instrumented, and its suite (training steps on two cores)
-# would take most of CI's time under ASan; the plain build runs it.
+# (GSNet's torch-free pieces), gsnet_net (the LibTorch network). gsnet_net needs the network
+# plugin, which a clang build (build-fuzz) does not have (engine/CMakeLists.txt says why); the
+# plain GCC build runs it.
 set(GRASPSCOPE_FOLDER_SUITES eval gsnet gsnet_net)
-if(GRASPSCOPE_SANITIZE)
+if(NOT TARGET graspscope_gsnet_net)
   list(REMOVE_ITEM GRASPSCOPE_FOLDER_SUITES gsnet_net)
 endif()
 foreach(suite ${GRASPSCOPE_FOLDER_SUITES})

@@ -18,5 +18,8 @@ if(TARGET graspscope_gsnet_net)
   # Not a harness: writes the graspscope-format seed of fuzz_weights (see its header).
   add_executable(make_weights_seed make_weights_seed.cpp)
   target_link_libraries(make_weights_seed PRIVATE graspscope_gsnet_net)
+else()
+  # The clang build has no LibTorch plugin (engine/CMakeLists.txt): no weights harness.
+  message(STATUS "graspscope: fuzz_weights not built (no graspscope_gsnet_net with this compiler)")
 endif()
 add_custom_target(graspscope_fuzzers DEPENDS ${GRASPSCOPE_FUZZ_TARGETS})
