@@ -2,6 +2,7 @@
 #include "io/npy.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -84,7 +85,13 @@ std::vector<std::size_t> parseShape(std::string_view v, const std::string& src) 
     if (item.empty()) continue;
     if (!std::all_of(item.begin(), item.end(), ::isdigit))
       throw Error(src, "npy header has a bad 'shape'");
-    shape.push_back(std::stoull(item));
+    // from_chars, not stoull: a dimension beyond 64 bits (found by fuzzing) made stoull throw
+    // std::out_of_range, which escaped as an internal error.
+    std::uint64_t dim = 0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), dim);
+    if (ec != std::errc() || end != item.data() + item.size())
+      throw Error(src, "npy header has a 'shape' dimension beyond 64 bits: " + item.substr(0, 40));
+    shape.push_back(static_cast<std::size_t>(dim));
   }
   return shape;
 }

@@ -1,6 +1,7 @@
 // graspscope: io/sdf_file.cpp
 #include "io/sdf_file.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -25,6 +26,7 @@ class Scanner {
     return pos_ >= text_.size();
   }
   std::size_t line() const { return line_; }
+  std::size_t bytesLeft() const { return text_.size() - pos_; }
 
   std::string token() {
     skipSpace();
@@ -105,14 +107,17 @@ SdfGrid readSdf(const std::string& path) {
   if (in.line() != 3) throw Error(path, "line 3 must hold the cell size alone");
   if (!(g.resolution > 0))
     throw Error(path, "cell size " + std::to_string(g.resolution) + " is not positive");
-  g.values.resize(g.size());
-  for (std::size_t i = 0; i < g.values.size(); ++i) {
+  // Reserved up to what the bytes can hold (a value and its separator take two at least), not
+  // what the header declares: a 35-byte file promising 2^27 cells zero-filled a gigabyte first
+  // (found by fuzzing, as a timeout).
+  g.values.reserve(std::min(g.size(), in.bytesLeft() / 2 + 1));
+  for (std::size_t i = 0; i < g.size(); ++i) {
     if (in.atEnd())
       throw Error(path, "holds " + std::to_string(i) + " values, but its header " +
                             std::to_string(g.dims.x()) + " " + std::to_string(g.dims.y()) + " " +
                             std::to_string(g.dims.z()) + " needs " +
-                            std::to_string(g.values.size()) + ": the file is truncated");
-    g.values[i] = in.number("a distance value");
+                            std::to_string(g.size()) + ": the file is truncated");
+    g.values.push_back(in.number("a distance value"));
   }
   if (!in.atEnd())
     throw Error(path, "has more values than its header " + std::to_string(g.dims.x()) + " " +

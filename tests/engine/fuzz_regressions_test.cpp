@@ -18,6 +18,7 @@
 #include "io/npy_stream.h"
 #include "io/npz.h"
 #include "io/replay_script.h"
+#include "io/sdf_file.h"
 #include "io/view_spec_json.h"
 
 namespace graspscope {
@@ -57,6 +58,8 @@ const std::map<std::string, Reader>& readers() {
                     const std::string&) { io::parseReplayScript(b, s); }},
       {"gripper_spec", [](const std::string& b, const std::string& s,
                           const std::string&) { io::parseGripperSpec(b, s); }},
+      {"sdf", [](const std::string&, const std::string&,
+                 const std::string& path) { (void)io::readSdf(path); }},
       {"pcd", [](const std::string&, const std::string&,
                  const std::string& path) { (void)io::readPcd(path); }},
       {"mat",  // meta.mat's variables
