@@ -65,7 +65,10 @@ void validatePcdFile(const std::string& path) {
                               hexByte(static_cast<unsigned char>(c)) + ")");
     if (line.empty() || line[0] == '#') continue;
     auto w = words(line);
-    if (w.empty()) continue;
+    // PCDReader::read dereferences null on a header line of blanks only (found by fuzzing); an
+    // empty line it skips.
+    if (w.empty())
+      throw Error(path, "is not a PCD file (a header line holds only blanks)");
     const std::string key = w[0];
     w.erase(w.begin());
     if (key == "DATA") {
