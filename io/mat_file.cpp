@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "io/atomic_file.h"
@@ -60,6 +61,49 @@ const char* className(MatClass c) {
   }
 }
 
+// matio reads the sizes of a variable's first sub-elements (array flags, dimensions, name) and
+// allocates them before comparing them with the variable's own size: a 346-byte file asked for
+// gigabytes (found by fuzz_mat, as a timeout). Level-5 files' uncompressed elements are walked
+// here first; compressed variables are bounded by checkDeclaredSize after matio inflates them.
+void checkLevel5Tags(const std::string& path) {
+  const std::vector<std::uint8_t> b = readFileBytes(path);
+  if (b.size() < 128) return;  // not level 5 (or truncated): Mat_Open decides
+  const bool little = b[126] == 'I' && b[127] == 'M', big = b[126] == 'M' && b[127] == 'I';
+  if (!little && !big) return;
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i)
+      v |= std::uint32_t{b[at + (little ? i : 3 - i)]} << (8 * i);
+    return v;
+  };
+  if ((little ? b[124] | (b[125] << 8) : (b[124] << 8) | b[125]) != 0x0100) return;  // v7.3: HDF5
+  const auto damaged = [&](std::size_t at, std::uint32_t bytes) {
+    throw Error(path, "a data element at byte " + std::to_string(at) + " declares " +
+                          std::to_string(bytes) + " bytes, more than it or the file holds: the "
+                          "file is damaged");
+  };
+  for (std::size_t pos = 128; pos + 8 <= b.size();) {
+    const std::uint32_t type = u32(pos), bytes = u32(pos + 4);
+    if (type >> 16) {  // a small element: its data sit in the tag's last four bytes
+      pos += 8;
+      continue;
+    }
+    if (bytes > b.size() - pos - 8) damaged(pos, bytes);
+    const std::size_t end = pos + 8 + bytes;
+    if (type == 14)  // miMATRIX: array flags, dimensions and name must fit inside it
+      for (std::size_t sub = pos + 8, k = 0; k < 3 && sub + 8 <= end; ++k) {
+        const std::uint32_t subType = u32(sub), subBytes = u32(sub + 4);
+        if (subType >> 16) {
+          sub += 8;
+          continue;
+        }
+        if (subBytes > end - sub - 8) damaged(sub, subBytes);
+        sub += 8 + ((std::size_t{subBytes} + 7) & ~std::size_t{7});
+      }
+    pos = end;
+  }
+}
+
 }  // namespace
 
 std::string MatArray::describe() const {
@@ -75,6 +119,7 @@ struct MatFile::Impl {
 
 MatFile::MatFile(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
   requireFile(path);
+  checkLevel5Tags(path);
   impl_->mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
   if (!impl_->mat) throw Error(path, "is not a readable MATLAB .mat file");
 }
