@@ -90,8 +90,13 @@ void checkLevel5Tags(const std::string& path) {
     }
     if (bytes > b.size() - pos - 8) damaged(pos, bytes);
     const std::size_t end = pos + 8 + bytes;
-    if (type == 14)  // miMATRIX: array flags, dimensions and name must fit inside it
-      for (std::size_t sub = pos + 8, k = 0; k < 3 && sub + 8 <= end; ++k) {
+    // miMATRIX: it starts with its array flags (miUINT32, 8 bytes, as MATLAB and matio write
+    // them), and every sub-element (dimensions, name, data, nested arrays) fits inside it.
+    if (type == 14 && bytes >= 16 && (u32(pos + 8) != 6 || u32(pos + 12) != 8))
+      throw Error(path, "the variable at byte " + std::to_string(pos) +
+                            " has damaged array flags: the file is damaged");
+    if (type == 14)
+      for (std::size_t sub = pos + 8; sub + 8 <= end;) {
         const std::uint32_t subType = u32(sub), subBytes = u32(sub + 4);
         if (subType >> 16) {
           sub += 8;

@@ -20,6 +20,11 @@ SUPP=$PWD/tests/sanitizer
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SUPP/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp}
+# Mesa's EGL driver (llvmpipe) is dlclosed by eglTerminate, and LeakSanitizer then reports its
+# still-reachable allocations from "<unknown module>", which no suppression can name. Loaded up
+# front it stays mapped, its memory stays reachable, and the CLI's renders report nothing.
+MESA_DRIVER=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+if [[ -f $MESA_DRIVER ]]; then export LD_PRELOAD=${LD_PRELOAD:+$LD_PRELOAD:}$MESA_DRIVER; fi
 # Exported before the build: gtest_discover_tests runs each test binary once at build time.
 bash scripts/configure_hardening.sh "$BUILD"
 cmake --build "$BUILD" -j"$JOBS"
