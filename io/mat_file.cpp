@@ -67,9 +67,14 @@ const char* className(MatClass c) {
 // here first; compressed variables are bounded by checkDeclaredSize after matio inflates them.
 void checkLevel5Tags(const std::string& path) {
   const std::vector<std::uint8_t> b = readFileBytes(path);
-  if (b.size() < 128) return;  // not level 5 (or truncated): Mat_Open decides
-  const bool little = b[126] == 'I' && b[127] == 'M', big = b[126] == 'M' && b[127] == 'I';
-  if (!little && !big) return;
+  // Without the 128-byte header of MATLAB 5 and later, matio tries level 4, whose reader clears
+  // a buffer sized by the header alone (a 272-byte file took seconds: a fuzz_mat timeout).
+  // GraspNet's meta.mat files and graspscope's are level 5, so level 4 is refused.
+  const bool little = b.size() >= 128 && b[126] == 'I' && b[127] == 'M';
+  const bool big = b.size() >= 128 && b[126] == 'M' && b[127] == 'I';
+  if (!little && !big)
+    throw Error(path, "is not a readable MATLAB .mat file (no MATLAB 5 header; level-4 files "
+                      "are not read)");
   const auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int i = 0; i < 4; ++i)
