@@ -6,6 +6,12 @@
 # (plain + instrumented), not three times.
 #
 #   scripts/test_hardening.sh [SECONDS]      SECONDS=0 skips the fuzzers
+#   GRASPSCOPE_HARDENING=all scripts/test_hardening.sh    every engine and app suite (local)
+#
+# CI runs the engine and io suites only (graspscope_engine_tests: io readers, fuzz regressions,
+# renderer on the mock backend; interaction; annotation): the fallback, because the whole
+# instrumented tree (CLI, viewer, app tier, synthetic-dataset suites) does not fit CI's 60
+# minutes on two cores (docs/benchmarks.md, "Hardening"). `all` builds and runs everything.
 #
 # Not instrumented here (they run in the plain build of scripts/test.sh): the render tier (Mesa's
 # llvmpipe), the LibTorch network suite, the Python module and the Slurm cluster test.
@@ -27,9 +33,15 @@ MESA_DRIVER=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
 if [[ -f $MESA_DRIVER ]]; then export LD_PRELOAD=${LD_PRELOAD:+$LD_PRELOAD:}$MESA_DRIVER; fi
 # Exported before the build: gtest_discover_tests runs each test binary once at build time.
 bash scripts/configure_hardening.sh "$BUILD"
-cmake --build "$BUILD" -j"$JOBS"
-# The instrumented CLI is 2-3x slower: the per-test timeouts are CTest's, unchanged.
-ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L 'engine|app'
+if [[ ${GRASPSCOPE_HARDENING:-ci} == all ]]; then
+  cmake --build "$BUILD" -j"$JOBS"
+  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L 'engine|app'
+else
+  cmake --build "$BUILD" -j"$JOBS" --target graspscope_engine_tests graspscope_interaction_tests \
+    graspscope_annotation_tests graspscope_fuzzers
+  # Suites not built here appear as <target>_NOT_BUILT placeholders: left out on purpose.
+  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L engine -E '_NOT_BUILT$'
+fi
 
 if [[ $FUZZ_SECONDS != 0 ]]; then
   GRASPSCOPE_FUZZ_BUILD=$BUILD bash scripts/fuzz.sh "$FUZZ_SECONDS"
