@@ -100,6 +100,21 @@ void checkLevel5Tags(const std::string& path) {
     if (type == 14 && bytes >= 16 && (u32(pos + 8) != 6 || u32(pos + 12) != 8))
       throw Error(path, "the variable at byte " + std::to_string(pos) +
                             " has damaged array flags: the file is damaged");
+    // A cell or struct array: matio allocates a pointer per element from the dimensions alone
+    // (a 776-byte file asked for 363 GB: fuzz_mat), but every element is a nested variable of
+    // at least one 8-byte tag inside this one.
+    const std::uint32_t arrayClass = bytes >= 16 ? u32(pos + 16) & 0xff : 0;
+    if (type == 14 && (arrayClass == 1 || arrayClass == 2) && bytes >= 32 && u32(pos + 24) == 5) {
+      const std::uint32_t dimBytes = u32(pos + 28);
+      std::uint64_t elements = 1;
+      for (std::size_t d = 0; d + 4 <= dimBytes && pos + 32 + d + 4 <= end; d += 4) {
+        elements *= u32(pos + 32 + d);
+        if (elements > bytes / 8)
+          throw Error(path, "the cell or struct array at byte " + std::to_string(pos) +
+                                " declares more elements than its " + std::to_string(bytes) +
+                                " bytes can hold: the file is damaged");
+      }
+    }
     if (type == 14)
       for (std::size_t sub = pos + 8; sub + 8 <= end;) {
         const std::uint32_t subType = u32(sub), subBytes = u32(sub + 4);
