@@ -123,8 +123,12 @@ void readMeta(const std::string& path, RgbdFrame& frame) {
     frame.clsIndexes.push_back(static_cast<int>(std::lround(v)));
   const MatArray poses = mat.get("poses");
   const std::size_t count = poses.dims.size() >= 3 ? poses.dims[2] : (poses.count() ? 1 : 0);
-  if (poses.count() && (poses.dims.size() < 2 || poses.dims[0] != 3 || poses.dims[1] != 4)) {
-    throw Error(path, "poses is " + poses.describe() + "; expected 3x4xK");
+  // The values must fill the declared 3x4xK: a variable whose dimensions say 3x4x1 but whose
+  // values matio could not convert (none) was read past its end (fuzz_mat, UBSan).
+  if ((poses.count() || count) && (poses.dims.size() < 2 || poses.dims[0] != 3 ||
+                                   poses.dims[1] != 4 || poses.count() != 12 * count)) {
+    throw Error(path, "poses is " + poses.describe() + " with " + std::to_string(poses.count()) +
+                          " values; expected 3x4xK");
   }
   if (count != frame.clsIndexes.size()) {
     throw Error(path, "poses holds " + std::to_string(count) + " poses but cls_indexes " +

@@ -12,6 +12,7 @@
 #include "engine/core/error.h"
 #include "io/atomic_file.h"
 #include "io/cloud_files.h"
+#include "io/frame_loader.h"
 #include "io/grasp_files.h"
 #include "io/mat_file.h"
 #include "io/npy.h"
@@ -62,8 +63,13 @@ const std::map<std::string, Reader>& readers() {
                  const std::string& path) { (void)io::readSdf(path); }},
       {"pcd", [](const std::string&, const std::string&,
                  const std::string& path) { (void)io::readPcd(path); }},
-      {"mat",  // meta.mat's variables
+      {"mat",  // meta.mat as a frame reads it, then its variables one by one
        [](const std::string&, const std::string&, const std::string& path) {
+         try {
+           RgbdFrame frame;
+           io::readMeta(path, frame);
+         } catch (const Error&) {
+         }
          const io::MatFile mat(path);
          for (const char* name : {"poses", "cls_indexes", "intrinsic_matrix", "factor_depth"})
            if (mat.has(name)) (void)mat.get(name);
