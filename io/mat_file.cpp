@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "io/atomic_file.h"
@@ -60,6 +61,74 @@ const char* className(MatClass c) {
   }
 }
 
+// matio reads the sizes of a variable's first sub-elements (array flags, dimensions, name) and
+// allocates them before comparing them with the variable's own size: a 346-byte file asked for
+// gigabytes (found by fuzz_mat, as a timeout). Level-5 files' uncompressed elements are walked
+// here first; compressed variables are bounded by checkDeclaredSize after matio inflates them.
+void checkLevel5Tags(const std::string& path) {
+  const std::vector<std::uint8_t> b = readFileBytes(path);
+  // Without the 128-byte header of MATLAB 5 and later, matio tries level 4, whose reader clears
+  // a buffer sized by the header alone (a 272-byte file took seconds: a fuzz_mat timeout).
+  // GraspNet's meta.mat files and graspscope's are level 5, so level 4 is refused.
+  const bool little = b.size() >= 128 && b[126] == 'I' && b[127] == 'M';
+  const bool big = b.size() >= 128 && b[126] == 'M' && b[127] == 'I';
+  if (!little && !big)
+    throw Error(path, "is not a readable MATLAB .mat file (no MATLAB 5 header; level-4 files "
+                      "are not read)");
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i)
+      v |= std::uint32_t{b[at + (little ? i : 3 - i)]} << (8 * i);
+    return v;
+  };
+  if ((little ? b[124] | (b[125] << 8) : (b[124] << 8) | b[125]) != 0x0100) return;  // v7.3: HDF5
+  const auto damaged = [&](std::size_t at, std::uint32_t bytes) {
+    throw Error(path, "a data element at byte " + std::to_string(at) + " declares " +
+                          std::to_string(bytes) + " bytes, more than it or the file holds: the "
+                          "file is damaged");
+  };
+  for (std::size_t pos = 128; pos + 8 <= b.size();) {
+    const std::uint32_t type = u32(pos), bytes = u32(pos + 4);
+    if (type >> 16) {  // a small element: its data sit in the tag's last four bytes
+      pos += 8;
+      continue;
+    }
+    if (bytes > b.size() - pos - 8) damaged(pos, bytes);
+    const std::size_t end = pos + 8 + bytes;
+    // miMATRIX: it starts with its array flags (miUINT32, 8 bytes, as MATLAB and matio write
+    // them), and every sub-element (dimensions, name, data, nested arrays) fits inside it.
+    if (type == 14 && bytes >= 16 && (u32(pos + 8) != 6 || u32(pos + 12) != 8))
+      throw Error(path, "the variable at byte " + std::to_string(pos) +
+                            " has damaged array flags: the file is damaged");
+    // A cell or struct array: matio allocates a pointer per element from the dimensions alone
+    // (a 776-byte file asked for 363 GB: fuzz_mat), but every element is a nested variable of
+    // at least one 8-byte tag inside this one.
+    const std::uint32_t arrayClass = bytes >= 16 ? u32(pos + 16) & 0xff : 0;
+    if (type == 14 && (arrayClass == 1 || arrayClass == 2) && bytes >= 32 && u32(pos + 24) == 5) {
+      const std::uint32_t dimBytes = u32(pos + 28);
+      std::uint64_t elements = 1;
+      for (std::size_t d = 0; d + 4 <= dimBytes && pos + 32 + d + 4 <= end; d += 4) {
+        elements *= u32(pos + 32 + d);
+        if (elements > bytes / 8)
+          throw Error(path, "the cell or struct array at byte " + std::to_string(pos) +
+                                " declares more elements than its " + std::to_string(bytes) +
+                                " bytes can hold: the file is damaged");
+      }
+    }
+    if (type == 14)
+      for (std::size_t sub = pos + 8; sub + 8 <= end;) {
+        const std::uint32_t subType = u32(sub), subBytes = u32(sub + 4);
+        if (subType >> 16) {
+          sub += 8;
+          continue;
+        }
+        if (subBytes > end - sub - 8) damaged(sub, subBytes);
+        sub += 8 + ((std::size_t{subBytes} + 7) & ~std::size_t{7});
+      }
+    pos = end;
+  }
+}
+
 }  // namespace
 
 std::string MatArray::describe() const {
@@ -75,6 +144,7 @@ struct MatFile::Impl {
 
 MatFile::MatFile(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
   requireFile(path);
+  checkLevel5Tags(path);
   impl_->mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
   if (!impl_->mat) throw Error(path, "is not a readable MATLAB .mat file");
 }

@@ -12,12 +12,14 @@
 #include "engine/core/error.h"
 #include "io/atomic_file.h"
 #include "io/cloud_files.h"
+#include "io/frame_loader.h"
 #include "io/grasp_files.h"
 #include "io/mat_file.h"
 #include "io/npy.h"
 #include "io/npy_stream.h"
 #include "io/npz.h"
 #include "io/replay_script.h"
+#include "io/sdf_file.h"
 #include "io/view_spec_json.h"
 
 namespace graspscope {
@@ -57,10 +59,17 @@ const std::map<std::string, Reader>& readers() {
                     const std::string&) { io::parseReplayScript(b, s); }},
       {"gripper_spec", [](const std::string& b, const std::string& s,
                           const std::string&) { io::parseGripperSpec(b, s); }},
+      {"sdf", [](const std::string&, const std::string&,
+                 const std::string& path) { (void)io::readSdf(path); }},
       {"pcd", [](const std::string&, const std::string&,
                  const std::string& path) { (void)io::readPcd(path); }},
-      {"mat",  // meta.mat's variables
+      {"mat",  // meta.mat as a frame reads it, then its variables one by one
        [](const std::string&, const std::string&, const std::string& path) {
+         try {
+           RgbdFrame frame;
+           io::readMeta(path, frame);
+         } catch (const Error&) {
+         }
          const io::MatFile mat(path);
          for (const char* name : {"poses", "cls_indexes", "intrinsic_matrix", "factor_depth"})
            if (mat.has(name)) (void)mat.get(name);
