@@ -22,22 +22,11 @@ GraspGroup readGraspGroup(const std::string& path) {
   if (!a.isFloating())
     throw Error(path, "grasp array is " + a.describe() + "; expected float32 or float64");
   const std::size_t n = a.shape.size() == 2 ? a.shape[0] : 0;
-  const std::vector<double> rows = a.toDouble();
-  validateGraspRows(rows, n, path);
-  GraspGroup g;
-  g.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    g.push_back(Grasp::fromRow(&rows[i * kGraspRowLength]));
-  return g;
+  return graspsFromRows(a.toDouble(), n, path);
 }
 
 void writeGraspGroup(const std::string& path, const GraspGroup& grasps) {
-  std::vector<double> rows;
-  rows.reserve(grasps.size() * kGraspRowLength);
-  for (const auto& g : grasps) {
-    const auto r = g.toRow();
-    rows.insert(rows.end(), r.begin(), r.end());
-  }
+  const std::vector<double> rows = graspRows(grasps);
   writeNpy(path, DType::Float64, {grasps.size(), static_cast<std::size_t>(kGraspRowLength)},
            rows.data());
 }

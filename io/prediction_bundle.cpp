@@ -132,10 +132,7 @@ PredictionBundle readPredictionBundle(const std::string& path, int batch) {
     const NpyArray g = z.read("grasps");
     if (g.shape.size() != 2 || g.shape[1] != 17)
       throw Error(src("grasps"), "is " + g.describe() + "; a GraspGroup is (K, 17)");
-    const auto rows = g.toDouble();
-    validateGraspRows(rows, g.shape[0], src("grasps"));
-    for (std::size_t i = 0; i < g.shape[0]; ++i)
-      b.grasps.push_back(Grasp::fromRow(&rows[i * 17]));
+    b.grasps = graspsFromRows(g.toDouble(), g.shape[0], src("grasps"));
   }
   if (b.points.empty() && b.seeds.empty() && b.grasps.empty())
     throw Error(path, "holds none of GSNet's keys (point_clouds, xyz_graspable, grasps, ...)");
@@ -179,14 +176,7 @@ std::vector<BundleArray> bundleArrays(const PredictionBundle& b) {
       widths10.push_back(10.f * w);
     out.push_back({"grasp_width_pred", {1, m, 12, 4}, std::move(widths10), {}});
   }
-  if (!b.grasps.empty()) {
-    std::vector<double> g;
-    for (const auto& x : b.grasps) {
-      const auto r = x.toRow();
-      g.insert(g.end(), r.begin(), r.end());
-    }
-    out.push_back({"grasps", {b.grasps.size(), 17}, {}, std::move(g)});
-  }
+  if (!b.grasps.empty()) out.push_back({"grasps", {b.grasps.size(), 17}, {}, graspRows(b.grasps)});
   return out;
 }
 

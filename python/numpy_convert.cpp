@@ -38,23 +38,12 @@ GraspGroup graspsFromArray(const py::handle& obj, const std::string& source) {
   const std::size_t n = a.ndim() == 2 ? static_cast<std::size_t>(a.shape(0)) : 0;
   // A float64 C-contiguous array is read in place; others are converted once, like toDouble().
   const auto rows64 = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
-  std::vector<double> rows(rows64.data(), rows64.data() + n * kGraspRowLength);
-  validateGraspRows(rows, n, source);
-  GraspGroup g;
-  g.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    g.push_back(Grasp::fromRow(&rows[i * kGraspRowLength]));
-  return g;
+  return graspsFromRows(std::vector<double>(rows64.data(), rows64.data() + n * kGraspRowLength), n,
+                        source);
 }
 
 py::array_t<double> graspArray(const GraspGroup& grasps) {
-  std::vector<double> rows;
-  rows.reserve(grasps.size() * kGraspRowLength);
-  for (const Grasp& g : grasps) {
-    const auto r = g.toRow();
-    rows.insert(rows.end(), r.begin(), r.end());
-  }
-  return ownedArray(std::move(rows), {static_cast<py::ssize_t>(grasps.size()), kGraspRowLength});
+  return ownedArray(graspRows(grasps), {static_cast<py::ssize_t>(grasps.size()), kGraspRowLength});
 }
 
 std::vector<Eigen::Vector3f> pointsFromArray(const py::handle& obj, const std::string& source) {

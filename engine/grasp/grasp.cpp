@@ -68,6 +68,29 @@ void validateGraspRows(const std::vector<double>& rows, std::size_t count,
   }
 }
 
+GraspGroup graspsFromRows(const std::vector<double>& rows, std::size_t count,
+                          const std::string& source) {
+  if (rows.size() < count * kGraspRowLength)
+    throw Error(source, "holds " + std::to_string(rows.size()) + " values for " +
+                            std::to_string(count) + " grasp rows of 17");
+  validateGraspRows(rows, count, source);
+  GraspGroup g;
+  g.reserve(count);
+  for (std::size_t i = 0; i < count; ++i)
+    g.push_back(Grasp::fromRow(&rows[i * kGraspRowLength]));
+  return g;
+}
+
+std::vector<double> graspRows(const GraspGroup& grasps) {
+  std::vector<double> rows;
+  rows.reserve(grasps.size() * kGraspRowLength);
+  for (const Grasp& g : grasps) {
+    const auto r = g.toRow();
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  return rows;
+}
+
 std::vector<std::size_t> orderByScore(const GraspGroup& grasps) {
   std::vector<double> scores(grasps.size());
   for (std::size_t i = 0; i < grasps.size(); ++i)

@@ -41,6 +41,14 @@ inline constexpr double kRotationTolerance = 1e-4;
 void validateGraspRows(const std::vector<double>& rows, std::size_t count,
                        const std::string& source);
 
+/// `count` N×17 rows (validateGraspRows first) as a GraspGroup: what every reader of
+/// GraspGroup arrays (.npy, bundles, numpy) returns.
+GraspGroup graspsFromRows(const std::vector<double>& rows, std::size_t count,
+                          const std::string& source);
+
+/// The N×17 rows of `grasps`, row-major (graspnetAPI's grasp_group_array).
+std::vector<double> graspRows(const GraspGroup& grasps);
+
 /// Indices of `grasps` sorted by score, highest first, in exactly the order grasp_nms's
 /// std::sort leaves them (libstdc++ introsort: equal scores end in its order, not input order).
 std::vector<std::size_t> orderByScore(const GraspGroup& grasps);
