@@ -37,7 +37,8 @@ ImGuiFrontend::~ImGuiFrontend() {
 void ImGuiFrontend::beginFrame() {
   ImGui::SetCurrentContext(context_);
   ImGui_ImplOpenGL3_NewFrame();  // builds the font atlas texture on the first frame
-  const auto atlas = static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  const auto atlas =
+      static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
   if (atlas != nearestAtlas_) {
     render::useNearestSampling(atlas);
     nearestAtlas_ = atlas;

@@ -61,6 +61,7 @@ void OverlayPainter::beginFrame(int width, int height, int textScale) {
     if (fontScale_ != 0) {  // the first NewFrame builds the texture itself
       ImGui_ImplOpenGL3_DestroyFontsTexture();
       ImGui_ImplOpenGL3_CreateFontsTexture();
+      nearestAtlas_ = 0;  // a new texture, even when GL hands out the old name again
     }
     fontScale_ = scale;
   }
