@@ -72,4 +72,9 @@ void CurveTable::dropFromEpoch(double epoch) {
     rows.pop_back();
 }
 
+void CurveTable::dropFrom(double epoch, double step) {
+  while (!rows.empty() && (rows.back()[0] > epoch || (rows.back()[0] == epoch && rows.back()[1] >= step)))
+    rows.pop_back();
+}
+
 }  // namespace graspscope::app

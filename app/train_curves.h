@@ -23,6 +23,9 @@ struct CurveTable {
   void read(const std::filesystem::path& file);
   /// Drops rows whose first value is at least `epoch` (an epoch that is being redone).
   void dropFromEpoch(double epoch);
+  /// Drops rows at or after (epoch, step) in (first, second) column order (steps being redone
+  /// after a mid-epoch checkpoint).
+  void dropFrom(double epoch, double step);
 };
 
 }  // namespace graspscope::app

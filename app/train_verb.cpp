@@ -1,5 +1,6 @@
 // graspscope: app/train_verb.cpp — `graspscope train`: GSNet on a dataset's training scenes,
-// with a progress bar, loss curves (CSV + PNG) and resumable per-epoch checkpoints.
+// with a progress bar, loss curves (CSV + PNG) and checkpoints to resume from (every epoch, every
+// --checkpoint-every steps and on Ctrl-C).
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -32,8 +33,9 @@ struct TrainOptions {
   int epochs = 10, batch = 4, repeat = 1;
   std::size_t points = 15000, cacheMb = 4096;
   double learningRate = 1e-3;
-  std::string validateScenes;
+  std::string validateScenes, init;
   int validateEvery = 0;
+  std::size_t checkpointEvery = 100, stopAfterSteps = 0;
   bool noResume = false, noAugment = false, evaluate = false;
   std::uint64_t seed = 1;
 };
@@ -152,6 +154,8 @@ void runTrain(const TrainOptions& o) {
   q.width = o.width;
   q.resume = !o.noResume;
   q.seed = o.seed;
+  q.checkpointEvery = o.checkpointEvery;
+  if (!o.init.empty()) q.initWeights = resolveModelPath(o.init);
   CurveTable losses = lossTable(), validation = validationTable();
   if (q.resume) {
     losses.read(fs::path(o.out) / "losses.csv");
@@ -173,24 +177,35 @@ void runTrain(const TrainOptions& o) {
     held = std::make_unique<io::GsnetTrainingData>(o.dataset, o.camera, heldScenes, to);
   }
   bool firstStep = true;
+  std::string stoppedAt;  // the last mid-epoch checkpoint
+  bool finished = false;  // the last epoch's checkpoint is written
+  std::size_t stepsThisRun = 0;
   const std::size_t stepsPerEpoch = (q.samples + q.batch - 1) / q.batch;
   std::unique_ptr<Progress> progress;
   gsnet::TrainCallbacks cb;
   cb.onStep = [&](int epoch, std::size_t step, std::size_t steps, const gsnet::LossReport& l) {
-    if (firstStep) {  // an epoch being redone after an interruption replaces its old rows
-      losses.dropFromEpoch(epoch);
+    if (firstStep) {  // steps being redone after an interruption replace their old rows
+      losses.dropFrom(epoch, double(step));
       validation.dropFromEpoch(epoch);
       firstStep = false;
+      if (step > 0)
+        Log::info("resuming epoch " + std::to_string(epoch + 1) + " at step " +
+                  std::to_string(step + 1) + " of " + std::to_string(steps));
     }
-    if (!progress)
+    if (!progress) {
       progress = std::make_unique<Progress>("epoch " + std::to_string(epoch + 1), steps);
+      progress->advance(step);  // a resumed epoch starts where it stopped
+    }
     progress->advance();
+    ++stepsThisRun;
     std::vector<double> r = {double(epoch), double(step)};
     for (double v : lossValues(l))
       r.push_back(v);
     losses.rows.push_back(r);
   };
   cb.onEpoch = [&](int epoch, const gsnet::LossReport& m) {
+    finished = epoch + 1 >= o.epochs;
+    stoppedAt.clear();
     if (progress) progress->finish();
     progress.reset();
     losses.write(o.out, "losses");
@@ -210,7 +225,13 @@ void runTrain(const TrainOptions& o) {
               ", rank error " + std::to_string(m.rankError) + ")" + heldOut + "; checkpoint in " +
               o.out);
   };
-  cb.stopRequested = [] { return gStop.load(); };
+  cb.onCheckpoint = [&](int epoch, std::size_t nextStep) {
+    losses.write(o.out, "losses");
+    stoppedAt = "epoch " + std::to_string(epoch + 1) + " step " + std::to_string(nextStep);
+  };
+  cb.stopRequested = [&] {
+    return gStop.load() || (o.stopAfterSteps > 0 && stepsThisRun >= o.stopAfterSteps);
+  };
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
   Log::info("training on " + std::to_string(q.samples) + " frames of " +
@@ -226,9 +247,18 @@ void runTrain(const TrainOptions& o) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (gStop) {
-    Log::warn("interrupted: the last complete epoch's checkpoint is in " + o.out +
-              " (run the same command again to resume)");
+    if (progress) progress->finish();
+    Log::warn("interrupted: " +
+              (stoppedAt.empty() ? std::string("the last complete epoch's") : "the " + stoppedAt) +
+              " checkpoint is in " + o.out + " (run the same command again to resume there)");
     throw Error("training interrupted");
+  }
+  if (!finished && stepsThisRun > 0) {  // --stop-after-steps
+    if (progress) progress->finish();
+    Log::info("stopped after " + std::to_string(stepsThisRun) + " steps (--stop-after-steps) at " +
+              (stoppedAt.empty() ? std::string("an epoch's end") : stoppedAt) +
+              "; checkpoint in " + o.out + " (run again to continue)");
+    return;
   }
   Log::info("wrote " + (fs::path(o.out) / "model.pt").string() + ", losses.csv and losses.png");
 }
@@ -268,6 +298,17 @@ void addTrainVerb(CLI::App& root) {
                    "on the test split (or --validate-scenes), into OUT/validation.csv/png");
   verb->add_option("--validate-scenes", o->validateScenes,
                    "Held-out scenes A:B for --validate-every (default: the test split)");
+  verb->add_option("--checkpoint-every", o->checkpointEvery,
+                   "Also save OUT/last.pt and model.pt every N steps inside an epoch, so a killed "
+                   "run loses at most N steps (0: at epoch ends only; Ctrl-C always saves)")
+      ->capture_default_str();
+  verb->add_option("--stop-after-steps", o->stopAfterSteps,
+                   "Save and stop after N steps of this run (a time-limited cluster job: the next "
+                   "job with the same command continues); 0: run to the last epoch")
+      ->capture_default_str();
+  verb->add_option("--init", o->init,
+                   "Start from this model's weights (same --width; a fresh optimiser) instead of "
+                   "random ones; ignored when resuming from OUT/last.pt");
   verb->add_flag("--no-resume", o->noResume, "Start over even when OUT/last.pt exists");
   verb->add_flag("--no-augment", o->noAugment, "No mirror / rotation augmentation");
   verb->add_flag("--evaluate", o->evaluate,

@@ -75,12 +75,20 @@ struct TrainRequest {
   std::string width = "paper";  ///< "paper" (C = 512) or "small" (widths / 4)
   bool resume = true;           ///< continue from outDir/last.pt when it is there
   std::uint64_t seed = 1;
+  /// Also write last.pt and model.pt after every this many optimiser steps inside an epoch, so
+  /// a killed run loses at most that many (0: at epoch ends and on a stop request only).
+  std::size_t checkpointEvery = 0;
+  /// When not resuming: start from this weight file's weights (either format, same widths)
+  /// with a fresh optimiser, instead of a random initialisation. Empty: random.
+  std::string initWeights;
 };
 
 struct TrainCallbacks {
   std::function<void(int epoch, std::size_t step, std::size_t steps, const LossReport&)> onStep;
   std::function<void(int epoch, const LossReport& mean)> onEpoch;  ///< after its checkpoint
   std::function<bool()> stopRequested;  ///< checked between steps (Ctrl-C)
+  /// After a mid-epoch last.pt: the run would resume at step `nextStep` of `epoch`.
+  std::function<void(int epoch, std::size_t nextStep)> onCheckpoint;
 };
 
 /// The model of a weight file: widths and how it was trained.
@@ -96,7 +104,7 @@ struct ModelInfo {
 /// The plugin's entry points. Errors are thrown as std::runtime_error whose what() names the
 /// file and the problem (graspscope::Error's type does not cross the dlopen boundary).
 struct GsnetPluginApi {
-  int abiVersion = 2;
+  int abiVersion = 3;
   void (*predict)(const std::string& modelPath, const std::vector<Eigen::Vector3f>& cloud,
                   const InferenceOptions& options, GsnetOutput& out);
   void (*train)(const TrainRequest& request, const SampleSource& samples,

@@ -80,6 +80,45 @@ TEST(GsnetCli, TrainWritesCheckpointsAndCurvesAndResumes) {
   EXPECT_TRUE(says(r, "last.pt")) << r.output;
 }
 
+TEST(GsnetCli, TrainStopsAfterStepsAndResumesInsideTheEpoch) {
+  const auto& d = test::evalTestDataset();
+  const fs::path out = test::freshOutputDir("gsnet_cli_train_steps") / "model";
+  const std::vector<std::string> base = {"train",    d.root, "--out",    out.string(),
+                                         "--scenes", "0",    "--points", "2048",
+                                         "--batch",  "1",    "--repeat", "2",
+                                         "--epochs", "1"};
+  auto csvRows = [&out] {
+    const auto b = io::readFileBytes((out / "losses.csv").string());
+    return std::count(b.begin(), b.end(), '\n') - 1;
+  };
+  auto args = base;
+  args.insert(args.end(), {"--stop-after-steps", "1"});
+  auto r = runCli(args);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(says(r, "epoch 1 step 1")) << r.output;
+  EXPECT_TRUE(fs::exists(out / "last.pt"));
+  EXPECT_TRUE(fs::exists(out / "model.pt"));
+  EXPECT_FALSE(fs::exists(out / "epoch_01.pt"));  // the epoch is not finished
+  EXPECT_EQ(csvRows(), 1);
+
+  r = runCli(base);  // continues at step 2; the curve gets each step once
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(says(r, "resuming epoch 1 at step 2")) << r.output;
+  EXPECT_TRUE(fs::exists(out / "epoch_01.pt"));
+  const auto rows = csvRows();
+  EXPECT_GE(rows, 2);
+  const auto csv = io::readFileBytes((out / "losses.csv").string());
+  const std::string text(csv.begin(), csv.end());
+  EXPECT_EQ(text.find("\n0,0,"), text.rfind("\n0,0,")) << text;  // step 0 once
+
+  // --init needs a model that exists.
+  args = base;
+  args.insert(args.end(), {"--no-resume", "--init", (out / "missing.pt").string()});
+  r = runCli(args);
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_TRUE(says(r, "missing.pt")) << r.output;
+}
+
 TEST(GsnetCli, DetectWithTheShippedModelWritesABundleAndGrasps) {
   ASSERT_TRUE(fs::exists(kShippedModel)) << kShippedModel;
   const auto& d = test::evalTestDataset();

@@ -144,18 +144,116 @@ TEST(GsnetTrain, CheckpointsAtomicAndResumeRepeatsUninterruptedRun) {
   fs::remove_all(b);
 }
 
-TEST(GsnetTrain, StopRequestedLeavesNoPartialCheckpoint) {
-  const fs::path dir = freshDir("train_stop");
+TEST(GsnetTrain, StopMidEpochSavesTheStepsAndResumesThereBitIdentically) {
+  const SampleSource source = fixedSource(3, 1000);
+  const fs::path full = freshDir("train_stop_full"), cut = freshDir("train_stop_cut");
+  api().train(smallRequest(full, 3, 2, 1), source, {});  // 2 epochs × 3 steps
+
+  // Stopped before the 2nd step of the 1st epoch: that one step is kept, as last.pt and model.pt
+  // without an epoch file.
   int stepsDone = 0, epochsDone = 0;
+  std::vector<std::pair<int, std::size_t>> saved;
   TrainCallbacks callbacks;
   callbacks.onStep = [&](int, std::size_t, std::size_t, const LossReport&) { ++stepsDone; };
   callbacks.onEpoch = [&](int, const LossReport&) { ++epochsDone; };
+  callbacks.onCheckpoint = [&](int e, std::size_t next) { saved.emplace_back(e, next); };
   callbacks.stopRequested = [&] { return stepsDone >= 1; };
-  api().train(smallRequest(dir, 2, 3, 1), fixedSource(2, 1000), callbacks);
+  api().train(smallRequest(cut, 3, 2, 1), source, callbacks);
   EXPECT_EQ(stepsDone, 1);
   EXPECT_EQ(epochsDone, 0);
-  EXPECT_TRUE(filesIn(dir).empty()) << *filesIn(dir).begin();
+  EXPECT_EQ(filesIn(cut), (std::set<std::string>{"last.pt", "model.pt"}));
+  EXPECT_EQ(saved, (std::vector<std::pair<int, std::size_t>>{{0, 1}}));
+  EXPECT_EQ(api().describe((cut / "model.pt").string()).epochs, 0);
+
+  // Resumed with a mid-epoch checkpoint every 2 steps: continues at step 1 of epoch 0 and ends
+  // with the weights, Adam state and epoch means of the uninterrupted run.
+  TrainRequest resumed = smallRequest(cut, 3, 2, 1);
+  resumed.resume = true;
+  resumed.checkpointEvery = 2;
+  std::vector<std::pair<int, std::size_t>> steps;
+  std::vector<double> means;
+  TrainCallbacks more;
+  more.onStep = [&](int e, std::size_t s, std::size_t, const LossReport&) {
+    steps.emplace_back(e, s);
+  };
+  more.onEpoch = [&](int, const LossReport& m) { means.push_back(m.total); };
+  saved.clear();
+  more.onCheckpoint = [&](int e, std::size_t next) { saved.emplace_back(e, next); };
+  api().train(resumed, source, more);
+  EXPECT_EQ(steps, (std::vector<std::pair<int, std::size_t>>{{0, 1}, {0, 2}, {1, 0}, {1, 1},
+                                                              {1, 2}}));
+  // Two steps after resuming is the epoch's end (an epoch file, not a mid-epoch one); then
+  // epoch 1's 2nd step.
+  EXPECT_EQ(saved, (std::vector<std::pair<int, std::size_t>>{{1, 2}}));
+  EXPECT_EQ(filesIn(cut), filesIn(full));
+  expectSameWeights((full / "model.pt").string(), (cut / "model.pt").string());
+  expectSameWeights((full / "last.pt").string(), (cut / "last.pt").string());
+  expectSameWeights((full / "epoch_01.pt").string(), (cut / "epoch_01.pt").string());
+  ASSERT_EQ(means.size(), 2u);
+  EXPECT_TRUE(std::isfinite(means[0]) && means[0] > 0);
+
+  fs::remove_all(full);
+  fs::remove_all(cut);
+}
+
+TEST(GsnetTrain, MidEpochCheckpointRefusesAnotherEpochSize) {
+  const SampleSource source = fixedSource(4, 1000);
+  const fs::path dir = freshDir("train_epoch_size");
+  int stepsDone = 0;
+  TrainCallbacks callbacks;
+  callbacks.onStep = [&](int, std::size_t, std::size_t, const LossReport&) { ++stepsDone; };
+  callbacks.stopRequested = [&] { return stepsDone >= 2; };
+  api().train(smallRequest(dir, 4, 1, 1), source, callbacks);  // stopped at step 2 of 4
+  TrainRequest other = smallRequest(dir, 4, 1, 2);             // 2 steps per epoch
+  other.resume = true;
+  try {
+    api().train(other, source, {});
+    ADD_FAILURE() << "no throw";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find((dir / "last.pt").string()), std::string::npos) << what;
+    EXPECT_NE(what.find("step 2 of 4"), std::string::npos) << what;
+  }
   fs::remove_all(dir);
+}
+
+TEST(GsnetTrain, InitWeightsStartFromAModel) {
+  const SampleSource source = fixedSource(2, 1000);
+  const fs::path a = freshDir("train_init_a"), b = freshDir("train_init_b");
+  api().train(smallRequest(a, 2, 1, 1), source, {});
+  // With learning rate 0 the parameters stay where they started: a's with --init, random
+  // ones without (BatchNorm statistics move in training mode, so only parameters compare).
+  auto sameParameters = [](const fs::path& x, const fs::path& y) {
+    GsnetNet nx = loadGsnet(x.string()), ny = loadGsnet(y.string());
+    const auto py = ny->named_parameters();
+    for (const auto& kv : nx->named_parameters())
+      if (!kv.value().equal(py[kv.key()])) return false;
+    return true;
+  };
+  TrainRequest fromA = smallRequest(b, 2, 1, 1);
+  fromA.learningRate = 0;
+  fromA.seed = 11;  // another initialisation than a's
+  fromA.initWeights = (a / "model.pt").string();
+  api().train(fromA, source, {});
+  EXPECT_EQ(api().describe((b / "model.pt").string()).epochs, 1);
+  EXPECT_TRUE(sameParameters(a / "model.pt", b / "model.pt"));
+  fromA.initWeights.clear();
+  api().train(fromA, source, {});
+  EXPECT_FALSE(sameParameters(a / "model.pt", b / "model.pt"));
+  // A model of other widths is refused, naming it.
+  TrainRequest paper = smallRequest(freshDir("train_init_c"), 2, 1, 1);
+  paper.width = "paper";
+  paper.initWeights = (a / "model.pt").string();
+  try {
+    api().train(paper, source, {});
+    ADD_FAILURE() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((a / "model.pt").string()), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove_all(freshDir("train_init_c"));
 }
 
 // Measurement (run with --gtest_also_run_disabled_tests): seconds per training step at the

@@ -2,7 +2,6 @@
 #include "engine/gsnet/net/gsnet_training.h"
 
 #include <torch/torch.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "engine/gsnet/net/gsnet_checkpoint.h"
 #include "engine/gsnet/net/gsnet_inference.h"
 #include "engine/gsnet/net/torch_pickle.h"
+#include "engine/gsnet/net/training_checkpoint.h"
 #include "engine/gsnet/rank_error.h"
 #include "engine/gsnet/seed_selection.h"
 #include "engine/gsnet/training_labels.h"
@@ -22,8 +22,7 @@ namespace graspscope::gsnet {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kEpochKey = "gsnet_epoch";
-constexpr const char* kOptimizerKey = "optimizer";
+constexpr const char* kEpochKey = "gsnet_epoch";  // written by CheckpointWriter
 
 // splitmix64: decorrelates (seed, epoch) pairs that differ in one bit.
 std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t epoch) {
@@ -81,80 +80,6 @@ void addReport(LossReport& sum, const LossReport& r, double w) {
   sum.width += w * r.width;
   sum.rankError += w * r.rankError;
   sum.objectnessAccuracy += w * r.objectnessAccuracy;
-}
-
-// The format and config records of saveGsnet, read back once so checkpoints carry exactly the
-// header weight files have (loadGsnet and readGsnetConfig then read checkpoints too).
-struct Header {
-  torch::Tensor format, config;
-};
-
-Header headerOf(GsnetNet& net, const fs::path& dir) {
-  const fs::path tmp = dir / (".header." + std::to_string(::getpid()) + ".tmp");
-  saveGsnet(net, tmp.string());
-  Header h;
-  {
-    torch::serialize::InputArchive a;
-    a.load_from(tmp.string());
-    a.read("gsnet_format", h.format);
-    a.read("gsnet_config", h.config);
-  }
-  fs::remove(tmp);
-  return {h.format.clone(), h.config.clone()};
-}
-
-// Writes through a temporary name in the same folder and renames: a crash leaves the old file.
-void writeAtomically(const fs::path& path,
-                     const std::function<void(torch::serialize::OutputArchive&)>& fill) {
-  torch::serialize::OutputArchive archive;
-  fill(archive);
-  const fs::path tmp =
-      path.parent_path() / ("." + path.filename().string() + "." + std::to_string(::getpid()));
-  try {
-    archive.save_to(tmp.string());
-    fs::rename(tmp, path);
-  } catch (const std::exception& e) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw GsnetFileError("gsnet: " + path.string() + ": cannot write (" +
-                         std::string(e.what()).substr(0, 200) + ")");
-  }
-}
-
-void writeCheckpoints(GsnetNet& net, torch::optim::Adam& opt, const Header& header,
-                      const fs::path& dir, int epochsDone) {
-  auto weights = [&](torch::serialize::OutputArchive& a, bool withOptimizer) {
-    a.write("gsnet_format", header.format);
-    a.write("gsnet_config", header.config);
-    torch::serialize::OutputArchive model;
-    net->save(model);
-    a.write("model", model);
-    a.write(kEpochKey, torch::tensor({static_cast<std::int64_t>(epochsDone)}, torch::kLong));
-    if (withOptimizer) {
-      torch::serialize::OutputArchive optimizer;
-      opt.save(optimizer);
-      a.write(kOptimizerKey, optimizer);
-    }
-  };
-  char name[32];
-  std::snprintf(name, sizeof name, "epoch_%02d.pt", epochsDone);
-  writeAtomically(dir / name, [&](auto& a) { weights(a, true); });
-  writeAtomically(dir / "last.pt", [&](auto& a) { weights(a, true); });
-  writeAtomically(dir / "model.pt", [&](auto& a) { weights(a, false); });
-}
-
-// Loads weights, Adam state and the epoch count of a checkpoint; returns the epochs done.
-int resumeFrom(GsnetNet& net, torch::optim::Adam& opt, const fs::path& last) {
-  loadGsnetWeights(net, last.string());
-  torch::serialize::InputArchive a;
-  a.load_from(last.string());
-  torch::Tensor epoch;
-  torch::serialize::InputArchive optimizer;
-  if (!a.try_read(kEpochKey, epoch) || !a.try_read(kOptimizerKey, optimizer))
-    throw GsnetFileError("gsnet: " + last.string() +
-                         ": a weight file without training state, not a checkpoint to resume");
-  opt.load(optimizer);
-  return static_cast<int>(epoch.item<std::int64_t>());
 }
 
 }  // namespace
@@ -284,25 +209,55 @@ void trainGsnet(const TrainRequest& request, const SampleSource& samples,
                            request.width +
                            ", the checkpoint's widths differ (file vs requested): " + mismatch);
   }
+  if (!resuming && !request.initWeights.empty()) {
+    const std::string mismatch = readGsnetConfig(request.initWeights).describeMismatch(config);
+    if (!mismatch.empty())
+      throw GsnetFileError("gsnet: " + request.initWeights + ": cannot start --width " +
+                           request.width + " from it, its widths differ (file vs requested): " +
+                           mismatch);
+  }
   torch::manual_seed(request.seed);
   GsnetNet net(config);
+  if (!resuming && !request.initWeights.empty()) loadGsnetWeights(net, request.initWeights);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(request.learningRate));
-  const int start = resuming ? resumeFrom(net, opt, last) : 0;
-  const Header header = headerOf(net, dir);
   const std::size_t batchSize = static_cast<std::size_t>(request.batch);
   const std::size_t steps = (request.samples + batchSize - 1) / batchSize;
+  TrainingPosition at;
+  if (resuming) {
+    at = resumeTraining(net, opt, last);
+    // A step index only means the same samples with the same epoch size.
+    if (at.stepInEpoch > 0 && at.stepsPerEpoch != steps)
+      throw GsnetFileError(
+          "gsnet: " + last.string() + ": stopped at step " + std::to_string(at.stepInEpoch) +
+          " of " + std::to_string(at.stepsPerEpoch) + " in epoch " +
+          std::to_string(at.epochsDone + 1) + ", but this run has " + std::to_string(steps) +
+          " steps per epoch (other scenes, --batch or --repeat): resume with the settings it "
+          "was started with");
+  }
+  at.stepsPerEpoch = steps;
+  CheckpointWriter checkpoints(net, opt, dir);
+  std::size_t sinceCheckpoint = 0;
 
-  for (int epoch = start; epoch < request.epochs; ++epoch) {
+  for (; at.epochsDone < request.epochs; ++at.epochsDone, at.stepInEpoch = 0, at.epochSum = {}) {
+    const int epoch = at.epochsDone;
     for (auto& group : opt.param_groups())
       static_cast<torch::optim::AdamOptions&>(group.options())
           .lr(request.learningRate * std::pow(0.95, epoch));
     const std::uint64_t epochSeed = mixSeed(request.seed, static_cast<std::uint64_t>(epoch));
-    torch::manual_seed(epochSeed);  // the multinomial view draws
     const std::vector<std::size_t> order = shuffledOrder(request.samples, epochSeed);
     net->train();
-    LossReport sum;
-    for (std::size_t step = 0; step < steps; ++step) {
-      if (callbacks.stopRequested && callbacks.stopRequested()) return;
+    for (; at.stepInEpoch < steps; ++at.stepInEpoch) {
+      const std::size_t step = at.stepInEpoch;
+      if (callbacks.stopRequested && callbacks.stopRequested()) {
+        if (sinceCheckpoint > 0) {  // keep every finished step
+          checkpoints.writeMidEpoch(at);
+          if (callbacks.onCheckpoint) callbacks.onCheckpoint(epoch, step);
+        }
+        return;
+      }
+      // torch's RNG (the multinomial view draws) per step, so a run resumed at any step repeats
+      // the uninterrupted one.
+      torch::manual_seed(mixSeed(epochSeed, step + 1));
       std::vector<TrainingSample> batch;
       for (std::size_t i = step * batchSize; i < std::min(request.samples, (step + 1) * batchSize);
            ++i)
@@ -313,11 +268,25 @@ void trainGsnet(const TrainRequest& request, const SampleSource& samples,
       loss.losses.total.backward();
       opt.step();
       const LossReport report = toLossReport(loss.losses);
-      addReport(sum, report, 1.0 / static_cast<double>(steps));
+      addReport(at.epochSum, report, 1.0 / static_cast<double>(steps));
       if (callbacks.onStep) callbacks.onStep(epoch, step, steps, report);
+      ++sinceCheckpoint;
+      if (request.checkpointEvery > 0 && sinceCheckpoint >= request.checkpointEvery &&
+          step + 1 < steps) {
+        TrainingPosition next = at;
+        next.stepInEpoch = step + 1;
+        checkpoints.writeMidEpoch(next);
+        sinceCheckpoint = 0;
+        if (callbacks.onCheckpoint) callbacks.onCheckpoint(epoch, step + 1);
+      }
     }
-    writeCheckpoints(net, opt, header, dir, epoch + 1);
-    if (callbacks.onEpoch) callbacks.onEpoch(epoch, sum);
+    TrainingPosition done = at;
+    done.epochsDone = epoch + 1;
+    done.stepInEpoch = 0;
+    done.epochSum = {};
+    checkpoints.writeEpoch(done);
+    sinceCheckpoint = 0;
+    if (callbacks.onEpoch) callbacks.onEpoch(epoch, at.epochSum);
   }
 }
 

@@ -37,13 +37,14 @@ GsnetConfig configForWidth(const std::string& width);
 /// GSNet's schedule (§6.9): Adam, lr = learningRate·0.95^epoch set at each epoch start, every
 /// epoch a shuffled pass over request.samples in batches of request.batch (the last one may be
 /// smaller). Epochs are 0-based in the callbacks; after epoch e it writes
-/// outDir/epoch_{e+1:02}.pt and outDir/last.pt (weights, Adam state, epochs done, config) and
-/// outDir/model.pt (weights, config, epochs done), each through a temporary file renamed into
-/// place, then calls onEpoch. The shuffle, the sample seed (passed to `samples`) and torch's
-/// RNG (view sampling) are reseeded from (request.seed, epoch) at each epoch start, so a resumed
-/// run repeats the uninterrupted one. stopRequested is checked before every step; a stop
-/// returns without writing anything for the unfinished epoch. resume with outDir/last.pt
-/// present continues after its epoch; its widths must match request.width.
+/// outDir/epoch_{e+1:02}.pt, last.pt and model.pt (training_checkpoint.h) and calls onEpoch.
+/// Every request.checkpointEvery steps inside an epoch, and when stopRequested (checked before
+/// every step) stops a run with steps not yet saved, it writes last.pt and model.pt with the
+/// position in the epoch and calls onCheckpoint. The shuffle and the sample seed (passed to
+/// `samples`) are reseeded from (request.seed, epoch) and torch's RNG (view sampling) from
+/// (request.seed, epoch, step), so a run resumed at any checkpoint repeats the uninterrupted
+/// one. resume with outDir/last.pt present continues where it stopped; its widths must match
+/// request.width, and a mid-epoch checkpoint the number of steps per epoch.
 void trainGsnet(const TrainRequest& request, const SampleSource& samples,
                 const TrainCallbacks& callbacks);
 
