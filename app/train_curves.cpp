@@ -73,7 +73,8 @@ void CurveTable::dropFromEpoch(double epoch) {
 }
 
 void CurveTable::dropFrom(double epoch, double step) {
-  while (!rows.empty() && (rows.back()[0] > epoch || (rows.back()[0] == epoch && rows.back()[1] >= step)))
+  while (!rows.empty() &&
+         (rows.back()[0] > epoch || (rows.back()[0] == epoch && rows.back()[1] >= step)))
     rows.pop_back();
 }
 

@@ -256,8 +256,8 @@ void runTrain(const TrainOptions& o) {
   if (!finished && stepsThisRun > 0) {  // --stop-after-steps
     if (progress) progress->finish();
     Log::info("stopped after " + std::to_string(stepsThisRun) + " steps (--stop-after-steps) at " +
-              (stoppedAt.empty() ? std::string("an epoch's end") : stoppedAt) +
-              "; checkpoint in " + o.out + " (run again to continue)");
+              (stoppedAt.empty() ? std::string("an epoch's end") : stoppedAt) + "; checkpoint in " +
+              o.out + " (run again to continue)");
     return;
   }
   Log::info("wrote " + (fs::path(o.out) / "model.pt").string() + ", losses.csv and losses.png");

@@ -63,7 +63,7 @@ using SampleSource = std::function<TrainingSample(std::size_t index, std::uint64
 /// Loss terms of one step or the mean over an epoch (reference §6.8).
 struct LossReport {
   double total = 0, objectness = 0, graspness = 0, view = 0, score = 0, width = 0;
-  double rankError = 0;  ///< point graspness ranking error on object points
+  double rankError = 0;           ///< point graspness ranking error on object points
   double objectnessAccuracy = 0;  ///< fraction of points whose argmax objectness is the label
 };
 

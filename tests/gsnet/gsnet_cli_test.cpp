@@ -83,10 +83,9 @@ TEST(GsnetCli, TrainWritesCheckpointsAndCurvesAndResumes) {
 TEST(GsnetCli, TrainStopsAfterStepsAndResumesInsideTheEpoch) {
   const auto& d = test::evalTestDataset();
   const fs::path out = test::freshOutputDir("gsnet_cli_train_steps") / "model";
-  const std::vector<std::string> base = {"train",    d.root, "--out",    out.string(),
-                                         "--scenes", "0",    "--points", "2048",
-                                         "--batch",  "1",    "--repeat", "2",
-                                         "--epochs", "1"};
+  const std::vector<std::string> base = {
+      "train", d.root,    "--out", out.string(), "--scenes", "0",        "--points",
+      "2048",  "--batch", "1",     "--repeat",   "2",        "--epochs", "1"};
   auto csvRows = [&out] {
     const auto b = io::readFileBytes((out / "losses.csv").string());
     return std::count(b.begin(), b.end(), '\n') - 1;

@@ -180,8 +180,8 @@ TEST(GsnetTrain, StopMidEpochSavesTheStepsAndResumesThereBitIdentically) {
   saved.clear();
   more.onCheckpoint = [&](int e, std::size_t next) { saved.emplace_back(e, next); };
   api().train(resumed, source, more);
-  EXPECT_EQ(steps, (std::vector<std::pair<int, std::size_t>>{{0, 1}, {0, 2}, {1, 0}, {1, 1},
-                                                              {1, 2}}));
+  EXPECT_EQ(steps,
+            (std::vector<std::pair<int, std::size_t>>{{0, 1}, {0, 2}, {1, 0}, {1, 1}, {1, 2}}));
   // Two steps after resuming is the epoch's end (an epoch file, not a mid-epoch one); then
   // epoch 1's 2nd step.
   EXPECT_EQ(saved, (std::vector<std::pair<int, std::size_t>>{{1, 2}}));
@@ -248,8 +248,7 @@ TEST(GsnetTrain, InitWeightsStartFromAModel) {
     api().train(paper, source, {});
     ADD_FAILURE() << "no throw";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find((a / "model.pt").string()), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find((a / "model.pt").string()), std::string::npos) << e.what();
   }
   fs::remove_all(a);
   fs::remove_all(b);

@@ -213,8 +213,8 @@ void trainGsnet(const TrainRequest& request, const SampleSource& samples,
     const std::string mismatch = readGsnetConfig(request.initWeights).describeMismatch(config);
     if (!mismatch.empty())
       throw GsnetFileError("gsnet: " + request.initWeights + ": cannot start --width " +
-                           request.width + " from it, its widths differ (file vs requested): " +
-                           mismatch);
+                           request.width +
+                           " from it, its widths differ (file vs requested): " + mismatch);
   }
   torch::manual_seed(request.seed);
   GsnetNet net(config);

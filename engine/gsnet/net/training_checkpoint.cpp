@@ -85,8 +85,7 @@ CheckpointWriter::CheckpointWriter(GsnetNet& net, torch::optim::Adam& optimizer,
   config_ = config_.clone();
 }
 
-void CheckpointWriter::write(const fs::path& file, const TrainingPosition& at,
-                             bool withOptimizer) {
+void CheckpointWriter::write(const fs::path& file, const TrainingPosition& at, bool withOptimizer) {
   writeAtomically(file, [&](torch::serialize::OutputArchive& a) {
     a.write("gsnet_format", format_);
     a.write("gsnet_config", config_);
