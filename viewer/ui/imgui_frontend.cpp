@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "viewer/render/gl_context.h"
+#include "viewer/ui/ui_helpers.h"
 
 namespace graspscope::ui {
 
@@ -36,13 +36,7 @@ ImGuiFrontend::~ImGuiFrontend() {
 
 void ImGuiFrontend::beginFrame() {
   ImGui::SetCurrentContext(context_);
-  ImGui_ImplOpenGL3_NewFrame();  // builds the font atlas texture on the first frame
-  const auto atlas =
-      static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
-  if (atlas != nearestAtlas_) {
-    render::useNearestSampling(atlas);
-    nearestAtlas_ = atlas;
-  }
+  newOpenGlFrame(nearestAtlas_);
   ImGui_ImplGlfw_NewFrame();
   if (scripted_) {
     ImGuiIO& io = ImGui::GetIO();

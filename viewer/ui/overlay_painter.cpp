@@ -9,15 +9,10 @@
 #include <cstdio>
 #include <string>
 
-#include "viewer/render/gl_context.h"
+#include "viewer/ui/ui_helpers.h"
 
 namespace graspscope::ui {
 namespace {
-
-ImU32 toImColor(const Eigen::Vector3f& c) {
-  const Rgb8 q = toRgb8(c);
-  return IM_COL32(q.r, q.g, q.b, 255);
-}
 
 std::string formatValue(float v) {
   char buf[32];
@@ -35,7 +30,8 @@ OverlayPainter::OverlayPainter() {
   io.IniFilename = nullptr;  // headless pictures must not depend on (or write) imgui.ini
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
-  ImGui::GetStyle().AntiAliasedLinesUseTex = false;  // as in the window: the atlas is sampled nearest
+  ImGui::GetStyle().AntiAliasedLinesUseTex =
+      false;  // as in the window: the atlas is sampled nearest
   ImGui_ImplOpenGL3_Init("#version 330 core");
   ImGui::SetCurrentContext(previous ? previous : context_);
 }
@@ -67,14 +63,8 @@ void OverlayPainter::beginFrame(int width, int height, int textScale) {
   }
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DisplayFramebufferScale = ImVec2(1.f, 1.f);
-  io.DeltaTime = 1.f / 60.f;  // fixed: the picture must not depend on wall-clock time
-  ImGui_ImplOpenGL3_NewFrame();  // builds the font atlas texture on the first frame
-  const auto atlas =
-      static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
-  if (atlas != nearestAtlas_) {
-    render::useNearestSampling(atlas);  // the window's panels sample it the same way
-    nearestAtlas_ = atlas;
-  }
+  io.DeltaTime = 1.f / 60.f;      // fixed: the picture must not depend on wall-clock time
+  newOpenGlFrame(nearestAtlas_);  // the window's panels sample the atlas the same way
   ImGui::NewFrame();
 }
 

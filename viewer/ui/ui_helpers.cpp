@@ -1,10 +1,25 @@
 // graspscope: viewer/ui/ui_helpers.cpp
 #include "viewer/ui/ui_helpers.h"
 
+#include <backends/imgui_impl_opengl3.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 
+#include "viewer/render/gl_context.h"
+
 namespace graspscope::ui {
+
+void newOpenGlFrame(unsigned& nearestAtlas) {
+  ImGui_ImplOpenGL3_NewFrame();
+  const auto atlas =
+      static_cast<unsigned>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+  if (atlas != nearestAtlas) {
+    render::useNearestSampling(atlas);
+    nearestAtlas = atlas;
+  }
+}
 
 void recordItem(ViewerModel& model, const char* name) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();

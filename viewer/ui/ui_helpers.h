@@ -31,6 +31,12 @@ void helpMarker(const char* text);
 /// The histogram of the coloured field, each bar in its colormap colour, with its range.
 void drawHistogram(const Histogram& histogram, const std::string& colormapName);
 
+/// ImGui_ImplOpenGL3_NewFrame (which builds the font atlas texture on the first frame), then
+/// the atlas sampled nearest: glyphs sit on whole pixels, and llvmpipe fills the panels faster.
+/// `nearestAtlas` remembers the texture already set (0: none; reset it when the atlas is rebuilt,
+/// as GL may hand out the old name again).
+void newOpenGlFrame(unsigned& nearestAtlas);
+
 /// "0.0123" with 4 significant digits.
 std::string formatNumber(double v);
 
