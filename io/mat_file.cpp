@@ -116,7 +116,13 @@ void checkLevel5Tags(const std::string& path) {
       }
     }
     if (type == 14)
-      for (std::size_t sub = pos + 8; sub + 8 <= end;) {
+      for (std::size_t sub = pos + 8; sub < end;) {
+        // matio reads a whole tag even where its variable ends inside it (a 23-byte variable
+        // cut its dimensions tag, whose byte count then asked for 8 GB: fuzz_mat).
+        if (end - sub < 8)
+          throw Error(path, "the variable at byte " + std::to_string(pos) +
+                                " ends inside the tag at byte " + std::to_string(sub) +
+                                ": the file is damaged");
         const std::uint32_t subType = u32(sub), subBytes = u32(sub + 4);
         if (subType >> 16) {
           sub += 8;

@@ -10,6 +10,7 @@
 #include "engine/gsnet/net/gsnet_model.h"
 #include "engine/gsnet/net/gsnet_training.h"
 #include "engine/gsnet/net/torch_pickle.h"
+#include "engine/gsnet/python_pickle.h"
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -21,16 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const graspscope::gsnet::GsnetFileError&) {
   } catch (const graspscope::gsnet::TorchSaveError&) {
   }
-  // Storages as readTorchSave hands them out: a 1-D tensor of numel elements (bounded here,
-  // where readTorchSave compares numel with the record's size).
-  const auto storage = [](const std::string& key, at::ScalarType dtype, std::int64_t numel) {
-    if (numel < 0 || numel > (1 << 16))
-      throw graspscope::gsnet::TorchSaveError("fuzz: storage " + key + " too large");
-    return at::zeros({numel}, at::TensorOptions().dtype(dtype));
-  };
   try {
     const std::vector<char> bytes(data, data + size);
-    (void)graspscope::gsnet::unpickle(bytes, "fuzz input", storage);
+    (void)graspscope::gsnet::unpickle(bytes, "fuzz input");
   } catch (const graspscope::gsnet::TorchSaveError&) {
   }
   return 0;

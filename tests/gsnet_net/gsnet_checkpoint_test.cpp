@@ -249,7 +249,7 @@ TEST(GsnetCheckpoint, UnpicklerReadsPythonOpcodes) {
       0x06, 0x4e, 0x58, 0x01, 0x00, 0x00, 0x00, 0x64, 0x71, 0x07, 0x88, 0x58, 0x01, 0x00, 0x00,
       0x00, 0x65, 0x71, 0x08, 0x8a, 0x06, 0x00, 0x00, 0x00, 0x00, 0x00, 0x01, 0x75, 0x2e};
   const std::string p(bytes.begin(), bytes.end());
-  const PyRef v = unpickle(std::vector<char>(p.begin(), p.end()), "test", nullptr);
+  const PyRef v = unpickle(std::vector<char>(p.begin(), p.end()), "test");
   ASSERT_EQ(v->kind, PyValue::Kind::Dict);
   ASSERT_EQ(v->entries.size(), 5u);
   EXPECT_EQ(v->find("a")->items.at(0)->integer, 1);
@@ -260,7 +260,7 @@ TEST(GsnetCheckpoint, UnpicklerReadsPythonOpcodes) {
   EXPECT_TRUE(v->find("d")->boolean);
   EXPECT_EQ(v->find("e")->integer, std::int64_t{1} << 40);
   const std::string cut = p.substr(0, 30);
-  EXPECT_THROW(unpickle(std::vector<char>(cut.begin(), cut.end()), "test", nullptr),
+  EXPECT_THROW(unpickle(std::vector<char>(cut.begin(), cut.end()), "test"),
                TorchSaveError);
 }
 

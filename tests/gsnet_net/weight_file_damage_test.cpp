@@ -21,7 +21,7 @@ namespace {
 
 std::string unpickleError(const std::string& pickle) {
   try {
-    (void)unpickle(std::vector<char>(pickle.begin(), pickle.end()), "cycle.pkl", nullptr);
+    (void)unpickle(std::vector<char>(pickle.begin(), pickle.end()), "cycle.pkl");
   } catch (const TorchSaveError& e) {
     return e.what();
   }
@@ -38,7 +38,7 @@ TEST(WeightFileDamage, ContainerThatHoldsItselfIsRefused) {
   EXPECT_NE(e.find("dict that holds itself"), std::string::npos) << e;
   // Sharing without a cycle stays legal: [x, x] with x = [].
   const std::string shared("\x80\x02](]q\x00h\x00" "e.", 11);
-  const PyRef v = unpickle(std::vector<char>(shared.begin(), shared.end()), "shared", nullptr);
+  const PyRef v = unpickle(std::vector<char>(shared.begin(), shared.end()), "shared");
   ASSERT_EQ(v->items.size(), 2u);
   EXPECT_EQ(v->items[0], v->items[1]);
 }

@@ -269,12 +269,13 @@ void loadReferenceState(GsnetNet& net, const StateDict& state, const std::string
 }
 
 ReferenceCheckpoint readReferenceCheckpoint(const std::string& path) {
-  PyRef root;
+  TorchSaveArchive archive;
   try {
-    root = readTorchSave(path);
+    archive = readTorchSave(path);
   } catch (const TorchSaveError& e) {
     throw GsnetFileError(std::string("gsnet: ") + e.what());
   }
+  const PyRef& root = archive.root;
   if (root->kind != PyValue::Kind::Dict)
     fail(path, "the checkpoint holds a " + root->typeName() + ", expected a dict");
   ReferenceCheckpoint out;
@@ -299,7 +300,7 @@ ReferenceCheckpoint readReferenceCheckpoint(const std::string& path) {
     if (k->kind != PyValue::Kind::String) fail(path, "model_state_dict has a non-string key");
     if (v->kind != PyValue::Kind::Tensor)
       fail(path, "model_state_dict['" + k->text + "'] is a " + v->typeName() + ", not a tensor");
-    out.state.emplace_back(k->text, v->tensor);
+    out.state.emplace_back(k->text, archive.tensor(*v));
   }
   if (const auto epoch = root->find("epoch"); epoch && epoch->kind == PyValue::Kind::Int)
     out.epoch = static_cast<int>(epoch->integer);

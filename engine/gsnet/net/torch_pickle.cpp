@@ -1,492 +1,63 @@
-// graspscope: engine/gsnet/net/torch_pickle.cpp — torch.save archives without Python.
-//
-// LibTorch's own torch::pickle_load stops at opcodes that Python's pickler emits for ordinary
-// checkpoints (APPEND for a one-element list, e.g. an optimizer's param_groups), so the pickle is
-// read here: a small stack machine over the opcodes of protocols 0–5 that torch.save produces.
-// The zip container is read with LibTorch's PyTorchStreamReader.
+// graspscope: engine/gsnet/net/torch_pickle.cpp — torch.save archives without Python: the zip
+// container through LibTorch's PyTorchStreamReader, the pickle through engine/gsnet/python_pickle.
 #include "engine/gsnet/net/torch_pickle.h"
 
 #include <ATen/ATen.h>
 #include <c10/util/Exception.h>
 #include <caffe2/serialize/inline_container.h>
 
-#include <algorithm>
 #include <array>
 #include <cstring>
 #include <fstream>
-#include <map>
-#include <unordered_map>
+#include <functional>
 #include <unordered_set>
 
 namespace graspscope::gsnet {
 namespace {
 
-PyRef make(PyValue::Kind kind) {
-  auto v = std::make_shared<PyValue>();
-  v->kind = kind;
-  return v;
+at::ScalarType scalarType(StorageType type) {
+  switch (type) {
+    case StorageType::Float:
+      return at::kFloat;
+    case StorageType::Double:
+      return at::kDouble;
+    case StorageType::Half:
+      return at::kHalf;
+    case StorageType::BFloat16:
+      return at::kBFloat16;
+    case StorageType::Long:
+      return at::kLong;
+    case StorageType::Int:
+      return at::kInt;
+    case StorageType::Short:
+      return at::kShort;
+    case StorageType::Char:
+      return at::kChar;
+    case StorageType::Byte:
+      return at::kByte;
+    case StorageType::Bool:
+      return at::kBool;
+  }
+  return at::kByte;
 }
 
-PyRef makeInt(std::int64_t i) {
-  PyRef v = make(PyValue::Kind::Int);
-  v->integer = i;
-  return v;
+// Every Tensor value under `root` (the unpickler refuses cycles; shared nodes are visited once).
+void forEachTensor(const PyValue& root, const std::function<void(const TensorRecord&)>& visit) {
+  std::vector<const PyValue*> todo{&root};
+  std::unordered_set<const PyValue*> seen;
+  while (!todo.empty()) {
+    const PyValue* v = todo.back();
+    todo.pop_back();
+    if (!seen.insert(v).second) continue;
+    if (v->kind == PyValue::Kind::Tensor) visit(v->tensorRecord);
+    for (const PyRef& item : v->items)
+      todo.push_back(item.get());
+    for (const auto& [key, value] : v->entries) {
+      todo.push_back(key.get());
+      todo.push_back(value.get());
+    }
+  }
 }
-
-PyRef makeString(std::string s) {
-  PyRef v = make(PyValue::Kind::String);
-  v->text = std::move(s);
-  return v;
-}
-
-// The dtype of a storage class named in a persistent id ("torch.FloatStorage").
-bool storageDtype(const std::string& name, at::ScalarType& dtype) {
-  static const std::map<std::string, at::ScalarType> kTypes = {
-      {"torch.FloatStorage", at::kFloat},  {"torch.DoubleStorage", at::kDouble},
-      {"torch.HalfStorage", at::kHalf},    {"torch.BFloat16Storage", at::kBFloat16},
-      {"torch.LongStorage", at::kLong},    {"torch.IntStorage", at::kInt},
-      {"torch.ShortStorage", at::kShort},  {"torch.CharStorage", at::kChar},
-      {"torch.ByteStorage", at::kByte},    {"torch.BoolStorage", at::kBool},
-      {"torch.UntypedStorage", at::kByte}, {"torch.storage.UntypedStorage", at::kByte}};
-  const auto it = kTypes.find(name);
-  if (it == kTypes.end()) return false;
-  dtype = it->second;
-  return true;
-}
-
-class Unpickler {
- public:
-  using StorageLoader = std::function<at::Tensor(const std::string&, at::ScalarType, std::int64_t)>;
-  Unpickler(const std::vector<char>& data, const std::string& source, const StorageLoader& load)
-      : data_(data), source_(source), load_(load) {}
-
-  PyRef run() {
-    while (true) {
-      const std::size_t at = pos_;
-      const auto op = static_cast<unsigned char>(byte());
-      if (op == '.') {  // STOP
-        if (stack_.size() != 1) fail(at, "STOP with " + std::to_string(stack_.size()) + " values");
-        return stack_.back();
-      }
-      step(op, at);
-    }
-  }
-
- private:
-  [[noreturn]] void fail(std::size_t at, const std::string& what) const {
-    throw TorchSaveError(source_ + ": bad pickle at byte " + std::to_string(at) + ": " + what);
-  }
-
-  char byte() {
-    if (pos_ >= data_.size())
-      throw TorchSaveError(source_ + ": the pickle ends early (truncated at byte " +
-                           std::to_string(pos_) + ")");
-    return data_[pos_++];
-  }
-  std::string bytes(std::uint64_t n) {
-    if (n > data_.size() - pos_)
-      throw TorchSaveError(source_ + ": the pickle ends early (truncated at byte " +
-                           std::to_string(data_.size()) + ")");
-    std::string s(data_.data() + pos_, static_cast<std::size_t>(n));
-    pos_ += static_cast<std::size_t>(n);
-    return s;
-  }
-  std::uint64_t unsignedLE(int n) {
-    const std::string b = bytes(static_cast<std::uint64_t>(n));
-    std::uint64_t v = 0;
-    for (int i = n - 1; i >= 0; --i)
-      v = (v << 8) | static_cast<unsigned char>(b[static_cast<std::size_t>(i)]);
-    return v;
-  }
-  // Two's complement little-endian integer of n bytes (LONG1 / LONG4).
-  std::int64_t signedLE(std::uint64_t n, std::size_t at) {
-    if (n == 0) return 0;
-    if (n > 8) fail(at, "integer wider than 64 bits");
-    std::uint64_t v = unsignedLE(static_cast<int>(n));
-    if (n < 8 && (v >> (8 * n - 1)) != 0) v |= ~std::uint64_t{0} << (8 * n);
-    return static_cast<std::int64_t>(v);
-  }
-  std::string line() {
-    std::string s;
-    for (char c = byte(); c != '\n'; c = byte())
-      s.push_back(c);
-    return s;
-  }
-
-  PyRef pop(std::size_t at) {
-    if (stack_.empty() || (!marks_.empty() && stack_.size() <= marks_.back()))
-      fail(at, "stack underflow");
-    PyRef v = stack_.back();
-    stack_.pop_back();
-    return v;
-  }
-  PyRef& top(std::size_t at) {
-    if (stack_.empty()) fail(at, "stack underflow");
-    return stack_.back();
-  }
-  // Values above the last MARK, which is removed.
-  std::vector<PyRef> popMark(std::size_t at) {
-    if (marks_.empty()) fail(at, "no MARK");
-    const std::size_t m = marks_.back();
-    marks_.pop_back();
-    std::vector<PyRef> items(stack_.begin() + static_cast<std::ptrdiff_t>(m), stack_.end());
-    stack_.resize(m);
-    return items;
-  }
-  PyRef tuple(std::vector<PyRef> items) {
-    PyRef t = make(PyValue::Kind::Tuple);
-    t->items = std::move(items);
-    return t;
-  }
-  // True when `target` is `from` or inside it. Values are shared_ptr nodes: a container put
-  // into itself (possible through the memo: BINGET of a list, then APPEND) would be a reference
-  // cycle that is never freed. torch.save never writes one, so it is refused as damage.
-  static bool reaches(const PyRef& from, const PyValue* target) {
-    std::vector<const PyValue*> todo{from.get()};
-    std::unordered_set<const PyValue*> seen;
-    while (!todo.empty()) {
-      const PyValue* v = todo.back();
-      todo.pop_back();
-      if (v == target) return true;
-      if (!seen.insert(v).second) continue;
-      for (const PyRef& item : v->items)
-        todo.push_back(item.get());
-      for (const auto& [key, value] : v->entries) {
-        todo.push_back(key.get());
-        todo.push_back(value.get());
-      }
-    }
-    return false;
-  }
-  void refuseCycle(const PyRef& container, const std::vector<PyRef>& items, std::size_t at) const {
-    for (const PyRef& item : items)
-      if (reaches(item, container.get()))
-        fail(at, "a " + container->typeName() + " that holds itself (not a torch.save checkpoint)");
-  }
-
-  void append(PyRef& list, std::vector<PyRef> items, std::size_t at) {
-    refuseCycle(list, items, at);
-    if (list->kind == PyValue::Kind::List) {
-      list->items.insert(list->items.end(), items.begin(), items.end());
-    } else if (list->kind != PyValue::Kind::Object) {  // objects' extend() is not modelled
-      fail(at, "APPEND to a " + list->typeName());
-    }
-  }
-  void setItems(PyRef& dict, std::vector<PyRef> kv, std::size_t at) {
-    if (kv.size() % 2 != 0) fail(at, "odd number of SETITEMS values");
-    if (dict->kind == PyValue::Kind::Object) return;  // a __setitem__ we do not model
-    if (dict->kind != PyValue::Kind::Dict) fail(at, "SETITEM on a " + dict->typeName());
-    refuseCycle(dict, kv, at);
-    for (std::size_t i = 0; i < kv.size(); i += 2)
-      dict->entries.emplace_back(kv[i], kv[i + 1]);
-  }
-  void memoPut(std::uint64_t index, std::size_t at) { memo_[index] = top(at); }
-  PyRef memoGet(std::uint64_t index, std::size_t at) {
-    const auto it = memo_.find(index);
-    if (it == memo_.end()) fail(at, "memo " + std::to_string(index) + " is unset");
-    return it->second;
-  }
-
-  static std::int64_t asInt(const PyRef& v, std::size_t at, const Unpickler& self) {
-    if (v->kind == PyValue::Kind::Int) return v->integer;
-    if (v->kind == PyValue::Kind::Bool) return v->boolean ? 1 : 0;
-    self.fail(at, "expected an int, got a " + v->typeName());
-  }
-  std::vector<std::int64_t> intTuple(const PyRef& v, std::size_t at) const {
-    if (v->kind != PyValue::Kind::Tuple && v->kind != PyValue::Kind::List)
-      fail(at, "expected a tuple of ints, got a " + v->typeName());
-    std::vector<std::int64_t> out;
-    for (const PyRef& i : v->items)
-      out.push_back(asInt(i, at, *this));
-    return out;
-  }
-
-  // torch._utils._rebuild_tensor_v2(storage, offset, size, stride, requires_grad, hooks, ...).
-  PyRef rebuildTensor(const PyRef& args, std::size_t at) {
-    if (args->kind != PyValue::Kind::Tuple || args->items.size() < 4)
-      fail(at, "tensor rebuild needs (storage, offset, size, stride)");
-    const PyRef& storage = args->items[0];
-    if (storage->kind != PyValue::Kind::Storage) fail(at, "tensor rebuild without a storage");
-    if (!load_) fail(at, "a tensor outside a torch.save archive");
-    const std::int64_t offset = asInt(args->items[1], at, *this);
-    const std::vector<std::int64_t> size = intTuple(args->items[2], at);
-    const std::vector<std::int64_t> stride = intTuple(args->items[3], at);
-    if (size.size() != stride.size()) fail(at, "tensor size and stride differ in length");
-    at::Tensor data = load_(storage->text, storage->tensor.scalar_type(), storage->integer);
-    __int128 last = offset;  // the furthest element the view reads (no overflow on bad data)
-    bool empty = false;
-    for (std::size_t d = 0; d < size.size(); ++d) {
-      if (size[d] < 0 || stride[d] < 0) fail(at, "negative tensor size or stride");
-      if (size[d] == 0) empty = true;
-      last += static_cast<__int128>(size[d] - 1) * stride[d];
-    }
-    if (offset < 0 || (!empty && last >= data.numel()))
-      fail(at, "tensor view outside its storage '" + storage->text + "'");
-    PyRef t = make(PyValue::Kind::Tensor);
-    t->tensor = empty ? at::empty(size, data.options()) : data.as_strided(size, stride, offset);
-    return t;
-  }
-
-  PyRef reduce(const PyRef& callable, const PyRef& args, std::size_t at) {
-    const std::string name = callable->kind == PyValue::Kind::Global ? callable->text : "";
-    if (name == "collections.OrderedDict" || name == "builtins.dict") {
-      PyRef d = make(PyValue::Kind::Dict);
-      // OrderedDict([(k, v), ...]) when pickled with its items as an argument.
-      if (args->kind == PyValue::Kind::Tuple && !args->items.empty())
-        for (const PyRef& kv : args->items[0]->items)
-          if (kv->items.size() == 2) d->entries.emplace_back(kv->items[0], kv->items[1]);
-      return d;
-    }
-    if (name == "torch._utils._rebuild_tensor_v2" || name == "torch._utils._rebuild_tensor")
-      return rebuildTensor(args, at);
-    // LibTorch's own pickler (torch::pickle_save) tags containers with their static types and
-    // writes typed lists through builders; Python's torch.load unwraps both.
-    if (name == "torch.jit._pickle.restore_type_tag") {
-      if (args->kind != PyValue::Kind::Tuple || args->items.empty())
-        fail(at, "restore_type_tag without a value");
-      return args->items[0];
-    }
-    if (name.rfind("torch.jit._pickle.build_", 0) == 0 && args->kind == PyValue::Kind::Tuple &&
-        args->items.size() == 1 && args->items[0]->kind == PyValue::Kind::List)
-      return args->items[0];
-    if (name == "torch._utils._rebuild_parameter" ||
-        name == "torch._utils._rebuild_parameter_with_state") {
-      if (args->kind != PyValue::Kind::Tuple || args->items.empty() ||
-          args->items[0]->kind != PyValue::Kind::Tensor)
-        fail(at, "parameter rebuild without a tensor");
-      return args->items[0];
-    }
-    PyRef o = make(PyValue::Kind::Object);
-    o->text = name.empty() ? callable->typeName() : name;
-    o->items = args->items;
-    return o;
-  }
-
-  PyRef persistentLoad(const PyRef& pid, std::size_t at) {
-    // torch.save: ('storage', storage class, key, location, numel).
-    if (pid->kind != PyValue::Kind::Tuple || pid->items.size() < 5 ||
-        pid->items[0]->kind != PyValue::Kind::String || pid->items[0]->text != "storage")
-      fail(at, "unknown persistent id (not a torch storage)");
-    const PyRef& cls = pid->items[1];
-    at::ScalarType dtype = at::kFloat;
-    if (cls->kind != PyValue::Kind::Global || !storageDtype(cls->text, dtype))
-      fail(at, "unsupported storage type " +
-                   (cls->kind == PyValue::Kind::Global ? cls->text : cls->typeName()));
-    if (pid->items[2]->kind != PyValue::Kind::String) fail(at, "storage key is no string");
-    PyRef s = make(PyValue::Kind::Storage);
-    s->text = pid->items[2]->text;
-    s->integer = asInt(pid->items[4], at, *this);
-    s->tensor = at::empty({0}, at::TensorOptions().dtype(dtype));  // carries the dtype
-    s->items = pid->items;
-    return s;
-  }
-
-  void step(unsigned char op, std::size_t at) {
-    using K = PyValue::Kind;
-    switch (op) {
-      case 0x80:  // PROTO
-        if (static_cast<unsigned char>(byte()) > 5) fail(at, "pickle protocol above 5");
-        break;
-      case 0x95:  // FRAME
-        unsignedLE(8);
-        break;
-      case '(':  // MARK
-        marks_.push_back(stack_.size());
-        break;
-      case '}':  // EMPTY_DICT
-        stack_.push_back(make(K::Dict));
-        break;
-      case ']':   // EMPTY_LIST
-      case 0x8f:  // EMPTY_SET
-        stack_.push_back(make(K::List));
-        break;
-      case ')':  // EMPTY_TUPLE
-        stack_.push_back(make(K::Tuple));
-        break;
-      case 't':  // TUPLE
-        stack_.push_back(tuple(popMark(at)));
-        break;
-      case 0x85:    // TUPLE1
-      case 0x86:    // TUPLE2
-      case 0x87: {  // TUPLE3
-        const std::size_t n = op - 0x84u;
-        std::vector<PyRef> items(n);
-        for (std::size_t i = n; i-- > 0;)
-          items[i] = pop(at);
-        stack_.push_back(tuple(std::move(items)));
-        break;
-      }
-      case 'l': {  // LIST
-        PyRef l = make(K::List);
-        l->items = popMark(at);
-        stack_.push_back(l);
-        break;
-      }
-      case 0x91: {  // FROZENSET
-        PyRef l = make(K::List);
-        l->items = popMark(at);
-        stack_.push_back(l);
-        break;
-      }
-      case 'd': {  // DICT
-        PyRef d = make(K::Dict);
-        setItems(d, popMark(at), at);
-        stack_.push_back(d);
-        break;
-      }
-      case 'a': {  // APPEND
-        PyRef v = pop(at);
-        append(top(at), {v}, at);
-        break;
-      }
-      case 'e':     // APPENDS
-      case 0x90: {  // ADDITEMS
-        std::vector<PyRef> items = popMark(at);
-        append(top(at), std::move(items), at);
-        break;
-      }
-      case 's': {  // SETITEM
-        PyRef v = pop(at);
-        PyRef k = pop(at);
-        setItems(top(at), {k, v}, at);
-        break;
-      }
-      case 'u': {  // SETITEMS
-        std::vector<PyRef> kv = popMark(at);
-        setItems(top(at), std::move(kv), at);
-        break;
-      }
-      case 'J':  // BININT
-        stack_.push_back(makeInt(static_cast<std::int32_t>(unsignedLE(4))));
-        break;
-      case 'K':  // BININT1
-        stack_.push_back(makeInt(static_cast<std::int64_t>(unsignedLE(1))));
-        break;
-      case 'M':  // BININT2
-        stack_.push_back(makeInt(static_cast<std::int64_t>(unsignedLE(2))));
-        break;
-      case 0x8a:  // LONG1
-        stack_.push_back(makeInt(signedLE(unsignedLE(1), at)));
-        break;
-      case 0x8b:  // LONG4
-        stack_.push_back(makeInt(signedLE(unsignedLE(4), at)));
-        break;
-      case 'G': {  // BINFLOAT, big-endian
-        const std::string b = bytes(8);
-        std::uint64_t bits = 0;
-        for (char c : b)
-          bits = (bits << 8) | static_cast<unsigned char>(c);
-        PyRef f = make(K::Float);
-        std::memcpy(&f->real, &bits, sizeof bits);
-        stack_.push_back(f);
-        break;
-      }
-      case 'N':  // NONE
-        stack_.push_back(make(K::None));
-        break;
-      case 0x88:    // NEWTRUE
-      case 0x89: {  // NEWFALSE
-        PyRef b = make(K::Bool);
-        b->boolean = op == 0x88;
-        stack_.push_back(b);
-        break;
-      }
-      case 'X':  // BINUNICODE
-      case 'B':  // BINBYTES
-      case 'T':  // BINSTRING
-        stack_.push_back(makeString(bytes(unsignedLE(4))));
-        break;
-      case 0x8c:  // SHORT_BINUNICODE
-      case 'C':   // SHORT_BINBYTES
-      case 'U':   // SHORT_BINSTRING
-        stack_.push_back(makeString(bytes(unsignedLE(1))));
-        break;
-      case 0x8d:  // BINUNICODE8
-      case 0x8e:  // BINBYTES8
-        stack_.push_back(makeString(bytes(unsignedLE(8))));
-        break;
-      case 'q':  // BINPUT
-        memoPut(unsignedLE(1), at);
-        break;
-      case 'r':  // LONG_BINPUT
-        memoPut(unsignedLE(4), at);
-        break;
-      case 0x94:  // MEMOIZE
-        memoPut(memo_.size(), at);
-        break;
-      case 'h':  // BINGET
-        stack_.push_back(memoGet(unsignedLE(1), at));
-        break;
-      case 'j':  // LONG_BINGET
-        stack_.push_back(memoGet(unsignedLE(4), at));
-        break;
-      case 'c': {  // GLOBAL
-        PyRef g = make(K::Global);
-        const std::string module = line();
-        g->text = module + "." + line();
-        stack_.push_back(g);
-        break;
-      }
-      case 0x93: {  // STACK_GLOBAL
-        PyRef name = pop(at);
-        PyRef module = pop(at);
-        if (name->kind != K::String || module->kind != K::String)
-          fail(at, "STACK_GLOBAL needs two strings");
-        PyRef g = make(K::Global);
-        g->text = module->text + "." + name->text;
-        stack_.push_back(g);
-        break;
-      }
-      case 'R': {  // REDUCE
-        PyRef args = pop(at);
-        PyRef callable = pop(at);
-        stack_.push_back(reduce(callable, args, at));
-        break;
-      }
-      case 0x81: {  // NEWOBJ
-        PyRef args = pop(at);
-        PyRef cls = pop(at);
-        stack_.push_back(reduce(cls, args, at));
-        break;
-      }
-      case 'b':  // BUILD: object state (an OrderedDict's _metadata, ...) is not needed
-        pop(at);
-        top(at);
-        break;
-      case 'Q': {  // BINPERSID
-        PyRef pid = pop(at);
-        stack_.push_back(persistentLoad(pid, at));
-        break;
-      }
-      case '0':  // POP
-        if (!marks_.empty() && marks_.back() == stack_.size()) {
-          marks_.pop_back();
-        } else {
-          pop(at);
-        }
-        break;
-      case '1':  // POP_MARK
-        popMark(at);
-        break;
-      case '2':  // DUP
-        stack_.push_back(top(at));
-        break;
-      default: {
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "0x%02x", op);
-        fail(at, std::string("unsupported pickle opcode ") + hex);
-      }
-    }
-  }
-
-  const std::vector<char>& data_;
-  const std::string& source_;
-  const StorageLoader& load_;
-  std::size_t pos_ = 0;
-  std::vector<PyRef> stack_;
-  std::vector<std::size_t> marks_;
-  std::unordered_map<std::uint64_t, PyRef> memo_;
-};
 
 // c10::Error's message without its C++ backtrace, first line only.
 std::string shortReason(const c10::Error& e) {
@@ -519,48 +90,6 @@ std::vector<char> readRecord(caffe2::serialize::PyTorchStreamReader& zip, const 
 
 }  // namespace
 
-std::shared_ptr<const PyValue> PyValue::find(const std::string& key) const {
-  for (const auto& [k, v] : entries)
-    if (k->kind == Kind::String && k->text == key) return v;
-  return nullptr;
-}
-
-std::string PyValue::typeName() const {
-  switch (kind) {
-    case Kind::None:
-      return "None";
-    case Kind::Bool:
-      return "bool";
-    case Kind::Int:
-      return "int";
-    case Kind::Float:
-      return "float";
-    case Kind::String:
-      return "str";
-    case Kind::Tuple:
-      return "tuple";
-    case Kind::List:
-      return "list";
-    case Kind::Dict:
-      return "dict";
-    case Kind::Global:
-      return "global " + text;
-    case Kind::Storage:
-      return "storage";
-    case Kind::Tensor:
-      return "tensor";
-    case Kind::Object:
-      return "object " + text;
-  }
-  return "value";
-}
-
-PyRef unpickle(const std::vector<char>& data, const std::string& source,
-               const std::function<at::Tensor(const std::string& key, at::ScalarType dtype,
-                                              std::int64_t numel)>& loadStorage) {
-  return Unpickler(data, source, loadStorage).run();
-}
-
 WeightFileKind weightFileKind(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TorchSaveError(path + ": cannot open the file");
@@ -578,7 +107,7 @@ WeightFileKind weightFileKind(const std::string& path) {
   return WeightFileKind::Unknown;
 }
 
-PyRef readTorchSave(const std::string& path) {
+TorchSaveArchive readTorchSave(const std::string& path) {
   switch (weightFileKind(path)) {
     case WeightFileKind::TorchSave:
       break;
@@ -597,18 +126,18 @@ PyRef readTorchSave(const std::string& path) {
     if (std::string(order.begin(), order.end()).rfind("little", 0) != 0)
       throw TorchSaveError(path + ": saved on a big-endian machine, not supported");
   }
-  const std::vector<char> pickle = readRecord(*zip, "data.pkl", path);
-  std::map<std::string, at::Tensor> storages;  // tensors may share one storage
-  const auto load = [&](const std::string& key, at::ScalarType dtype,
-                        std::int64_t numel) -> at::Tensor {
-    const auto it = storages.find(key);
-    if (it != storages.end()) return it->second;
-    const std::string name = "data/" + key;
+  TorchSaveArchive archive;
+  archive.root = unpickle(readRecord(*zip, "data.pkl", path), path);
+  const auto load = [&](const TensorRecord& r) {
+    if (archive.storages.count(r.storage) != 0) return;
+    const std::string name = "data/" + r.storage;
     if (!zip->hasRecord(name)) throw TorchSaveError(path + ": the archive has no " + name);
     const std::vector<char> raw = readRecord(*zip, name, path);
     // Compared by division first: numel comes from the pickle, and numel × element size can
     // wrap around to the record's size (then at::empty would be asked for exabytes).
-    const std::size_t element = c10::elementSize(dtype);
+    const std::int64_t numel = r.storageNumel;
+    const at::ScalarType dtype = scalarType(r.type);
+    const std::size_t element = elementSize(r.type);
     const bool fits = numel >= 0 && static_cast<std::uint64_t>(numel) <= raw.size() / element;
     const std::size_t want = fits ? static_cast<std::size_t>(numel) * element : 0;
     if (!fits || raw.size() != want)
@@ -617,9 +146,19 @@ PyRef readTorchSave(const std::string& path) {
                            std::to_string(element) + " bytes");
     at::Tensor t = at::empty({numel}, at::TensorOptions().dtype(dtype));
     if (want > 0) std::memcpy(t.data_ptr(), raw.data(), want);
-    return storages[key] = t;
+    archive.storages[r.storage] = t;
   };
-  return unpickle(pickle, path, load);
+  forEachTensor(*archive.root, load);
+  return archive;
+}
+
+at::Tensor TorchSaveArchive::tensor(const PyValue& value) const {
+  const TensorRecord& r = value.tensorRecord;
+  const auto it = storages.find(r.storage);
+  if (value.kind != PyValue::Kind::Tensor || it == storages.end())
+    throw TorchSaveError("torch.save archive: a " + value.typeName() + " is not a loaded tensor");
+  if (r.empty) return at::empty(r.size, it->second.options());
+  return it->second.as_strided(r.size, r.stride, r.offset);
 }
 
 }  // namespace graspscope::gsnet

@@ -1,71 +1,30 @@
 // graspscope: engine/gsnet/net/torch_pickle.h — reading a Python `torch.save` archive without
-// Python: the zip container (torch ≥ 1.6) and the pickle of the saved object, as far as
-// checkpoints need it (dicts, OrderedDicts, lists, tuples, scalars, strings and tensors).
+// Python: the zip container (torch ≥ 1.6, through LibTorch's reader) and its pickle
+// (engine/gsnet/python_pickle), with every tensor's storage loaded.
 #pragma once
 
 #include <ATen/core/Tensor.h>
 
-#include <cstdint>
-#include <functional>
-#include <memory>
-#include <stdexcept>
+#include <map>
 #include <string>
-#include <utility>
-#include <vector>
+
+#include "engine/gsnet/python_pickle.h"
 
 namespace graspscope::gsnet {
 
-/// A torch.save file that cannot be read; what() names the file and the problem.
-class TorchSaveError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
+/// A torch.save archive read into memory: the unpickled object and the storages its tensors
+/// view, each checked against its record's size.
+struct TorchSaveArchive {
+  PyRef root;
+  std::map<std::string, at::Tensor> storages;  ///< by key; tensors may share one storage
+  /// The tensor of a Tensor value of `root` (a view of its storage, or an empty tensor).
+  at::Tensor tensor(const PyValue& value) const;
 };
-
-/// One unpickled Python value. Containers hold shared nodes because a pickle's memo shares
-/// them (a list memoised before its APPENDs is the same list afterwards).
-struct PyValue {
-  enum class Kind {
-    None,
-    Bool,
-    Int,
-    Float,
-    String,  ///< str or bytes
-    Tuple,
-    List,     ///< list, set and frozenset
-    Dict,     ///< dict and collections.OrderedDict (insertion order kept)
-    Global,   ///< a class or function reference: text = "module.name"
-    Storage,  ///< a persistent storage reference (BINPERSID), resolved by tensor rebuilds
-    Tensor,
-    Object,  ///< anything else built by REDUCE / NEWOBJ: text = the callable's name
-  };
-  Kind kind = Kind::None;
-  bool boolean = false;
-  std::int64_t integer = 0;
-  double real = 0;
-  std::string text;
-  std::vector<std::shared_ptr<PyValue>> items;  ///< Tuple, List; Storage: the id tuple's items
-  std::vector<std::pair<std::shared_ptr<PyValue>, std::shared_ptr<PyValue>>> entries;  ///< Dict
-  at::Tensor tensor;
-
-  /// The dict entry whose key is the string `key`, or null.
-  std::shared_ptr<const PyValue> find(const std::string& key) const;
-  /// "dict", "tensor", "int", ...: for messages.
-  std::string typeName() const;
-};
-using PyRef = std::shared_ptr<PyValue>;
-
-/// Unpickles `data` (pickle protocols 0–5 as far as torch.save uses them). Tensors are rebuilt
-/// through `loadStorage(key, dtype, numel)`, which returns the storage as a 1-D tensor; pass
-/// nullptr to leave storages unresolved (rebuilt tensors are then an error). `source` names
-/// the data in messages. Throws TorchSaveError on a malformed or truncated pickle.
-PyRef unpickle(const std::vector<char>& data, const std::string& source,
-               const std::function<at::Tensor(const std::string& key, at::ScalarType dtype,
-                                              std::int64_t numel)>& loadStorage);
 
 /// Reads a torch.save zip archive (torch ≥ 1.6, the default since then): unpickles data.pkl
 /// and loads every tensor's storage from data/<key>. Throws TorchSaveError naming `path` when
 /// the file is missing, truncated, the legacy pre-1.6 format, or not a torch.save archive.
-PyRef readTorchSave(const std::string& path);
+TorchSaveArchive readTorchSave(const std::string& path);
 
 /// What kind of weight file `path` is, from its first bytes and zip records.
 enum class WeightFileKind {
