@@ -73,8 +73,9 @@ void checkLevel5Tags(const std::string& path) {
   const bool little = b.size() >= 128 && b[126] == 'I' && b[127] == 'M';
   const bool big = b.size() >= 128 && b[126] == 'M' && b[127] == 'I';
   if (!little && !big)
-    throw Error(path, "is not a readable MATLAB .mat file (no MATLAB 5 header; level-4 files "
-                      "are not read)");
+    throw Error(path,
+                "is not a readable MATLAB .mat file (no MATLAB 5 header; level-4 files "
+                "are not read)");
   const auto u32 = [&](std::size_t at) {
     std::uint32_t v = 0;
     for (int i = 0; i < 4; ++i)
@@ -84,7 +85,8 @@ void checkLevel5Tags(const std::string& path) {
   if ((little ? b[124] | (b[125] << 8) : (b[124] << 8) | b[125]) != 0x0100) return;  // v7.3: HDF5
   const auto damaged = [&](std::size_t at, std::uint32_t bytes) {
     throw Error(path, "a data element at byte " + std::to_string(at) + " declares " +
-                          std::to_string(bytes) + " bytes, more than it or the file holds: the "
+                          std::to_string(bytes) +
+                          " bytes, more than it or the file holds: the "
                           "file is damaged");
   };
   for (std::size_t pos = 128; pos + 8 <= b.size();) {
@@ -100,17 +102,19 @@ void checkLevel5Tags(const std::string& path) {
     if (type == 14 && bytes >= 16 && (u32(pos + 8) != 6 || u32(pos + 12) != 8))
       throw Error(path, "the variable at byte " + std::to_string(pos) +
                             " has damaged array flags: the file is damaged");
-    // A cell or struct array: matio allocates a pointer per element from the dimensions alone
-    // (a 776-byte file asked for 363 GB: fuzz_mat), but every element is a nested variable of
-    // at least one 8-byte tag inside this one.
+    // A cell, struct, object or function-handle array: matio allocates a pointer per element
+    // from the dimensions alone (a 776-byte cell array asked for 363 GB, a function handle
+    // 18 PB: fuzz_mat), but every element is a nested variable of at least one 8-byte tag
+    // inside this one.
     const std::uint32_t arrayClass = bytes >= 16 ? u32(pos + 16) & 0xff : 0;
-    if (type == 14 && (arrayClass == 1 || arrayClass == 2) && bytes >= 32 && u32(pos + 24) == 5) {
+    const bool nested = arrayClass == 1 || arrayClass == 2 || arrayClass == 3 || arrayClass == 16;
+    if (type == 14 && nested && bytes >= 32 && u32(pos + 24) == 5) {
       const std::uint32_t dimBytes = u32(pos + 28);
       std::uint64_t elements = 1;
       for (std::size_t d = 0; d + 4 <= dimBytes && pos + 32 + d + 4 <= end; d += 4) {
         elements *= u32(pos + 32 + d);
         if (elements > bytes / 8)
-          throw Error(path, "the cell or struct array at byte " + std::to_string(pos) +
+          throw Error(path, "the cell, struct or function array at byte " + std::to_string(pos) +
                                 " declares more elements than its " + std::to_string(bytes) +
                                 " bytes can hold: the file is damaged");
       }
