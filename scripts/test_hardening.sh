@@ -8,10 +8,11 @@
 #   scripts/test_hardening.sh [SECONDS]      SECONDS=0 skips the fuzzers
 #   GRASPSCOPE_HARDENING=all scripts/test_hardening.sh    every engine and app suite (local)
 #
-# CI runs the engine and io suites only (graspscope_engine_tests: io readers, fuzz regressions,
-# renderer on the mock backend; interaction; annotation): the fallback, because the whole
-# instrumented tree (CLI, viewer, app tier, synthetic-dataset suites) does not fit CI's 60
-# minutes on two cores (docs/benchmarks.md, "Hardening"). `all` builds and runs everything.
+# .ci/run runs it after scripts/test.sh with the default: the engine and io suites only
+# (graspscope_engine_tests: io readers, fuzz regressions, renderer on the mock backend;
+# interaction; annotation), the fallback, because the whole instrumented tree (CLI,
+# viewer, app tier, synthetic-dataset suites) does not fit CI's 60 minutes on two cores
+# (docs/benchmarks.md, "Hardening"). `all` builds and runs everything.
 #
 # Not instrumented here (they run in the plain build of scripts/test.sh): the render tier (Mesa's
 # llvmpipe), the LibTorch network suite, the Python module and the Slurm cluster test.
