@@ -2,6 +2,7 @@
 #include "io/cloud_headers.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <map>
 #include <sstream>
@@ -67,8 +68,7 @@ void validatePcdFile(const std::string& path) {
     auto w = words(line);
     // PCDReader::read dereferences null on a header line of blanks only (found by fuzzing); an
     // empty line it skips.
-    if (w.empty())
-      throw Error(path, "is not a PCD file (a header line holds only blanks)");
+    if (w.empty()) throw Error(path, "is not a PCD file (a header line holds only blanks)");
     const std::string key = w[0];
     w.erase(w.begin());
     if (key == "DATA") {
@@ -119,6 +119,16 @@ void validatePcdFile(const std::string& path) {
   if (points > kMaxPoints)
     throw Error(path, "PCD POINTS " + std::to_string(points) + " is more than 2^32");
   const std::size_t remaining = bytes.size() - std::min(dataStart, bytes.size());
+  // ASCII data are numbers ("nan" and "inf" included) between blanks. PCL's reader mishandles
+  // NUL and other bytes there (an allocation of 10^14 bytes inside PCDReader::read, found by
+  // tests/fuzz/pcd_fuzz), so nothing else reaches it.
+  if (dataKind == "ascii")
+    for (std::size_t i = dataStart; i < bytes.size(); ++i) {
+      const unsigned char c = bytes[i];
+      if (c == 0 || (!std::isdigit(c) && !std::strchr("+-.eEnNaAiIfF \t\r\n", c)))
+        throw Error(path, "PCD ASCII data hold the byte 0x" + hexByte(c) + " at byte " +
+                              std::to_string(i) + ", which is not part of a number");
+    }
   // Every ASCII value takes at least two bytes (a digit and a separator).
   if (dataKind == "ascii" && points > 0 && remaining / 2 / points < values)
     throw Error(path, "PCD ASCII data is truncated: " + std::to_string(points) + " points of " +
@@ -148,6 +158,14 @@ void validatePlyFile(const std::string& path) {
   if (head.rfind("ply", 0) != 0 || endHeader == std::string::npos)
     throw Error(path, "is not a PLY file");
   const std::size_t dataStart = head.find('\n', endHeader) + 1;
+  // A PLY header is ASCII text. Open3D's reader leaks its buffers when it stops on other bytes
+  // (form feeds in an element name, found by tests/fuzz/ply_fuzz), so they are refused here.
+  for (std::size_t i = 0; i < endHeader; ++i) {
+    const auto c = static_cast<unsigned char>(head[i]);
+    if ((c < 0x20 || c > 0x7e) && c != '\t' && c != '\r' && c != '\n')
+      throw Error(path, "is not a PLY file (its header holds the byte 0x" + hexByte(c) +
+                            " at byte " + std::to_string(i) + ")");
+  }
   std::istringstream lines(head.substr(0, endHeader));
   std::string line, format, current;
   std::size_t vertices = 0, vertexStep = 0, elementsBeforeVertex = 0;

@@ -63,6 +63,8 @@ const std::map<std::string, Reader>& readers() {
                  const std::string& path) { (void)io::readSdf(path); }},
       {"pcd", [](const std::string&, const std::string&,
                  const std::string& path) { (void)io::readPcd(path); }},
+      {"ply", [](const std::string&, const std::string&,
+                 const std::string& path) { (void)io::readPly(path); }},
       {"mat",  // meta.mat as a frame reads it, then its variables one by one
        [](const std::string&, const std::string&, const std::string& path) {
          try {
