@@ -106,6 +106,11 @@ void validatePcdFile(const std::string& path) {
         (type != "F" && type != "I" && type != "U") ||
         (size != 1 && size != 2 && size != 4 && size != 8))
       throw Error(path, "PCD field '" + header["FIELDS"][i] + "' has a bad SIZE/TYPE/COUNT");
+    // PCL has no 1- or 2-byte floats: it reads such a field as 4 bytes (past the point's end
+    // on the last point, found by tests/fuzz/pcd_fuzz).
+    if (type == "F" && size != 4 && size != 8)
+      throw Error(path, "PCD field '" + header["FIELDS"][i] + "' is a float of SIZE " +
+                            header["SIZE"][i] + "; floats have SIZE 4 or 8");
     if (count == 0 || count > kMaxCount)
       throw Error(path, "PCD field '" + header["FIELDS"][i] + "' has COUNT " + header["COUNT"][i] +
                             ", outside 1.." + std::to_string(kMaxCount));
@@ -154,7 +159,17 @@ void validatePlyFile(const std::string& path) {
   const auto bytes = readFileBytes(path);
   const std::string head(
       bytes.begin(), bytes.begin() + static_cast<long>(std::min<std::size_t>(bytes.size(), 65536)));
-  const auto endHeader = head.find("end_header");
+  // end_header on a line of its own ("property end_header" is a damaged property line, which
+  // crashed Open3D's reader: tests/fuzz/ply_fuzz).
+  std::size_t endHeader = std::string::npos;
+  for (std::size_t at = head.find("\nend_header"); at != std::string::npos;
+       at = head.find("\nend_header", at + 1)) {
+    const std::size_t after = at + 11;
+    if (after == head.size() || head[after] == '\n' || head[after] == '\r') {
+      endHeader = at + 1;
+      break;
+    }
+  }
   if (head.rfind("ply", 0) != 0 || endHeader == std::string::npos)
     throw Error(path, "is not a PLY file");
   const std::size_t dataStart = head.find('\n', endHeader) + 1;
@@ -173,6 +188,15 @@ void validatePlyFile(const std::string& path) {
   while (std::getline(lines, line)) {
     const auto w = words(line);
     if (w.empty()) continue;
+    // The header grammar, strictly: Open3D's reader misbehaves on lines it does not expect.
+    const bool known = w[0] == "ply" || w[0] == "format" || w[0] == "comment" ||
+                       w[0] == "obj_info" || w[0] == "element" || w[0] == "property";
+    const bool property = w[0] == "property" &&
+                          (w.size() == 3 ? plyTypeSize(w[1]) != 0
+                                         : w.size() == 5 && w[1] == "list" &&
+                                               plyTypeSize(w[2]) != 0 && plyTypeSize(w[3]) != 0);
+    if (!known || (w[0] == "element" && w.size() != 3) || (w[0] == "property" && !property))
+      throw Error(path, "is not a PLY file (bad header line '" + line.substr(0, 60) + "')");
     if (w[0] == "format" && w.size() >= 2) format = w[1];
     if (w[0] == "element" && w.size() >= 3) {
       current = w[1];

@@ -102,6 +102,18 @@ void checkLevel5Tags(const std::string& path) {
     if (type == 14 && bytes >= 16 && (u32(pos + 8) != 6 || u32(pos + 12) != 8))
       throw Error(path, "the variable at byte " + std::to_string(pos) +
                             " has damaged array flags: the file is damaged");
+    // Then its dimensions (miINT32) and its name (miINT8, or a small element of it), as MATLAB,
+    // scipy and matio write them: matio reads whatever follows the dimensions as the name tag,
+    // so a damaged dimensions type made it take a dimension for a 1.6 GB name (fuzz_mat).
+    if (type == 14 && bytes >= 24) {
+      const std::uint32_t dimBytes = u32(pos + 28);
+      const std::size_t name = pos + 32 + ((std::size_t{dimBytes} + 7) & ~std::size_t{7});
+      const std::uint32_t nameType = name + 8 <= end ? u32(name) : 0;
+      if (u32(pos + 24) != 5 || dimBytes < 8 || dimBytes > bytes ||
+          (name + 8 <= end && (nameType >> 16 ? (nameType & 0xffff) != 1 : nameType != 1)))
+        throw Error(path, "the variable at byte " + std::to_string(pos) +
+                              " has damaged dimensions or name tags: the file is damaged");
+    }
     // A cell, struct, object or function-handle array: matio allocates a pointer per element
     // from the dimensions alone (a 776-byte cell array asked for 363 GB, a function handle
     // 18 PB: fuzz_mat), but every element is a nested variable of at least one 8-byte tag

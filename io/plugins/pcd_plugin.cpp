@@ -58,6 +58,21 @@ double readScalar(const std::uint8_t* p, std::uint8_t datatype) {
   }
 }
 
+std::size_t scalarBytes(std::uint8_t datatype) {
+  switch (datatype) {
+    case pcl::PCLPointField::INT8:
+    case pcl::PCLPointField::UINT8:
+      return 1;
+    case pcl::PCLPointField::INT16:
+    case pcl::PCLPointField::UINT16:
+      return 2;
+    case pcl::PCLPointField::FLOAT64:
+      return 8;
+    default:
+      return 4;
+  }
+}
+
 }  // namespace
 
 PointCloud readPcdWithPcl(const std::string& path) {
@@ -79,6 +94,14 @@ PointCloud readPcdWithPcl(const std::string& path) {
     if (f.name == "rgb" || f.name == "rgba") frgb = &f;
   }
   if (!fx || !fy || !fz) throw Error(path, "PCD file has no x, y, z fields");
+  // Every value read lies inside its point (the header check refuses what PCL would misread;
+  // this is the last line before memcpy).
+  for (const auto& f : blob.fields) {
+    const std::size_t bytes = f.name == "rgb" || f.name == "rgba" ? 4 : scalarBytes(f.datatype);
+    if (std::size_t{f.offset} + bytes > blob.point_step)
+      throw Error(path, "PCD field '" + f.name + "' does not fit in a point of " +
+                            std::to_string(blob.point_step) + " bytes");
+  }
 
   PointCloud cloud;
   cloud.positions.resize(n);
