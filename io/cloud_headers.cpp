@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstring>
 #include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -173,16 +174,22 @@ void validatePlyFile(const std::string& path) {
   if (head.rfind("ply", 0) != 0 || endHeader == std::string::npos)
     throw Error(path, "is not a PLY file");
   const std::size_t dataStart = head.find('\n', endHeader) + 1;
-  // A PLY header is ASCII text. Open3D's reader leaks its buffers when it stops on other bytes
-  // (form feeds in an element name, found by tests/fuzz/ply_fuzz), so they are refused here.
+  // A PLY header is ASCII text (UTF-8 allowed in comments). Open3D's reader leaks its buffers
+  // when it stops on other bytes (form feeds in an element name, found by tests/fuzz/ply_fuzz),
+  // so they are refused here.
+  bool comment = false, lineStart = true;
   for (std::size_t i = 0; i < endHeader; ++i) {
     const auto c = static_cast<unsigned char>(head[i]);
-    if ((c < 0x20 || c > 0x7e) && c != '\t' && c != '\r' && c != '\n')
+    if (lineStart)
+      comment = head.compare(i, 8, "comment ") == 0 || head.compare(i, 9, "obj_info ") == 0;
+    lineStart = c == '\n';
+    if ((c < 0x20 && c != '\t' && c != '\r' && c != '\n') || c == 0x7f || (c > 0x7f && !comment))
       throw Error(path, "is not a PLY file (its header holds the byte 0x" + hexByte(c) +
                             " at byte " + std::to_string(i) + ")");
   }
   std::istringstream lines(head.substr(0, endHeader));
   std::string line, format, current;
+  std::set<std::string> propertyNames;  // of the current element
   std::size_t vertices = 0, vertexStep = 0, elementsBeforeVertex = 0;
   bool hasX = false, hasY = false, hasZ = false, vertexHasList = false, seenVertex = false;
   while (std::getline(lines, line)) {
@@ -198,7 +205,12 @@ void validatePlyFile(const std::string& path) {
     if (!known || (w[0] == "element" && w.size() != 3) || (w[0] == "property" && !property))
       throw Error(path, "is not a PLY file (bad header line '" + line.substr(0, 60) + "')");
     if (w[0] == "format" && w.size() >= 2) format = w[1];
+    // Two properties of one name in an element crashed Open3D's reader (tests/fuzz/ply_fuzz).
+    if (w[0] == "property" && !propertyNames.insert(w.back()).second)
+      throw Error(path, "is not a PLY file (element '" + current + "' has two properties named '" +
+                            w.back() + "')");
     if (w[0] == "element" && w.size() >= 3) {
+      propertyNames.clear();
       current = w[1];
       std::size_t n = 0;
       if (!parseCount(w[2], n)) throw Error(path, "PLY element '" + current + "' has a bad count");

@@ -41,6 +41,37 @@ TEST(CloudFiles, AsciiPlyWithColoursAndACustomProperty) {
   EXPECT_FLOAT_EQ(c.field("quality")->values[1], 0.25f);
 }
 
+TEST(CloudFiles, PlyHeaderIsStrictButCommentsMayBeUtf8) {
+  const fs::path dir = test::freshOutputDir("ply_header");
+  const std::string body =
+      "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n";
+  writeText(dir / "utf8.ply",
+            "ply\nformat ascii 1.0\ncomment scann\xc3\xa9 par \xc3\xa9quipe\n" + body);
+  EXPECT_EQ(io::readPly((dir / "utf8.ply").string()).positions.size(), 1u);
+  // Control bytes, high bytes outside comments, and lines PLY does not have are refused.
+  writeText(dir / "ff.ply",
+            "ply\nformat ascii 1.0\nelement vertex\x0c 1\nproperty float x\n"
+            "property float y\nproperty float z\nend_header\n1 2 3\n");
+  writeText(dir / "high.ply", "ply\nformat ascii 1.0\nelement v\xc3\xa9rtex 1\n" + body);
+  writeText(dir / "prop.ply",
+            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+            "property float y\nproperty float z\nproperty end_header\n"
+            "end_header\n1 2 3\n");
+  writeText(dir / "twice.ply",
+            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+            "property float x\nproperty float y\nproperty float z\n"
+            "end_header\n1 1 2 3\n");
+  for (const char* name : {"ff.ply", "high.ply", "prop.ply", "twice.ply"}) {
+    try {
+      (void)io::readPly((dir / name).string());
+      ADD_FAILURE() << name << " was read";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not a PLY"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(CloudFiles, BinaryPlyRoundTrip) {
   const fs::path dir = test::freshOutputDir("ply_binary");
   PointCloud c;
