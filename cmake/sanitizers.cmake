@@ -2,12 +2,17 @@
 # engine/ or io/ and not only at the harness or test that called them. Use a build folder of
 # their own (build-asan, build-fuzz): the flags change every object file.
 if(GRASPSCOPE_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "GRASPSCOPE_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14 "
-                        "-DCMAKE_C_COMPILER=clang-14")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC (build-fuzz-gcc, the harnesses clang cannot compile): basic-block and comparison hooks,
+    # turned into libFuzzer's coverage by tests/fuzz/gcc_coverage_bridge.cpp.
+    add_compile_options(-fsanitize-coverage=trace-pc,trace-cmp)
+  else()
+    message(FATAL_ERROR "GRASPSCOPE_FUZZ needs clang (libFuzzer) or GCC (with the coverage "
+                        "bridge): -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
   endif()
   set(GRASPSCOPE_SANITIZE ON)
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(GRASPSCOPE_SANITIZE)
   # -fno-sanitize-recover: UBSan reports fail the test instead of scrolling by.

@@ -12,12 +12,26 @@ SECONDS_EACH=${1:-10}
 shift || true
 BUILD=${GRASPSCOPE_FUZZ_BUILD:-build-fuzz}
 JOBS=${GRASPSCOPE_JOBS:-2}
+# fuzz_weights links LibTorch, whose headers clang cannot compile: it comes from a GCC folder
+# with libFuzzer through tests/fuzz/gcc_coverage_bridge.cpp.
+GCC_BUILD=${GRASPSCOPE_FUZZ_GCC_BUILD:-build-fuzz-gcc}
+HARNESSES=("$@")
+want_gcc=0
+if [[ ${#HARNESSES[@]} -eq 0 || " ${HARNESSES[*]} " == *" weights "* ]]; then want_gcc=1; fi
 bash scripts/configure_hardening.sh "$BUILD"  # the same folder as scripts/test_hardening.sh
 cmake --build "$BUILD" --target graspscope_fuzzers -j"$JOBS"
+if [[ $want_gcc == 1 ]]; then
+  bash scripts/configure_hardening.sh "$GCC_BUILD" gcc
+  cmake --build "$GCC_BUILD" --target graspscope_fuzzers -j"$JOBS"
+fi
 
-HARNESSES=("$@")
+harness_binary() {
+  if [[ -x $BUILD/bin/fuzz_$1 ]]; then echo "$BUILD/bin/fuzz_$1"; else echo "$GCC_BUILD/bin/fuzz_$1"; fi
+}
 if [[ ${#HARNESSES[@]} -eq 0 ]]; then
-  for exe in "$BUILD"/bin/fuzz_*; do HARNESSES+=("${exe##*/fuzz_}"); done
+  for exe in "$BUILD"/bin/fuzz_* "$GCC_BUILD"/bin/fuzz_*; do
+    if [[ -x $exe ]]; then HARNESSES+=("${exe##*/fuzz_}"); fi
+  done
 fi
 # Leaks count as failures; libFuzzer's own -detect_leaks is on by default under ASan.
 SUPP=$PWD/tests/sanitizer
@@ -33,7 +47,7 @@ for h in "${HARNESSES[@]}"; do
   mkdir -p "$work/corpus"
   log=$work/last_run.log
   result=ok
-  if ! "$BUILD/bin/fuzz_$h" "$work/corpus" "tests/fuzz/corpus/$h" "${limit[@]}" \
+  if ! "$(harness_binary "$h")" "$work/corpus" "tests/fuzz/corpus/$h" "${limit[@]}" \
       -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$work/" >"$log" 2>&1; then
     failed+=("$h")

@@ -44,7 +44,8 @@ add_executable(graspscope_engine_tests
   engine/fuzz_regressions_test.cpp
 )
 
-target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render GTest::gtest_main)
+target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render
+                      graspscope_gsnet GTest::gtest_main)
 gtest_discover_tests(graspscope_engine_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
 # render tier: EGL (Mesa llvmpipe in CI), golden PNGs through the one tolerance helper. Not in

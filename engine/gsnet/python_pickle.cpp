@@ -451,10 +451,19 @@ class Unpickler {
         stack_.push_back(reduce(cls, args, at));
         break;
       }
-      case 'b':  // BUILD: object state (an OrderedDict's _metadata, ...) is not needed
-        pop(at);
-        top(at);
+      case 'b': {  // BUILD: obj.__setstate__(state)
+        PyRef state = pop(at);
+        PyRef& object = top(at);
+        // A TorchScript module (graspscope's own weight files) keeps its attributes in a dict
+        // state: kept as the object's entries. Other states (an OrderedDict's _metadata) are
+        // not needed.
+        if (object->kind == K::Object && state->kind == K::Dict) {
+          refuseCycle(object, {state}, at);
+          object->entries.insert(object->entries.end(), state->entries.begin(),
+                                 state->entries.end());
+        }
         break;
+      }
       case 'Q': {  // BINPERSID
         PyRef pid = pop(at);
         stack_.push_back(persistentLoad(pid, at));

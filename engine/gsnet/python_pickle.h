@@ -59,11 +59,12 @@ struct PyValue {
   double real = 0;
   std::string text;
   std::vector<std::shared_ptr<PyValue>> items;  ///< Tuple, List; Storage: the id tuple's items
-  std::vector<std::pair<std::shared_ptr<PyValue>, std::shared_ptr<PyValue>>> entries;  ///< Dict
+  /// Dict; Object: its BUILD state when that is a dict (a TorchScript module's attributes)
+  std::vector<std::pair<std::shared_ptr<PyValue>, std::shared_ptr<PyValue>>> entries;
   StorageType storageType = StorageType::Float;  ///< Storage: its element type
   TensorRecord tensorRecord;                     ///< Tensor: the view of its storage
 
-  /// The dict entry whose key is the string `key`, or null.
+  /// The dict (or object state) entry whose key is the string `key`, or null.
   std::shared_ptr<const PyValue> find(const std::string& key) const;
   /// "dict", "tensor", "int", ...: for messages.
   std::string typeName() const;

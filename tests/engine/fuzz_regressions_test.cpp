@@ -10,6 +10,8 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/gsnet/python_pickle.h"
+#include "engine/gsnet/torch_zip.h"
 #include "io/atomic_file.h"
 #include "io/cloud_files.h"
 #include "io/frame_loader.h"
@@ -88,6 +90,16 @@ const std::map<std::string, Reader>& readers() {
            std::vector<std::uint8_t> rows;
            while (stream.rowsLeft() > 0)
              stream.readRows(1, rows);
+         }
+       }},
+      {"weights",  // the torch-free part of a weight file's reading: container, then pickle
+       [](const std::string&, const std::string&, const std::string& path) {
+         try {
+           const gsnet::TorchZipArchive zip(path);
+           zip.checkLibTorchCanOpen();
+           (void)gsnet::unpickle(zip.read("data.pkl"), path);
+         } catch (const gsnet::TorchSaveError& e) {
+           throw Error(e.what());  // what() starts with the path already
          }
        }},
   };

@@ -2,8 +2,8 @@
 // harness (tests/fuzz/corpus/weights/graspscope_header.pt): the records saveGsnet writes
 // (format, config, epoch) around an almost empty "model" archive. A real small network is
 // megabytes; describeGsnetFile reads only these records, so a few KB reach all of its code.
-// Built in build-fuzz only; run once by hand when the format changes:
-//   build-fuzz/bin/make_weights_seed tests/fuzz/corpus/weights/graspscope_header.pt
+// Built in build-fuzz-gcc (it needs LibTorch); run once by hand when the format changes:
+//   cmake --build build-fuzz-gcc --target make_weights_seed && build-fuzz-gcc/bin/make_weights_seed tests/fuzz/corpus/weights/graspscope_header.pt
 #include <torch/torch.h>
 
 #include <cmath>

@@ -2,12 +2,18 @@
 // hardening work (issue 15: AddressSanitizer, LeakSanitizer, tests/fuzz/weights_fuzz.cpp) found
 // to escape as something other than a clear error: a pickle container that holds itself (a
 // reference cycle, never freed), a storage size whose byte count wraps around, and an epoch
-// record that is not one integer (a c10::Error the CLI would call internal).
+// record that is not one integer (a c10::Error the CLI would call internal); then, from the GCC
+// fuzz_weights run, an archive without a version record (LibTorch's reader leaked its zip state)
+// and a member renamed in the directory (LibTorch's TorchScript importer crashed): graspscope's
+// own files are now read by engine/gsnet/torch_zip and the unpickler, never by TorchScript.
 #include <gtest/gtest.h>
 #include <caffe2/serialize/inline_container.h>
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -98,6 +104,53 @@ TEST(WeightFileDamage, EpochRecordThatIsNotOneIntegerIsRefused) {
           << e.what();
     }
   }
+}
+
+TEST(WeightFileDamage, FuzzedWeightFilesAreRefusedNamingTheFile) {
+  const std::filesystem::path dir = std::filesystem::path(GRASPSCOPE_SOURCE_DIR) / "tests/fuzz/regressions";
+  for (const char* name : {"weights_no_version_record.tar", "weights_member_renamed.pt"}) {
+    const std::string path = (dir / name).string();
+    for (int reader = 0; reader < 2; ++reader) {
+      try {
+        if (reader == 0)
+          (void)describeGsnetFile(path);
+        else
+          (void)loadGsnet(path);
+        ADD_FAILURE() << name << ": no exception";
+      } catch (const GsnetFileError& e) {
+        EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      } catch (const TorchSaveError& e) {
+        EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+TEST(WeightFileDamage, OwnFilesLoadWithoutTheirTorchScriptCode) {
+  // The TorchScript class sources in code/ are what LibTorch's importer crashed on; graspscope
+  // does not need them: with every code/ member renamed the weights still load, identically.
+  GsnetNet net(GsnetConfig::small());
+  const auto dir = test::freshOutputDir("weight_file_damage_code");
+  const std::string path = (dir / "model.pt").string();
+  saveGsnet(net, path);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int renamed = 0;
+  for (auto at = bytes.find("/code/"); at != std::string::npos; at = bytes.find("/code/", at)) {
+    bytes.replace(at, 6, "/kode/");
+    ++renamed;
+  }
+  ASSERT_GE(renamed, 2) << "saveGsnet writes TorchScript sources under code/";
+  const std::string stripped = (dir / "stripped.pt").string();
+  std::ofstream(stripped, std::ios::binary) << bytes;
+  GsnetNet loaded = loadGsnet(stripped);
+  const auto a = net->named_parameters(), b = loaded->named_parameters();
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& p : a)
+    EXPECT_TRUE(torch::equal(p.value(), b[p.key()])) << p.key();
+  const auto ab = net->named_buffers(), bb = loaded->named_buffers();
+  for (const auto& p : ab)
+    EXPECT_TRUE(torch::equal(p.value(), bb[p.key()])) << p.key();
 }
 
 }  // namespace

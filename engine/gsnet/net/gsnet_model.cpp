@@ -3,6 +3,7 @@
 
 #include <torch/torch.h>
 
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -53,7 +54,7 @@ WeightFileKind kindOf(const std::string& path) {
   }
 }
 
-torch::serialize::InputArchive openArchive(const std::string& path) {
+TorchSaveArchive openArchive(const std::string& path) {
   switch (kindOf(path)) {
     case WeightFileKind::Graspscope:
       break;
@@ -69,29 +70,23 @@ torch::serialize::InputArchive openArchive(const std::string& path) {
                            ": not a GSNet weight file (neither graspscope's format nor a "
                            "torch.save checkpoint)");
   }
-  torch::serialize::InputArchive archive;
   try {
-    archive.load_from(path);
-  } catch (const std::exception& e) {
-    throw GsnetFileError("gsnet: " + path + ": not a readable weight archive (" +
-                         std::string(e.what()).substr(0, 200) + ")");
+    return readGraspscopeArchive(path);
+  } catch (const TorchSaveError& e) {
+    throw GsnetFileError(std::string("gsnet: ") + e.what());
   }
-  return archive;
 }
 
-torch::Tensor readTensor(torch::serialize::InputArchive& archive, const std::string& key,
+torch::Tensor readTensor(const TorchSaveArchive& archive, const std::string& key,
                          const std::string& path) {
-  torch::Tensor t;
-  try {
-    archive.read(key, t);
-  } catch (const std::exception&) {
+  const auto value = archive.root->find(key);
+  if (!value || value->kind != PyValue::Kind::Tensor)
     throw GsnetFileError("gsnet: " + path + ": no '" + key +
                          "' record, not a graspscope GSNet weight file");
-  }
-  return t;
+  return archive.tensor(*value);
 }
 
-GsnetConfig readConfig(torch::serialize::InputArchive& archive, const std::string& path) {
+GsnetConfig readConfig(const TorchSaveArchive& archive, const std::string& path) {
   const torch::Tensor magic = readTensor(archive, "gsnet_format", path);
   if (magic.numel() != 2 || magic.scalar_type() != torch::kLong ||
       magic[0].item<std::int64_t>() != kFormatMagic)
@@ -100,9 +95,60 @@ GsnetConfig readConfig(torch::serialize::InputArchive& archive, const std::strin
     throw GsnetFileError("gsnet: " + path + ": format version " +
                          std::to_string(magic[1].item<std::int64_t>()) + ", expected " +
                          std::to_string(kFormatVersion));
-  const torch::Tensor cfg = readTensor(archive, "gsnet_config", path).to(torch::kLong).contiguous();
+  const torch::Tensor raw = readTensor(archive, "gsnet_config", path);
+  if (!c10::isIntegralType(raw.scalar_type(), /*includeBool=*/false))
+    throw GsnetFileError("gsnet: " + path + ": the config record is not integers");
+  const torch::Tensor cfg = raw.to(torch::kLong).contiguous();
   const std::int64_t* p = cfg.data_ptr<std::int64_t>();
   return decodeConfig(std::vector<std::int64_t>(p, p + cfg.numel()), path);
+}
+
+// The tensors of a module object and its submodules by dotted name, as Module::named_parameters
+// and named_buffers name them (torch::nn::Module::save nests a submodule as an attribute).
+void flattenModule(const PyValue& module, const std::string& prefix,
+                   std::map<std::string, const PyValue*>& out, int depth) {
+  if (depth > 64) return;  // a real network nests a few levels; the unpickler refuses cycles
+  for (const auto& [key, value] : module.entries) {
+    if (key->kind != PyValue::Kind::String) continue;
+    if (value->kind == PyValue::Kind::Tensor)
+      out.emplace(prefix + key->text, value.get());
+    else if (value->kind == PyValue::Kind::Object)
+      flattenModule(*value, prefix + key->text + ".", out, depth + 1);
+  }
+}
+
+// Copies every parameter and buffer of `net` from the file's "model" module; a missing,
+// unexpected or differently shaped tensor is an error naming its key.
+void loadModuleState(GsnetNet& net, const TorchSaveArchive& archive, const std::string& path) {
+  const auto model = archive.root->find("model");
+  if (!model || model->kind != PyValue::Kind::Object)
+    throw GsnetFileError("gsnet: " + path + ": no 'model' record, not a GSNet weight file");
+  std::map<std::string, const PyValue*> file;
+  flattenModule(*model, "", file, 0);
+  std::vector<std::pair<std::string, torch::Tensor>> wanted;
+  for (const auto& p : net->named_parameters(/*recurse=*/true))
+    wanted.emplace_back(p.key(), p.value());
+  for (const auto& b : net->named_buffers(/*recurse=*/true))
+    wanted.emplace_back(b.key(), b.value());
+  torch::NoGradGuard noGrad;
+  for (auto& [name, target] : wanted) {
+    const auto it = file.find(name);
+    if (it == file.end())
+      throw GsnetFileError("gsnet: " + path + ": the weights have no '" + name + "'");
+    const torch::Tensor source = archive.tensor(*it->second);
+    if (source.sizes() != target.sizes() || source.scalar_type() != target.scalar_type())
+      throw GsnetFileError("gsnet: " + path + ": '" + name + "' is " +
+                           std::string(c10::toString(source.scalar_type())) + " " +
+                           c10::str(source.sizes()) + ", the network needs " +
+                           std::string(c10::toString(target.scalar_type())) + " " +
+                           c10::str(target.sizes()));
+    target.copy_(source);
+    file.erase(it);
+  }
+  if (!file.empty())
+    throw GsnetFileError("gsnet: " + path + ": unexpected weight '" + file.begin()->first +
+                         "' (the file has " + std::to_string(file.size()) +
+                         " tensors the network does not have)");
 }
 
 }  // namespace
@@ -178,8 +224,7 @@ void saveGsnet(GsnetNet& net, const std::string& path) {
 GsnetConfig readGsnetConfig(const std::string& path) {
   if (kindOf(path) == WeightFileKind::TorchSave)
     return referenceConfig(readReferenceCheckpoint(path).state, path);
-  auto archive = openArchive(path);
-  return readConfig(archive, path);
+  return readConfig(openArchive(path), path);
 }
 
 void loadGsnetWeights(GsnetNet& net, const std::string& path) {
@@ -191,19 +236,29 @@ void loadGsnetWeights(GsnetNet& net, const std::string& path) {
     loadReferenceState(net, ckpt.state, path);
     return;
   }
-  auto archive = openArchive(path);
+  const TorchSaveArchive archive = openArchive(path);
   const GsnetConfig fileConfig = readConfig(archive, path);
   const std::string mismatch = fileConfig.describeMismatch(net->config());
   if (!mismatch.empty())
     throw GsnetFileError("gsnet: " + path + ": widths differ (file vs model): " + mismatch);
-  torch::serialize::InputArchive weights;
-  try {
-    archive.read("model", weights);
-    net->load(weights);
-  } catch (const std::exception& e) {
-    throw GsnetFileError("gsnet: " + path + ": cannot read the weights (" +
-                         std::string(e.what()).substr(0, 200) + ")");
-  }
+  loadModuleState(net, archive, path);
+}
+
+int readGsnetEpochs(const std::string& path) {
+  const TorchSaveArchive archive = openArchive(path);
+  const auto value = archive.root->find("gsnet_epoch");
+  if (!value) return 0;
+  const torch::Tensor epoch =
+      value->kind == PyValue::Kind::Tensor ? archive.tensor(*value) : torch::Tensor();
+  // item() of anything but one integer is a c10::Error, which the CLI would call internal.
+  if (!epoch.defined() || epoch.numel() != 1 ||
+      !c10::isIntegralType(epoch.scalar_type(), /*includeBool=*/false))
+    throw GsnetFileError("gsnet: " + path + ": bad epoch record (" +
+                         (epoch.defined() ? std::to_string(epoch.numel()) + " values of " +
+                                                std::string(c10::toString(epoch.scalar_type()))
+                                          : "a " + value->typeName()) +
+                         ")");
+  return static_cast<int>(epoch.item<std::int64_t>());
 }
 
 GsnetNet loadGsnet(const std::string& path) {

@@ -86,6 +86,9 @@ void saveGsnet(GsnetNet& net, const std::string& path);
 GsnetConfig readGsnetConfig(const std::string& path);
 /// Loads weights into `net`; throws GsnetFileError when the file's widths differ from net's.
 void loadGsnetWeights(GsnetNet& net, const std::string& path);
+/// The epoch count a graspscope weight file records (0 when it has none, as saveGsnet's);
+/// throws GsnetFileError when the record is not one integer.
+int readGsnetEpochs(const std::string& path);
 /// Builds a network with the file's config and loads its weights (either format).
 GsnetNet loadGsnet(const std::string& path);
 

@@ -22,7 +22,6 @@ namespace graspscope::gsnet {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kEpochKey = "gsnet_epoch";  // written by CheckpointWriter
 
 // splitmix64: decorrelates (seed, epoch) pairs that differ in one bit.
 std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t epoch) {
@@ -329,18 +328,7 @@ ModelInfo describeGsnetFile(const std::string& path) {
     return describeModel(referenceConfig(ckpt.state, path), ckpt.epoch);
   }
   const GsnetConfig config = readGsnetConfig(path);  // throws naming the file
-  torch::serialize::InputArchive a;
-  a.load_from(path);  // readGsnetConfig has just read it
-  torch::Tensor epoch;
-  int epochs = 0;
-  if (a.try_read(kEpochKey, epoch)) {
-    // item() of anything but one integer is a c10::Error, which the CLI would call internal.
-    if (epoch.numel() != 1 || !c10::isIntegralType(epoch.scalar_type(), /*includeBool=*/false))
-      throw GsnetFileError("gsnet: " + path + ": bad epoch record (" +
-                           std::to_string(epoch.numel()) + " values of " +
-                           std::string(c10::toString(epoch.scalar_type())) + ")");
-    epochs = static_cast<int>(epoch.item<std::int64_t>());
-  }
+  const int epochs = readGsnetEpochs(path);
   return describeModel(config, epochs);
 }
 

@@ -1,16 +1,17 @@
 // graspscope: engine/gsnet/net/torch_pickle.cpp — torch.save archives without Python: the zip
-// container through LibTorch's PyTorchStreamReader, the pickle through engine/gsnet/python_pickle.
+// container through engine/gsnet/torch_zip, the pickle through engine/gsnet/python_pickle; only
+// the tensors are LibTorch's.
 #include "engine/gsnet/net/torch_pickle.h"
 
 #include <ATen/ATen.h>
-#include <c10/util/Exception.h>
-#include <caffe2/serialize/inline_container.h>
 
 #include <array>
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <unordered_set>
+
+#include "engine/gsnet/torch_zip.h"
 
 namespace graspscope::gsnet {
 namespace {
@@ -59,35 +60,6 @@ void forEachTensor(const PyValue& root, const std::function<void(const TensorRec
   }
 }
 
-// c10::Error's message without its C++ backtrace, first line only.
-std::string shortReason(const c10::Error& e) {
-  std::string s = e.what_without_backtrace();
-  const auto nl = s.find('\n');
-  if (nl != std::string::npos) s.resize(nl);
-  return s.substr(0, 200);
-}
-
-std::unique_ptr<caffe2::serialize::PyTorchStreamReader> openZip(const std::string& path) {
-  try {
-    return std::make_unique<caffe2::serialize::PyTorchStreamReader>(path);
-  } catch (const c10::Error& e) {
-    throw TorchSaveError(path + ": not a complete zip archive, truncated or damaged (" +
-                         shortReason(e) + ")");
-  }
-}
-
-std::vector<char> readRecord(caffe2::serialize::PyTorchStreamReader& zip, const std::string& name,
-                             const std::string& path) {
-  try {
-    auto [ptr, size] = zip.getRecord(name);
-    const char* p = static_cast<const char*>(ptr.get());
-    return std::vector<char>(p, p + size);
-  } catch (const c10::Error& e) {
-    throw TorchSaveError(path + ": cannot read the archive's " + name + " (" + shortReason(e) +
-                         ")");
-  }
-}
-
 }  // namespace
 
 WeightFileKind weightFileKind(const std::string& path) {
@@ -96,10 +68,16 @@ WeightFileKind weightFileKind(const std::string& path) {
   std::array<char, 4> head{};
   in.read(head.data(), head.size());
   if (in.gcount() == 4 && std::memcmp(head.data(), "PK\x03\x04", 4) == 0) {
-    auto zip = openZip(path);
-    if (zip->hasRecord("constants.pkl")) return WeightFileKind::Graspscope;
-    if (zip->hasRecord("data.pkl")) return WeightFileKind::TorchSave;
-    return WeightFileKind::Unknown;
+    const TorchZipArchive zip(path);
+    WeightFileKind kind = WeightFileKind::Unknown;
+    if (zip.has("constants.pkl"))
+      kind = WeightFileKind::Graspscope;
+    else if (zip.has("data.pkl"))
+      kind = WeightFileKind::TorchSave;
+    // torch::load opens graspscope's files with LibTorch's reader, which must not throw from
+    // its constructor (torch_zip.h says why); torch.save files need the version record too.
+    if (kind != WeightFileKind::Unknown) zip.checkLibTorchCanOpen();
+    return kind;
   }
   // torch.save before 1.6 writes a pickle stream (protocol 2: 0x80 0x02) of a magic number.
   if (in.gcount() >= 2 && static_cast<unsigned char>(head[0]) == 0x80)
@@ -107,32 +85,22 @@ WeightFileKind weightFileKind(const std::string& path) {
   return WeightFileKind::Unknown;
 }
 
-TorchSaveArchive readTorchSave(const std::string& path) {
-  switch (weightFileKind(path)) {
-    case WeightFileKind::TorchSave:
-      break;
-    case WeightFileKind::LegacyTorchSave:
-      throw TorchSaveError(path +
-                           ": torch.save's legacy format (before torch 1.6) is not supported; "
-                           "re-save it with torch >= 1.6: torch.save(torch.load(f), f)");
-    case WeightFileKind::Graspscope:
-      throw TorchSaveError(path + ": a graspscope weight file, not a torch.save archive");
-    case WeightFileKind::Unknown:
-      throw TorchSaveError(path + ": not a torch.save archive (no data.pkl in a zip file)");
-  }
-  auto zip = openZip(path);
-  if (zip->hasRecord("byteorder")) {
-    const std::vector<char> order = readRecord(*zip, "byteorder", path);
+namespace {
+
+// data.pkl and the storages of the tensors it holds: the same layout in both kinds of file.
+TorchSaveArchive readPickleAndStorages(const std::string& path) {
+  const TorchZipArchive zip(path);
+  if (zip.has("byteorder")) {
+    const std::vector<char> order = zip.read("byteorder");
     if (std::string(order.begin(), order.end()).rfind("little", 0) != 0)
       throw TorchSaveError(path + ": saved on a big-endian machine, not supported");
   }
   TorchSaveArchive archive;
-  archive.root = unpickle(readRecord(*zip, "data.pkl", path), path);
+  archive.root = unpickle(zip.read("data.pkl"), path);
   const auto load = [&](const TensorRecord& r) {
     if (archive.storages.count(r.storage) != 0) return;
     const std::string name = "data/" + r.storage;
-    if (!zip->hasRecord(name)) throw TorchSaveError(path + ": the archive has no " + name);
-    const std::vector<char> raw = readRecord(*zip, name, path);
+    const std::vector<char> raw = zip.read(name);
     // Compared by division first: numel comes from the pickle, and numel × element size can
     // wrap around to the record's size (then at::empty would be asked for exabytes).
     const std::int64_t numel = r.storageNumel;
@@ -149,6 +117,34 @@ TorchSaveArchive readTorchSave(const std::string& path) {
     archive.storages[r.storage] = t;
   };
   forEachTensor(*archive.root, load);
+  return archive;
+}
+
+}  // namespace
+
+TorchSaveArchive readTorchSave(const std::string& path) {
+  switch (weightFileKind(path)) {
+    case WeightFileKind::TorchSave:
+      return readPickleAndStorages(path);
+    case WeightFileKind::LegacyTorchSave:
+      throw TorchSaveError(path +
+                           ": torch.save's legacy format (before torch 1.6) is not supported; "
+                           "re-save it with torch >= 1.6: torch.save(torch.load(f), f)");
+    case WeightFileKind::Graspscope:
+      throw TorchSaveError(path + ": a graspscope weight file, not a torch.save archive");
+    case WeightFileKind::Unknown:
+      break;
+  }
+  throw TorchSaveError(path + ": not a torch.save archive (no data.pkl in a zip file)");
+}
+
+TorchSaveArchive readGraspscopeArchive(const std::string& path) {
+  if (weightFileKind(path) != WeightFileKind::Graspscope)
+    throw TorchSaveError(path + ": not a graspscope weight file (no constants.pkl in a zip file)");
+  TorchSaveArchive archive = readPickleAndStorages(path);
+  if (archive.root->kind != PyValue::Kind::Object)
+    throw TorchSaveError(path + ": its data.pkl holds a " + archive.root->typeName() +
+                         ", not a module");
   return archive;
 }
 

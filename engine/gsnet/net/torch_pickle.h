@@ -1,5 +1,5 @@
 // graspscope: engine/gsnet/net/torch_pickle.h — reading a Python `torch.save` archive without
-// Python: the zip container (torch ≥ 1.6, through LibTorch's reader) and its pickle
+// Python: the zip container (torch ≥ 1.6, engine/gsnet/torch_zip) and its pickle
 // (engine/gsnet/python_pickle), with every tensor's storage loaded.
 #pragma once
 
@@ -25,6 +25,12 @@ struct TorchSaveArchive {
 /// and loads every tensor's storage from data/<key>. Throws TorchSaveError naming `path` when
 /// the file is missing, truncated, the legacy pre-1.6 format, or not a torch.save archive.
 TorchSaveArchive readTorchSave(const std::string& path);
+
+/// Reads graspscope's own weight file (a torch::serialize archive: a TorchScript module whose
+/// attributes are tensors and nested modules) the same way, without LibTorch's TorchScript
+/// importer, which crashes on some damaged files (found by fuzz_weights). `root` is the module
+/// object; its entries are its attributes. Throws TorchSaveError naming `path`.
+TorchSaveArchive readGraspscopeArchive(const std::string& path);
 
 /// What kind of weight file `path` is, from its first bytes and zip records.
 enum class WeightFileKind {

@@ -11,7 +11,7 @@ namespace graspscope::gsnet {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kEpochKey = "gsnet_epoch";  // also read by describeGsnetFile
+constexpr const char* kEpochKey = "gsnet_epoch";  // also read by readGsnetEpochs
 constexpr const char* kOptimizerKey = "optimizer";
 constexpr const char* kStepKey = "gsnet_step_in_epoch";
 constexpr const char* kStepsPerEpochKey = "gsnet_steps_per_epoch";
