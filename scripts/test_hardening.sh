@@ -3,7 +3,9 @@
 # target compiled with ASan + UBSan and libFuzzer's coverage, see cmake/sanitizers.cmake) runs
 # the engine and app tiers under the sanitizers, then every libFuzzer harness for SECONDS
 # (default 10) through scripts/fuzz.sh. One folder serves both, so CI compiles the tree twice
-# (plain + instrumented), not three times.
+# (plain + instrumented), not three times; fuzz.sh adds build-fuzz-gcc for fuzz_weights only
+# (engine, gsnet and the LibTorch network with GCC's coverage hooks: clang cannot compile
+# LibTorch's headers).
 #
 #   scripts/test_hardening.sh [SECONDS]      SECONDS=0 skips the fuzzers
 #   GRASPSCOPE_HARDENING=all scripts/test_hardening.sh    every engine and app suite (local)
