@@ -161,15 +161,20 @@ void validatePlyFile(const std::string& path) {
   const std::string head(
       bytes.begin(), bytes.begin() + static_cast<long>(std::min<std::size_t>(bytes.size(), 65536)));
   // end_header on a line of its own ("property end_header" is a damaged property line, which
-  // crashed Open3D's reader: tests/fuzz/ply_fuzz).
+  // crashed Open3D's reader: tests/fuzz/ply_fuzz), ended by its line feed: a file cut right
+  // after "end_header" made Open3D's rply abort on an assertion (fuzz_ply, 2026-12-23).
   std::size_t endHeader = std::string::npos;
   for (std::size_t at = head.find("\nend_header"); at != std::string::npos;
        at = head.find("\nend_header", at + 1)) {
     const std::size_t after = at + 11;
-    if (after == head.size() || head[after] == '\n' || head[after] == '\r') {
+    const bool lineFeed = after < head.size() && head[after] == '\n';
+    const bool crlf = after + 1 < head.size() && head[after] == '\r' && head[after + 1] == '\n';
+    if (lineFeed || crlf) {
       endHeader = at + 1;
       break;
     }
+    if (after == bytes.size())
+      throw Error(path, "PLY file is truncated: nothing follows end_header, not even its line feed");
   }
   if (head.rfind("ply", 0) != 0 || endHeader == std::string::npos)
     throw Error(path, "is not a PLY file");
@@ -190,6 +195,9 @@ void validatePlyFile(const std::string& path) {
   std::istringstream lines(head.substr(0, endHeader));
   std::string line, format, current;
   std::set<std::string> propertyNames;  // of the current element
+  // Every element's count and the fewest bytes one instance can take (binary: its fixed-size
+  // properties and list counts; ASCII: a digit and a separator per property).
+  std::vector<std::pair<std::size_t, std::size_t>> elementSizes;
   std::size_t vertices = 0, vertexStep = 0, elementsBeforeVertex = 0;
   bool hasX = false, hasY = false, hasZ = false, vertexHasList = false, seenVertex = false;
   while (std::getline(lines, line)) {
@@ -214,6 +222,7 @@ void validatePlyFile(const std::string& path) {
       current = w[1];
       std::size_t n = 0;
       if (!parseCount(w[2], n)) throw Error(path, "PLY element '" + current + "' has a bad count");
+      elementSizes.emplace_back(n, 0);
       if (current == "vertex") {
         vertices = n;
         seenVertex = true;
@@ -221,6 +230,8 @@ void validatePlyFile(const std::string& path) {
         ++elementsBeforeVertex;
       }
     }
+    if (w[0] == "property" && !elementSizes.empty())
+      elementSizes.back().second += format == "ascii" ? 2 : plyTypeSize(w[1] == "list" ? w[2] : w[1]);
     if (w[0] == "property" && w.size() >= 3 && current == "vertex") {
       const bool list = w[1] == "list";
       vertexHasList |= list;
@@ -234,6 +245,23 @@ void validatePlyFile(const std::string& path) {
     throw Error(path, "PLY format must be ascii, binary_little_endian or binary_big_endian");
   if (!seenVertex) throw Error(path, "PLY file has no vertex element");
   if (!hasX || !hasY || !hasZ) throw Error(path, "PLY vertices have no x, y, z properties");
+  // Open3D's reader visits every instance of every element: 46 billion instances of an element
+  // without properties hung fuzz_ply (2026-12-23). Each element must fit in the bytes left.
+  // (+1 for ASCII: the last value may end the file without its line feed.)
+  std::size_t budget = bytes.size() - std::min(dataStart, bytes.size()) + (format == "ascii");
+  for (std::size_t e = 0; e < elementSizes.size(); ++e) {
+    const auto [count, least] = elementSizes[e];
+    if (count == 0) continue;
+    if (least == 0)
+      throw Error(path, "PLY element " + std::to_string(e + 1) + " has " + std::to_string(count) +
+                            " instances but no properties");
+    if (count > budget / least)
+      throw Error(path, "PLY data is truncated: element " + std::to_string(e + 1) + " has " +
+                            std::to_string(count) + " instances of at least " +
+                            std::to_string(least) + " bytes, " + std::to_string(budget) +
+                            " bytes are left");
+    budget -= count * least;
+  }
   // Binary vertex data of fixed-size properties that comes first in the file: check its length.
   if (format != "ascii" && !vertexHasList && elementsBeforeVertex == 0) {
     const std::size_t remaining = bytes.size() - std::min(dataStart, bytes.size());
