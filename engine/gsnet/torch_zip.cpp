@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
-#include <limits>
 
 namespace graspscope::gsnet {
 namespace {
@@ -24,20 +23,37 @@ std::uint64_t le(const char* p, int bytes) {
   return v;
 }
 
-std::uint32_t crc32(const std::vector<char>& bytes) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
+// CRC-32 (zip's polynomial), eight bytes per step ("slicing by 8"): a paper-width checkpoint
+// is 60 MB, read twice by `detect`, and a byte at a time cost a quarter of a second.
+std::uint32_t crc32(const char* bytes, std::size_t size) {
+  static const auto table = [] {
+    std::array<std::array<std::uint32_t, 256>, 8> t{};
     for (std::uint32_t i = 0; i < 256; ++i) {
       std::uint32_t c = i;
       for (int k = 0; k < 8; ++k)
         c = (c & 1) ? 0xedb88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
+      t[0][i] = c;
     }
+    for (std::size_t s = 1; s < 8; ++s)
+      for (std::size_t i = 0; i < 256; ++i)
+        t[s][i] = (t[s - 1][i] >> 8) ^ t[0][t[s - 1][i] & 0xff];
     return t;
   }();
+  const auto* p = reinterpret_cast<const unsigned char*>(bytes);
+  std::size_t n = size;
   std::uint32_t c = 0xffffffffu;
-  for (char b : bytes)
-    c = table[(c ^ static_cast<unsigned char>(b)) & 0xff] ^ (c >> 8);
+  const auto word = [](const unsigned char* q) {
+    return std::uint32_t{q[0]} | std::uint32_t{q[1]} << 8 | std::uint32_t{q[2]} << 16 |
+           std::uint32_t{q[3]} << 24;
+  };
+  for (; n >= 8; p += 8, n -= 8) {
+    const std::uint32_t lo = c ^ word(p), hi = word(p + 4);
+    c = table[7][lo & 0xff] ^ table[6][(lo >> 8) & 0xff] ^ table[5][(lo >> 16) & 0xff] ^
+        table[4][lo >> 24] ^ table[3][hi & 0xff] ^ table[2][(hi >> 8) & 0xff] ^
+        table[1][(hi >> 16) & 0xff] ^ table[0][hi >> 24];
+  }
+  for (; n > 0; ++p, --n)
+    c = table[0][(c ^ *p) & 0xff] ^ (c >> 8);
   return c ^ 0xffffffffu;
 }
 
@@ -160,6 +176,15 @@ const ZipMember* TorchZipArchive::find(const std::string& name) const {
 std::vector<char> TorchZipArchive::read(const std::string& name) const {
   const ZipMember* m = find(name);
   if (!m) throw TorchSaveError(path_ + ": the archive has no " + name);
+  std::vector<char> bytes(static_cast<std::size_t>(
+      std::min<std::uint64_t>(m->size, fileSize_)));  // a larger size is refused by readInto
+  readInto(name, bytes.data());
+  return bytes;
+}
+
+void TorchZipArchive::readInto(const std::string& name, char* out) const {
+  const ZipMember* m = find(name);
+  if (!m) throw TorchSaveError(path_ + ": the archive has no " + name);
   const auto fail = [&](const std::string& why) {
     return TorchSaveError(path_ + ": cannot read the archive's " + name + " (" + why + ")");
   };
@@ -178,14 +203,11 @@ std::vector<char> TorchZipArchive::read(const std::string& name) const {
   const std::uint64_t data =
       m->localHeaderOffset + kLocalSize + le(local.data() + 26, 2) + le(local.data() + 28, 2);
   if (data > fileSize_ || m->size > fileSize_ - data) throw fail("it runs past the file's end");
-  if (m->size > static_cast<std::uint64_t>(std::numeric_limits<std::streamsize>::max()))
-    throw fail("too large");
-  std::vector<char> bytes(static_cast<std::size_t>(m->size));
   in_->seekg(static_cast<std::streamoff>(data));
-  in_->read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  in_->read(out, static_cast<std::streamsize>(m->size));
   if (!*in_) throw fail("a read error");
-  if (crc32(bytes) != m->crc32) throw fail("CRC-32 mismatch: the file is damaged");
-  return bytes;
+  if (crc32(out, static_cast<std::size_t>(m->size)) != m->crc32)
+    throw fail("CRC-32 mismatch: the file is damaged");
 }
 
 void TorchZipArchive::checkLibTorchCanOpen() const {

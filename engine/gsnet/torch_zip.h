@@ -47,6 +47,9 @@ class TorchZipArchive {
   /// The bytes of member `folder()/name`. Throws TorchSaveError when it is missing,
   /// compressed or encrypted, runs past the file, or fails its CRC-32.
   std::vector<char> read(const std::string& name) const;
+  /// The same into `out`, which holds the member's size() bytes (a tensor's storage: one copy
+  /// from the file, none through a temporary buffer).
+  void readInto(const std::string& name, char* out) const;
   /// Throws TorchSaveError unless LibTorch's reader can open the archive without throwing
   /// from its constructor: members in a folder, and a readable record format version
   /// (`.data/version`, else `version`) that LibTorch 1.13 supports (1 to 10).

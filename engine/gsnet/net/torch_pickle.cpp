@@ -100,20 +100,22 @@ TorchSaveArchive readPickleAndStorages(const std::string& path) {
   const auto load = [&](const TensorRecord& r) {
     if (archive.storages.count(r.storage) != 0) return;
     const std::string name = "data/" + r.storage;
-    const std::vector<char> raw = zip.read(name);
+    const ZipMember* member = zip.find(name);
+    if (!member) throw TorchSaveError(path + ": the archive has no " + name);
     // Compared by division first: numel comes from the pickle, and numel × element size can
     // wrap around to the record's size (then at::empty would be asked for exabytes).
+    const std::uint64_t bytes = member->size;
     const std::int64_t numel = r.storageNumel;
     const at::ScalarType dtype = scalarType(r.type);
     const std::size_t element = elementSize(r.type);
-    const bool fits = numel >= 0 && static_cast<std::uint64_t>(numel) <= raw.size() / element;
-    const std::size_t want = fits ? static_cast<std::size_t>(numel) * element : 0;
-    if (!fits || raw.size() != want)
-      throw TorchSaveError(path + ": " + name + " holds " + std::to_string(raw.size()) +
+    const bool fits = numel >= 0 && static_cast<std::uint64_t>(numel) <= bytes / element;
+    const std::uint64_t want = fits ? static_cast<std::uint64_t>(numel) * element : 0;
+    if (!fits || bytes != want)
+      throw TorchSaveError(path + ": " + name + " holds " + std::to_string(bytes) +
                            " bytes, expected " + std::to_string(numel) + " elements of " +
                            std::to_string(element) + " bytes");
     at::Tensor t = at::empty({numel}, at::TensorOptions().dtype(dtype));
-    if (want > 0) std::memcpy(t.data_ptr(), raw.data(), want);
+    zip.readInto(name, static_cast<char*>(t.data_ptr()));
     archive.storages[r.storage] = t;
   };
   forEachTensor(*archive.root, load);
