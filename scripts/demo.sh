@@ -25,8 +25,10 @@ $GS -q render "$DATA" --scene 0 --frame 4 --camera realsense --color rgb -o "$OU
 $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color graspness -o "$OUT/synthetic_gt_graspness.png"
 # GSNet (the small model shipped in assets/models, trained on other synthetic scenes) next to
 # the ground truth: predicted graspness, then every frame detected and evaluated with verdicts.
+# Its 50 best grasps after grasp NMS and the collision filter, as `detect --collision` keeps
+# them (without NMS the top 50 are near-duplicates on the single best object).
 $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --model default --color graspness_pred \
-  --range 0:1 --point-size 3 -o "$OUT/synthetic_pred_graspness.png"
+  --range 0:1 --point-size 3 --nms --collision --top 50 -o "$OUT/synthetic_pred_graspness.png"
 for F in 0 1 2 3 4 5 6 7; do
   $GS -q detect "$DATA" --scene 0 --frame $F --camera kinect --collision \
     -o "$OUT/gsnet_bundles/$(printf %04d $F).npz" --grasps "$OUT/gsnet_dump/scene_0000/kinect/$(printf %04d $F).npy"
