@@ -1,8 +1,11 @@
 // graspscope: app/detect_verb.cpp — `graspscope detect`: GSNet on any input render accepts, to
 // a prediction bundle (GSNet's end_points keys) and optionally a GraspGroup.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/cli_support.h"
 #include "app/detect_request.h"
@@ -58,6 +61,25 @@ void runDetectDataset(const DetectOptions& o) {
             std::to_string(kept) + " kept)");
 }
 
+// GSNet learns from camera-frame clouds (z = depth). A cloud in a table frame (z up, e.g.
+// builtin:tabletop or a merged scan) runs without error but finds little: say why.
+void warnIfNotCameraFrame(const std::vector<Eigen::Vector3f>& points) {
+  if (points.empty()) return;
+  std::vector<float> z;
+  z.reserve(points.size());
+  for (const Eigen::Vector3f& p : points)
+    z.push_back(p.z());
+  std::nth_element(z.begin(), z.begin() + static_cast<long>(z.size() / 2), z.end());
+  const float median = z[z.size() / 2];
+  if (median >= 0.2f && median <= 2.5f) return;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f", median);
+  Log::warn(std::string("the points' median z is ") + text +
+            " m: GSNet expects a cloud in the camera's frame (z = depth; GraspNet's frames "
+            "0.3-1.2 m), and a cloud in another frame (z up from a table) finds few graspable "
+            "points");
+}
+
 void runDetect(const DetectOptions& o) {
   checkDetectRequest(o.request);
   if (!o.dump.empty()) {
@@ -100,6 +122,7 @@ void runDetect(const DetectOptions& o) {
       raw.msDecode);
   if (raw.seeds.empty())
     Log::warn("no point was predicted graspable (objectness and graspness > 0.1): no grasps");
+  warnIfNotCameraFrame(raw.points);
   Log::info("wrote " + o.output + (o.grasps.empty() ? "" : " and " + o.grasps));
 }
 

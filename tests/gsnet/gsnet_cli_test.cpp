@@ -139,6 +139,11 @@ TEST(GsnetCli, DetectWithTheShippedModelWritesABundleAndGrasps) {
   }
   // The model found graspable points on the scene's objects (it was trained on other scenes).
   EXPECT_GT(b.seeds.size(), 100u) << r.output;
+  EXPECT_EQ(r.output.find("median z"), std::string::npos) << "a camera-frame cloud: no warning";
+  // A cloud in a table frame (z up) runs, with a warning that says why it finds little.
+  const auto table = runCli({"detect", "builtin:tabletop", "-o", (dir / "t.npz").string()});
+  ASSERT_EQ(table.exitCode, 0) << table.output;
+  EXPECT_NE(table.output.find("median z is 0.0"), std::string::npos) << table.output;
 
   const auto pic = runCli({"render", d.root, "--scene", "0", "--frame", "1", "--model", "default",
                            "--color", "graspness_pred", "-o", (dir / "pred.png").string()});
