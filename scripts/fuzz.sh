@@ -47,7 +47,9 @@ for h in "${HARNESSES[@]}"; do
   mkdir -p "$work/corpus"
   log=$work/last_run.log
   result=ok
-  if ! "$(harness_binary "$h")" "$work/corpus" "tests/fuzz/corpus/$h" "${limit[@]}" \
+  # No LD_PRELOAD (test_hardening.sh preloads Mesa's driver for its render checks): GCC's ASan
+  # runtime, which fuzz_weights links dynamically, aborts unless it comes first.
+  if ! env -u LD_PRELOAD "$(harness_binary "$h")" "$work/corpus" "tests/fuzz/corpus/$h" "${limit[@]}" \
       -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$work/" >"$log" 2>&1; then
     failed+=("$h")
