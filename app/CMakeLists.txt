@@ -37,7 +37,16 @@ target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_io_annotati
                       nlohmann_json::nlohmann_json)
 graspscope_warnings(graspscope_cli)
 
-add_executable(graspscope main.cpp)
+# The version and commit that `graspscope --version` prints, refreshed at every build.
+set(GRASPSCOPE_VERSION_SOURCE ${CMAKE_BINARY_DIR}/generated/app_version.cpp)
+add_custom_target(graspscope_version_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${GRASPSCOPE_VERSION_SOURCE} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${GRASPSCOPE_VERSION_SOURCE}
+  COMMENT "graspscope version and commit")
+add_executable(graspscope main.cpp ${GRASPSCOPE_VERSION_SOURCE})
+add_dependencies(graspscope graspscope_version_source)
+target_include_directories(graspscope PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspscope PRIVATE graspscope_cli)
 graspscope_warnings(graspscope)
 # The shipped model (assets/models/) is found through the source tree.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -23,6 +24,46 @@ bool parseFloat(const std::string& s, float& out) {
 }
 
 }  // namespace
+
+CLI::Validator numberCheck(const std::string& rule, bool (*ok)(double), bool integer) {
+  return CLI::Validator(
+      [rule, ok, integer](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool whole = !text.empty() && end == text.c_str() + text.size();
+        const bool isInteger =
+            whole && text.find_first_of(".eEnNiIxX") == std::string::npos && v == std::floor(v);
+        if (!whole || !std::isfinite(v) || (integer && !isInteger) || !ok(v))
+          return "must be " + rule + ", not '" + text + "'";
+        return "";
+      },
+      rule);
+}
+
+CLI::Validator nonNegativeInteger() {
+  return numberCheck("an integer >= 0", [](double v) { return v >= 0; }, true);
+}
+CLI::Validator positiveInteger() {
+  return numberCheck("an integer >= 1", [](double v) { return v >= 1; }, true);
+}
+CLI::Validator positiveNumber() {
+  return numberCheck("a number > 0", [](double v) { return v > 0; });
+}
+CLI::Validator nonNegativeNumber() {
+  return numberCheck("a number >= 0", [](double v) { return v >= 0; });
+}
+CLI::Validator finiteNumber() {
+  return numberCheck("a finite number", [](double) { return true; });
+}
+
+CLI::Validator cameraName() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text == "kinect" || text == "realsense") return "";
+        return "must be kinect or realsense (GraspNet-1Billion's cameras), not '" + text + "'";
+      },
+      "kinect|realsense");
+}
 
 void checkOutputPath(const std::string& output, const std::vector<std::string>& inputs,
                      const std::string& extension) {
@@ -101,11 +142,14 @@ void InputFlags::add(CLI::App& verb) {
   verb.add_option("--field", fields,
                   "Attach a per-point field NAME=FILE.npy ((N,) or (N,1), one value per point)");
   verb.add_option("--scene", scene, "Dataset root input: scene id (scenes/scene_XXXX)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb.add_option("--frame", frame, "Dataset root input: frame (annotation) id")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb.add_option("--camera", camera, "Dataset root input: kinect or realsense")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(cameraName());
 }
 
 io::InputOptions InputFlags::options() const {
@@ -138,6 +182,11 @@ std::vector<int> parseSelection(const std::string& text, const std::vector<int>&
   } catch (const std::exception&) {
     throw Error(std::string(option) + " expects A:B (B excluded) or A, got '" + text + "'");
   }
+  if (a < 0 || b < 0)
+    throw Error(std::string(option) + " " + text + ": ids start at 0 (no negative ids)");
+  if (b <= a)
+    throw Error(std::string(option) + " " + text + ": B must be greater than A (A:B is A..B-1, " +
+                "like a Python range)");
   std::vector<int> out;
   for (int v : available)
     if (v >= a && v < b) out.push_back(v);

@@ -10,6 +10,19 @@
 
 namespace graspscope::app {
 
+/// A CLI11 check that the option's text is a finite number for which `ok` holds; otherwise
+/// the parse fails (exit 1) with "--OPTION: must be RULE, not 'TEXT'", before anything is
+/// loaded or written. `integer` also refuses fractions ("2.5") and text after the digits.
+CLI::Validator numberCheck(const std::string& rule, bool (*ok)(double), bool integer = false);
+/// The common rules, for options that read as counts, ids, sizes and fractions.
+CLI::Validator nonNegativeInteger();  ///< 0, 1, 2, ... (ids, counts where 0 means "all")
+CLI::Validator positiveInteger();     ///< 1, 2, ...
+CLI::Validator positiveNumber();      ///< finite and > 0
+CLI::Validator nonNegativeNumber();   ///< finite and >= 0
+CLI::Validator finiteNumber();        ///< any finite number
+/// kinect or realsense (GraspNet-1Billion's two cameras).
+CLI::Validator cameraName();
+
 /// "0:1" → {0, 1}; throws graspscope::Error for anything else.
 ValueRange parseRange(const std::string& text, const std::string& option);
 /// "R,G,B" (0–255), "white", "black" or "#rrggbb" → linear [0, 1] colour.

@@ -137,8 +137,10 @@ void addDetectVerb(CLI::App& root) {
                    "Weights written by graspscope train, or a graspness_implementation "
                    "checkpoint (torch.save .tar) (default: assets/models/gsnet_small.pt)");
   verb->add_option("--points", o->request.points, "Points sampled from the cloud (GSNet: 15000)")
-      ->capture_default_str();
-  verb->add_option("--seed", o->request.seed, "Seed of that sampling")->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveInteger());
+  verb->add_option("--seed", o->request.seed, "Seed of that sampling")->capture_default_str()
+      ->check(nonNegativeInteger());
   verb->add_flag("--collision", o->request.collision,
                  "Drop grasps the model-free collision detector rejects (voxel 0.01)");
   verb->add_flag("--as-sampled", o->request.asSampled,

@@ -21,13 +21,16 @@ void EvalFlags::add(CLI::App& verb) {
   verb.add_option("--dump", dump,
                   "Predictions: DUMP/scene_XXXX/<camera>/NNNN.npy (GraspGroup N x 17)")
       ->required();
-  verb.add_option("--camera", camera, "kinect or realsense")->capture_default_str();
+  verb.add_option("--camera", camera, "kinect or realsense")->capture_default_str()
+      ->check(cameraName());
   verb.add_option("--scenes", scenes, "Scenes A:B (B excluded) or one id; default all");
   verb.add_option("--frames", frames, "Frames A:B (B excluded) or one id; default all");
   verb.add_option("--top", top, "Grasps per frame that count (graspnetAPI's TOP_K)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveInteger());
   verb.add_option("--max-width", maxWidth, "Widths are clipped to [0, this] (m)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveNumber());
   verb.add_flag(
       "--missing-as-empty", missingAsEmpty,
       "Score a frame whose dump file is missing as zero (with a warning) instead of failing");

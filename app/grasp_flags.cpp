@@ -11,16 +11,20 @@ namespace graspscope::app {
 
 void CollisionFlags::add(CLI::App& verb) {
   verb.add_option("--voxel", voxel, "Collision check: voxel size of the down-sampled scene (m)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveNumber());
   verb.add_option("--approach", approach, "Collision check: approach corridor behind the palm (m)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeNumber());
   verb.add_option("--threshold", threshold,
                   "Collision check: collide when scene voxels / gripper volume exceeds this")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeNumber());
   verb.add_option(
           "--empty-threshold", emptyThreshold,
           "Collision check: empty when voxels between the fingers / their volume is below this")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeNumber());
 }
 
 void GraspFlags::add(CLI::App& verb) {
@@ -28,14 +32,22 @@ void GraspFlags::add(CLI::App& verb) {
                   "GraspGroup .npy (N x 17, float32 or float64) drawn over the cloud");
   verb.add_option("--top", top,
                   "Draw the K best grasps after NMS and the collision filter (0 = all)")
-      ->capture_default_str();
-  verb.add_flag("--nms", nms, "Apply grasp NMS first (0.03 m, 30 degrees, graspnetAPI semantics)");
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
+  verb.add_flag("--nms", nms,
+                "Apply grasp NMS first (0.03 m, 30 degrees, graspnetAPI semantics); the default "
+                "unless --verdicts is given (the evaluator's own NMS decided those)");
+  verb.add_flag("--no-nms", noNms, "Draw the grasps without grasp NMS");
+  verb.add_flag("--allow-far-grasps", allowFar,
+                "Draw grasps whose centres lie away from the cloud (refused by default: a file "
+                "of another scene or frame), with a warning");
   verb.add_flag(
       "--collision", collision,
       "Drop grasps that collide with the scene (model-free detector of graspnet-baseline)");
   verb.add_flag("--show-collided", showCollided,
                 "With --collision: draw collided grasps in a distinct colour instead");
-  verb.add_option("--min-score", minScore, "Drop grasps scoring below this");
+  verb.add_option("--min-score", minScore, "Drop grasps scoring below this")
+      ->check(finiteNumber());
   verb.add_option("--grasp-colormap", colormap,
                   "Colormap of grasp scores (default graspnet: red good, blue bad)");
   verb.add_option("--grasp-range", range,

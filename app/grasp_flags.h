@@ -23,7 +23,8 @@ struct GraspFlags {
   std::string path;         ///< --grasps G.npy
   std::string gripperPath;  ///< --gripper FILE.json (default: the embedded GraspNet gripper)
   std::size_t top = 50;
-  bool nms = false, collision = false, showCollided = false;
+  bool nms = false, noNms = false, collision = false, showCollided = false;
+  bool allowFar = false;  ///< --allow-far-grasps
   double minScore = -1e300;
   std::string colormap = "graspnet", range;
   std::string verdicts;              ///< --verdicts V.npy

@@ -124,9 +124,12 @@ void addGraspVerbs(CLI::App& root) {
       "labels-to-grasps",
       "Ground-truth grasps of a dataset frame as a GraspGroup (graspnetAPI loadGrasp)");
   ltg->add_option("DATASET_ROOT", l->root, "Dataset root in the GraspNet layout")->required();
-  ltg->add_option("--scene", l->scene, "Scene id")->capture_default_str();
-  ltg->add_option("--frame", l->frame, "Frame (annotation) id")->capture_default_str();
-  ltg->add_option("--camera", l->camera, "kinect or realsense")->capture_default_str();
+  ltg->add_option("--scene", l->scene, "Scene id")->capture_default_str()
+      ->check(nonNegativeInteger());
+  ltg->add_option("--frame", l->frame, "Frame (annotation) id")->capture_default_str()
+      ->check(nonNegativeInteger());
+  ltg->add_option("--camera", l->camera, "kinect or realsense")->capture_default_str()
+      ->check(cameraName());
   ltg->add_option("--friction", l->friction,
                   "Keep grasps with 0 < mu <= this (graspnetAPI default 0.4)")
       ->capture_default_str();
@@ -142,9 +145,11 @@ void addGraspVerbs(CLI::App& root) {
   nms->add_option("IN", n->input, "GraspGroup .npy (N x 17)")->required();
   nms->add_option("-o,--output", n->output, "Kept grasps, float64, score descending")->required();
   nms->add_option("--translation", n->translation, "Translation threshold (m)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeNumber());
   nms->add_option("--rotation-deg", n->rotationDeg, "Rotation threshold (degrees)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(numberCheck("an angle in [0, 180] degrees",[](double v) { return v >= 0 && v <= 180; }));
   nms->callback([n] { runNms(*n); });
 
   auto c = std::make_shared<CollideOptions>();

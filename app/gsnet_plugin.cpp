@@ -86,6 +86,7 @@ io::PredictionBundle predictBundle(const std::string& modelPath,
   b.source = modelPath;
   b.points = out.points;
   b.objectness = out.objectness;
+  b.objectnessLogits = out.objectnessLogits;
   b.graspness = out.graspness;
   b.seeds = out.seeds;
   b.viewScores = out.viewScores;

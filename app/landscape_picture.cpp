@@ -25,7 +25,8 @@ void LandscapeFlags::add(CLI::App& verb) {
                   "Also write the landscape (views, graspness, 12x4 tables) as JSON");
   verb.add_option("--landscape-closeup", closeup,
                   "Close-up PNG of the sphere alone (default: OUT_closeup.png)");
-  verb.add_option("--landscape-radius", radius, "Sphere radius (m)")->capture_default_str();
+  verb.add_option("--landscape-radius", radius, "Sphere radius (m)")->capture_default_str()
+      ->check(positiveNumber());
 }
 
 Eigen::Vector3f landscapePoint(const LandscapeFlags& f, const io::LoadedInput& in) {

@@ -13,6 +13,7 @@
 #include "app/verbs.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "engine/scene/picture_settings.h"
 #include "io/atomic_file.h"
 #include "io/shard_manifest.h"
 
@@ -65,7 +66,17 @@ void mergeReport(const std::vector<io::ShardManifest>& set, const fs::path& dir)
       frames.push_back({s.scene, f, reportFrameName(s.scene, run.camera, f.frame)});
   io::writeEvalResults(results, run);
   printRun(run);
-  io::writeFileAtomic(page, reportHtml(run, frames, "results.json"));
+  // The shards drew their pictures with these parameters (startEvalShard records them).
+  const auto parameter = [&](const char* key, const char* fallback) {
+    const auto it = set.front().parameters.find(key);
+    return it == set.front().parameters.end() ? std::string(fallback) : it->second;
+  };
+  ReportPictures pictures;
+  pictures.color = parameter("color", "graspness");
+  pictures.colormap =
+      pictures.color == "graspness" ? "viridis" : defaultColormapFor(pictures.color);
+  pictures.show = parameter("show", "evaluated");
+  io::writeFileAtomic(page, reportHtml(run, frames, "results.json", pictures));
   Log::info("merged " + std::to_string(set.size()) + " report shards into " + page + " (" +
             std::to_string(frames.size()) + " frames) and " + results);
 }

@@ -1,6 +1,7 @@
 // graspscope: app/picture_composer.cpp
 #include "app/picture_composer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/cli_support.h"
@@ -86,6 +87,17 @@ PictureChanges PictureComposer::update(const PictureSettings& s, const ViewSpec&
     composeSelection(s, view);
     keys_->selection = selectionKey;
     changes.overlay = true;
+  }
+  // The inspected grasp among those drawn (a new grasp list or a new inspection moves it).
+  std::optional<std::size_t> inspected;
+  if (s.inspectGrasp) {
+    const auto& rows = picture_.selection.indices;
+    const auto at = std::find(rows.begin(), rows.end(), *s.inspectGrasp);
+    if (at != rows.end()) inspected = static_cast<std::size_t>(at - rows.begin());
+  }
+  if (inspected != picture_.inspectedShown) {
+    picture_.inspectedShown = inspected;
+    changes.grasps = true;
   }
   keys_->generation = session_.generation();
   followView(view);
@@ -303,7 +315,7 @@ void uploadPicture(PictureRenderer& r, const Picture& p, const GripperSpec& grip
                    const PictureChanges* changes) {
   if (!changes || changes->grasps)
     r.setGrasps(p.shownGrasps, p.flagged, p.drawnGripper ? *p.drawnGripper : gripper.drawing,
-                p.graspValues.empty() ? nullptr : &p.graspValues);
+                p.graspValues.empty() ? nullptr : &p.graspValues, p.inspectedShown);
 
   if (!changes || changes->visibility) r.setVisibility(p.visibility);
   if (!changes || changes->overlay) {

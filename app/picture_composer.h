@@ -50,6 +50,8 @@ struct Picture {
   /// within reach); empty when it has one. `landscape` then holds the prediction, if any.
   std::string noGroundTruth;
   std::optional<GraspContentsOverlay> graspContents;  ///< a selected grasp
+  /// The inspected grasp's place in shownGrasps (drawn in its colour, the others faded).
+  std::optional<std::size_t> inspectedShown;
   const ResolvedOverlayStyle* overlayStyle() const;
 };
 

@@ -29,7 +29,8 @@ void PictureFlags::add(CLI::App& verb) {
   verb.add_option("--bundle", bundle,
                   "GSNet prediction bundle (.npz of end_points) shown with the input");
   verb.add_option("--batch", batch, "Sample of a bundle with a batch dimension")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb.add_option("--model", model,
                   "Predict with GSNet (weights from graspscope train or a graspness_implementation "
                   "checkpoint .tar; 'default' = the shipped assets/models/gsnet_small.pt) and "
@@ -60,7 +61,15 @@ PictureSettings PictureFlags::settings(const CLI::App& verb,
   if (given("--no-legend")) s.legend = false;
   if (given("--hide-background")) s.hideBackground = true;
   if (!background.empty()) s.background = parseColor(background, "--background");
-  if (given("--nms")) s.nms = true;
+  if (given("--nms") && given("--no-nms")) throw Error("--nms and --no-nms contradict each other");
+  // The overlay the README promises is the top 50 after grasp NMS, not 50 copies of one grasp;
+  // grasps with verdicts are shown as the evaluator ranked them (a filter may show NMS's losers).
+  if (given("--nms"))
+    s.nms = true;
+  else if (given("--no-nms"))
+    s.nms = false;
+  else if (!state)
+    s.nms = grasps.verdicts.empty();
   if (given("--collision")) s.collision = true;
   if (given("--show-collided")) s.showCollided = true;
   if (given("--top") || !state) s.top = grasps.top;
@@ -97,6 +106,7 @@ SessionOptions PictureFlags::session(const InputFlags& input, const CLI::App& ve
   so.annotations = annotations;
   so.grasps = grasps.path;
   so.verdicts = grasps.verdicts;
+  so.allowFarGrasps = grasps.allowFar;
 
   so.groundTruthGraspness = s.color == "graspness" || s.color == "error";
   return so;

@@ -101,6 +101,7 @@ RenderResult renderRequest(const RenderOptions& o, const CLI::App& verb,
   PictureSettings settings = o.picture.settings(verb, state);
   settings.landscapeRadius = o.landscape.radius;
   SessionOptions so = o.picture.session(o.input, verb, state, settings);
+  if (state) so.otherInputs.push_back(o.view);
   so.preloadedInput = memory.input;
   so.preloadedGrasps = memory.grasps;
   std::optional<SceneSession> session;
@@ -134,10 +135,7 @@ RenderResult renderRequest(const RenderOptions& o, const CLI::App& verb,
     throw Error(o.input.input, "--landscape " + o.landscape.at + ": " + picture.noGroundTruth +
                                    " (pick a point on an object)");
   if (picture.grasps)
-    Log::info("grasps: " + std::to_string(picture.selection.input) + " read, " +
-              std::to_string(picture.selection.afterNms) + " after NMS, " +
-              std::to_string(picture.selection.afterCollision) + " after the collision filter, " +
-              std::to_string(picture.shownGrasps.size()) + " drawn");
+    Log::info("grasps: " + describeSelection(picture.selection));
   if (picture.landscape && !o.landscape.json.empty())
     io::writeFileAtomic(o.landscape.json, io::viewLandscapeJson(picture.landscape->landscape));
 

@@ -58,8 +58,10 @@ void addRenderOptions(CLI::App& verb, RenderOptions& o) {
       "grasp and selection settings apply too, unless a flag overrides them)");
   verb.add_option("--width", o.width, "Image width (default: the frame's, or 1280)");
   verb.add_option("--height", o.height, "Image height (default: the frame's, or 720)");
-  verb.add_option("--azimuth", o.azimuth, "Orbit view: degrees around the up axis from the front");
-  verb.add_option("--elevation", o.elevation, "Orbit view: degrees above the horizon");
+  verb.add_option("--azimuth", o.azimuth, "Orbit view: degrees around the up axis from the front")
+      ->check(finiteNumber());
+  verb.add_option("--elevation", o.elevation, "Orbit view: degrees above the horizon")
+      ->check(finiteNumber());
   verb.add_option("--zoom", o.zoom, "Orbit view: distance scale (1 frames the scene)");
   verb.add_option("--save-view", o.saveView,
                   "Also write the view used (camera and display) as JSON for --view");

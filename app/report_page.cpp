@@ -1,6 +1,9 @@
 // graspscope: app/report_page.cpp
 #include "app/report_page.h"
 
+#include <map>
+#include <set>
+
 #include <cstdio>
 
 #include "engine/color/colormap.h"
@@ -65,8 +68,36 @@ std::string reportFrameName(int scene, const std::string& camera, int frame) {
   return name;
 }
 
+namespace {
+
+std::string pointCaption(const ReportPictures& p) {
+  if (p.color == "rgb") return "the camera's colours (RGB)";
+  if (p.color == "label") return "object labels (one colour per object)";
+  if (p.color == "graspness") return "ground-truth graspness (" + p.colormap + ", 0 to 1)";
+  if (p.color == "depth") return "depth (" + p.colormap + ", m)";
+  if (p.color == "height") return "height above the table (" + p.colormap + ", m)";
+  return p.color + " (" + p.colormap + ")";
+}
+
+/// "dex-net SDF" or "dex-net SDF (12 models), Embree rays (2 models)": how the run found the
+/// contacts, from the scenes' own records.
+std::string contactCaption(const io::EvalRun& run) {
+  std::map<std::string, std::set<int>> models;
+  for (const auto& s : run.scenes)
+    for (const auto& [id, name] : s.contactModels)
+      models[name].insert(id);
+  if (models.empty()) return "no scene had objects to contact";
+  std::string text;
+  for (const auto& [name, ids] : models)
+    text += (text.empty() ? "" : ", ") + name +
+            (models.size() > 1 ? " (" + std::to_string(ids.size()) + " models)" : "");
+  return text;
+}
+
+}  // namespace
+
 std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,
-                       const std::string& resultsFile) {
+                       const std::string& resultsFile, const ReportPictures& pictures) {
   std::string h =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>graspscope "
       "report</title><style>";
@@ -75,7 +106,8 @@ std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& f
        escape(run.dataset) + "</code>, dump <code>" + escape(run.dump) + "</code>, camera " +
        escape(run.camera) + ", top-" + std::to_string(run.topK) +
        ". AP is the mean precision@k (k = 1..top) over friction 0.2&ndash;1.2 (GraspNet-1Billion "
-       "semantics; contacts on the meshes). The same numbers: <a href=\"" +
+       "semantics; contacts: " +
+       escape(contactCaption(run)) + "). The same numbers: <a href=\"" +
        escape(resultsFile) + "\">" + escape(resultsFile) + "</a>.</p>\n";
   h += "<table><tr><th class=l></th><th>AP</th><th>AP0.8</th><th>AP0.4</th><th>scenes</th></tr>\n";
   h += "<tr><td class=l><b>all</b></td>" + apCells(run.ap, run.ap08, run.ap04) + "<td>" +
@@ -95,7 +127,9 @@ std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& f
     h += "<span class=sw style=\"background:" + hexColour(palette.category(c)) + "\"></span>" +
          escape(verdictCategoryName(static_cast<VerdictCategory>(c)));
   }
-  h += ". Points: ground-truth graspness (viridis).</p>\n<h2>Frames</h2>\n";
+  h += ". Grippers: the dump's grasps that the verdict filter <code>" + escape(pictures.show) +
+       "</code> selects. Points: " + escape(pointCaption(pictures)) +
+       ".</p>\n<h2>Frames</h2>\n";
   for (const ReportFrame& f : frames) {
     const io::FrameScore& s = f.score;
     char title[96];

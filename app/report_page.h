@@ -19,9 +19,17 @@ struct ReportFrame {
 /// "frames/scene_XXXX_<camera>_NNNN.png": where a frame's picture goes, relative to the page.
 std::string reportFrameName(int scene, const std::string& camera, int frame);
 
+/// What the pictures show, as the run drew them: the captions say this, never a fixed text.
+struct ReportPictures {
+  std::string color = "graspness";  ///< the colouring drawn (after any fallback to rgb)
+  std::string colormap = "viridis";
+  std::string show = "evaluated";  ///< the verdict filter of the grippers
+};
+
 /// The page: overall and split APs, per-scene APs, then per frame the picture, AP, AP0.8,
-/// AP0.4, the stage counts and how the evaluated grasps ended, and the verdict colours.
+/// AP0.4, the stage counts and how the evaluated grasps ended, and the verdict colours. The
+/// contact models named are those of `run`'s scenes.
 std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,
-                       const std::string& resultsFile);
+                       const std::string& resultsFile, const ReportPictures& pictures);
 
 }  // namespace graspscope::app

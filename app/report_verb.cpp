@@ -77,7 +77,7 @@ void renderFrame(PictureRenderer& renderer, const ReportOptions& o, const io::Ev
   }
   PictureSettings s;
   s.color = color;
-  s.colormap = "viridis";
+  s.colormap = color == "graspness" ? "viridis" : defaultColormapFor(color);
   if (color == "graspness") s.range = ValueRange{0.f, 1.f};
   s.top = 0;  // the filter picks the grasps; "evaluated" can exceed top-K with tied scores
   if (!so.verdicts.empty()) {
@@ -102,14 +102,14 @@ std::map<std::string, std::string> pictureParameters(const ReportOptions& o) {
 
 /// One picture per frame of `run` (in its order) under `dir`/frames.
 std::vector<ReportFrame> renderFrames(const ReportOptions& o, const io::EvalRequest& q,
-                                      const io::EvalRun& run, const fs::path& dir) {
+                                      const io::EvalRun& run, const fs::path& dir,
+                                      std::string& color) {
   std::size_t total = 0;
   for (const auto& s : run.scenes)
     total += s.frames.size();
   std::vector<ReportFrame> frames;
   if (total == 0) return frames;  // an empty shard needs no GL context
   PictureRenderer renderer;
-  std::string color = o.color;
   Progress progress("report pictures", total);
   for (const auto& s : run.scenes)
     for (const auto& f : s.frames) {
@@ -138,7 +138,8 @@ void runReport(const ReportOptions& o) {
     const std::string shards = (dir / "shards").string();
     io::ShardManifest m = startEvalShard(q, shards, "report", pictureParameters(o));
     m.run = io::evaluateDump(q);
-    renderFrames(o, q, m.run, dir);
+    std::string color = o.color;
+    renderFrames(o, q, m.run, dir, color);
     io::writeShardManifest(shards, m);
     Log::info("shard " + q.shard.text() + ": " + std::to_string(m.items.size()) + " of " +
               std::to_string(m.itemsTotal) + " frames evaluated and drawn; when every shard is " +
@@ -149,9 +150,12 @@ void runReport(const ReportOptions& o) {
   const std::string results = (dir / "results.json").string();
   io::writeEvalResults(results, run);
   printRun(run);
-  const std::vector<ReportFrame> frames = renderFrames(o, q, run, dir);
+  std::string color = o.color;
+  const std::vector<ReportFrame> frames = renderFrames(o, q, run, dir, color);
   const std::string page = (dir / "index.html").string();
-  io::writeFileAtomic(page, reportHtml(run, frames, "results.json"));
+  const ReportPictures pictures{
+      color, color == "graspness" ? std::string("viridis") : defaultColormapFor(color), o.show};
+  io::writeFileAtomic(page, reportHtml(run, frames, "results.json", pictures));
   Log::info("wrote " + page + " (" + std::to_string(frames.size()) + " frames), " + results +
             " and the verdicts under " + q.verdictDir);
 }
@@ -173,7 +177,8 @@ void addReportVerb(CLI::App& root) {
   verb->add_option("--color", o->color, "Point colours (graspness = ground truth, rgb, label)")
       ->capture_default_str();
   verb->add_option("--width", o->width, "Picture width in pixels (height from the camera)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveInteger());
   verb->callback([o] { runReport(*o); });
 }
 

@@ -1,6 +1,7 @@
 // graspscope: app/scene_session.cpp
 #include "app/scene_session.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -181,6 +182,7 @@ void SceneSession::loadGrasps() {
   } else if (bundle_ && !bundle_->grasps.empty()) {
     grasps_ = bundle_->grasps;
   }
+  if (!graspFile.empty() && !grasps_.empty()) checkGraspsFitTheCloud(graspFile);
   if (options_.verdicts.empty()) return;
   if (grasps_.empty()) {
     if (options_.preloadedGrasps || options_.grasps.empty() || !fs::is_directory(options_.grasps))
@@ -199,6 +201,61 @@ void SceneSession::loadGrasps() {
     throw Error(verdictFile, "holds " + std::to_string(verdicts_.size()) + " verdicts but " +
                                  graspFile + " has " + std::to_string(grasps_.size()) +
                                  " grasps (verdicts of another frame or dump?)");
+}
+
+void SceneSession::checkGraspsFitTheCloud(const std::string& graspFile) const {
+  std::size_t badWidth = 0, badScore = 0;
+  for (const Grasp& g : grasps_) {
+    badWidth += !(g.width > 0 && g.width <= kMaxPlausibleGraspWidth) ? 1 : 0;
+    badScore += !std::isfinite(g.score) ? 1 : 0;
+  }
+  if (badWidth)
+    Log::warn(graspFile + ": " + std::to_string(badWidth) + " of " +
+              std::to_string(grasps_.size()) +
+              " grasps have a width outside (0, 0.2] m; they are drawn at that width");
+  if (badScore)
+    Log::warn(graspFile + ": " + std::to_string(badScore) + " of " +
+              std::to_string(grasps_.size()) + " grasps have a score that is not a number");
+  if (input_.cloud.empty()) return;
+  std::vector<Eigen::Vector3f> centres;
+  centres.reserve(grasps_.size());
+  for (const Grasp& g : grasps_)
+    centres.push_back(g.translation.cast<float>());
+  const KdTree3 tree(input_.cloud.positions);
+  const CloudDistance d = summariseNearestDistances(centres, tree.points(), tree.nearest(centres),
+                                                    kGraspCentreTolerance);
+  char share[32];
+  std::snprintf(share, sizeof share, "%.1f %%", 100.0 * d.withinTolerance);
+  Log::debug(graspFile + ": " + share + " of the grasp centres within " +
+             millimetres(kGraspCentreTolerance) + " of the cloud, median " + millimetres(d.median));
+  if (looksPlacedOn(d)) {
+    if (d.withinTolerance < kGraspCentreWarnFraction)
+      Log::warn(graspFile + ": only " + share + " of its grasp centres lie within " +
+                millimetres(kGraspCentreTolerance) + " of the cloud (median distance " +
+                millimetres(d.median) + "); are these grasps of this scene and camera?");
+    return;
+  }
+  const std::string how = "only " + std::string(share) + " of its " + std::to_string(d.count) +
+                          " grasp centres lie within " + millimetres(kGraspCentreTolerance) +
+                          " of the cloud (median distance " + millimetres(d.median) + ")";
+  const std::string shown = describeFrame(options_.input, dataset_);
+  // A dump folder (or a report's per-frame files with their verdicts) names the frame each file
+  // belongs to, and a random baseline's grasps float by design: only a lone file is refused.
+  // A file at scene_XXXX/<camera>/NNNN.npy of the frame shown is that frame's dump file.
+  const auto& in = options_.input;
+  const fs::path rel = io::dumpPath("", in.scene, in.camera, in.frame), file = graspFile;
+  const bool dumpFileOfThisFrame =
+      dataset_ && file.filename() == rel.filename() &&
+      file.parent_path().filename() == rel.parent_path().filename() &&
+      file.parent_path().parent_path().filename() == rel.parent_path().parent_path().filename();
+  const bool namedForTheFrame =
+      fs::is_directory(options_.grasps) || !options_.verdicts.empty() || dumpFileOfThisFrame;
+  if (!options_.allowFarGrasps && !namedForTheFrame)
+    throw Error(graspFile, "its grasps do not sit on " + shown + ": " + how +
+                               "; grasps of another scene or frame? (--allow-far-grasps draws "
+                               "them anyway)");
+  Log::warn("WARNING: " + graspFile + " does not sit on " + shown + ": " + how + "; drawn anyway" +
+            (namedForTheFrame ? " (the dump names it for this frame)" : " (--allow-far-grasps)"));
 }
 
 std::string SceneSession::annotationPath() const {

@@ -32,12 +32,21 @@ struct SessionOptions {
   std::string verdicts;
   bool groundTruthGraspness = false;
   std::string annotations;  ///< --annotations FILE.json (for the first frame shown)
+  /// True for a caller that edits and saves the sidecar (the window): a damaged sidecar's bytes
+  /// are copied aside first. Read-only verbs leave a damaged file alone and only warn.
+  bool editsAnnotations = false;
+  /// Files the caller reads besides the session's own (a --view or --replay JSON): a sidecar
+  /// may be none of them.
+  std::vector<std::string> otherInputs;
   /// Set by a caller that holds the input in memory (the Python module's arrays): shown instead
   /// of loading input.input, which then only names it in messages. It has no sidecar unless
   /// `annotations` names one, and no other frames.
   std::shared_ptr<const io::LoadedInput> preloadedInput;
   /// Grasps held in memory (a numpy GraspGroup), used instead of reading `grasps`.
   std::optional<GraspGroup> preloadedGrasps;
+  /// Draw grasps whose centres lie away from the cloud (another scene's file?) with a warning
+  /// instead of refusing them (--allow-far-grasps).
+  bool allowFarGrasps = false;
 };
 
 /// The name of the cloud field that shows painted point labels (PointLabel values).
@@ -96,6 +105,9 @@ class SceneSession {
   /// are what is shown), the dataset frame's own, or beside the input file; empty for builtin
   /// inputs, which have nowhere to keep one.
   std::string annotationPath() const;
+  /// Every file this session read or will read (the frame's own files, grasps, verdicts,
+  /// bundle, fields, label image, model, otherInputs): what no output may replace.
+  std::vector<std::string> inputFiles() const;
   /// Shows `labels` (one per annotation index, see annotationSpace(), or empty) as the
   /// categorical field kAnnotationField.
   void setAnnotationField(const std::vector<PointLabel>& labels);
@@ -103,6 +115,9 @@ class SceneSession {
  private:
   void load();
   void loadGrasps();
+  /// Refuses (or, with allowFarGrasps, warns about) grasps that do not sit on the cloud, and
+  /// warns about widths and scores no gripper or legend can show.
+  void checkGraspsFitTheCloud(const std::string& graspFile) const;
   /// The file of a --grasps/--verdicts option for the frame shown, or "" (graspsNotice_ says why).
   std::string frameFile(const std::string& option, const char* what);
   bool sameFrame(const FrameRef& frame) const;

@@ -1,6 +1,7 @@
 // graspscope: app/session_annotations.cpp — a session's annotation sidecar, bound to the input's
 // own points: a frame's depth pixels, so every colouring of the frame (whichever subset of its
 // pixels it shows) and every verb read the same labels.
+#include <cctype>
 #include <filesystem>
 
 #include "app/scene_session.h"
@@ -117,20 +118,68 @@ AnnotationDocument SceneSession::bindAnnotations(AnnotationDocument doc,
                            " has " + std::to_string(count) + have + " (another input's sidecar?)");
 }
 
+std::vector<std::string> SceneSession::inputFiles() const {
+  std::vector<std::string> in = input_.files;
+  const auto& o = options_;
+  for (const std::string& f :
+       {o.input.input, o.bundle, o.grasps, o.verdicts, o.model, o.input.label})
+    if (!f.empty() && f.rfind("builtin:", 0) != 0 && f != "default") in.push_back(f);
+  for (const std::string& field : o.input.fields) {
+    const auto eq = field.find('=');
+    if (eq != std::string::npos) in.push_back(field.substr(eq + 1));
+  }
+  in.insert(in.end(), o.otherInputs.begin(), o.otherInputs.end());
+  return in;
+}
+
+namespace {
+
+/// A sidecar is a JSON file that is no input: saving annotations over a grasp file (or reading
+/// one as a "damaged sidecar") would destroy it.
+void checkSidecarPath(const std::string& sidecar, const std::vector<std::string>& inputs,
+                      bool given) {
+  const char* what = given ? "--annotations " : "the annotation sidecar ";
+  std::string ext = fs::path(sidecar).extension().string();
+  for (char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".json")
+    throw Error(what + sidecar, "a sidecar path must end in .json (it is written as JSON)");
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(sidecar, ec);
+  for (const std::string& in : inputs) {
+    if (in.empty() || fs::is_directory(in, ec)) continue;
+    const bool same = fs::exists(sidecar, ec) && fs::exists(in, ec)
+                          ? fs::equivalent(sidecar, in, ec)
+                          : fs::weakly_canonical(in, ec) == canonical;
+    if (same)
+      throw Error(what + sidecar, "is also an input (" + in +
+                                      "): annotations are never read from or saved over an input");
+  }
+}
+
+}  // namespace
+
 void SceneSession::loadAnnotationSidecar() {
   annotations_.reset();
   annotationWarning_.clear();
   const std::string sidecar = annotationPath();
   if (sidecar.empty()) return;
+  checkSidecarPath(sidecar, inputFiles(), sidecar == options_.annotations);
   AnnotationDocument doc = newAnnotationDocument();
   if (fs::exists(sidecar)) {
-    io::SidecarRead read = io::readSidecarKeepingDamage(sidecar);
+    io::SidecarRead read = io::readSidecar(sidecar, options_.editsAnnotations
+                                                        ? io::DamagedSidecar::CopyAside
+                                                        : io::DamagedSidecar::Leave);
     if (read.document) {
       doc = bindAnnotations(std::move(*read.document), sidecar);
-    } else {
+    } else if (options_.editsAnnotations) {
       // A damaged file must not lock the frame, nor be lost by the next save over it.
       annotationWarning_ = sidecar + " is damaged (" + read.problem + "); its bytes are kept in " +
                            read.keptAs + " and the frame opens with no annotations";
+      Log::warn(annotationWarning_);
+    } else {
+      annotationWarning_ = sidecar + " is damaged (" + read.problem +
+                           "): drawn without annotations, and the file is left as it is";
       Log::warn(annotationWarning_);
     }
   }

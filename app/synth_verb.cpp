@@ -157,20 +157,25 @@ void addSynthVerb(CLI::App& root) {
                                        "Generate synthetic scenes in the GraspNet-1Billion layout, "
                                        "labelled by the look-ahead search");
   verb->add_option("--out", f->options.out, "Dataset root to create or complete")->required();
-  verb->add_option("--scenes", f->options.scenes, "Number of scenes")->capture_default_str();
+  verb->add_option("--scenes", f->options.scenes, "Number of scenes")->capture_default_str()
+      ->check(positiveInteger());
   verb->add_option("--frames", f->options.frames, "Frames per camera and scene (1-256)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(numberCheck("an integer in 1..256",[](double v) { return v >= 1 && v <= 256; },true));
   verb->add_option("--objects", f->objects, "Objects per scene MIN:MAX")->capture_default_str();
   verb->add_option("--seed", f->options.seed,
                    "Seed: the same seed gives the same dataset, byte for byte")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb->add_option("--camera", f->camera, "kinect, realsense or both")->capture_default_str();
   verb->add_option("--models", f->options.libraryModels,
                    "Size of the object library (models/000...)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveInteger());
   verb->add_option("--label-spacing", f->options.labelSpacing,
                    "Spacing of the label points on each model (m)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveNumber());
   verb->add_option("--sdf-dim", f->options.sdf.dim,
                    "Samples along each model's longest axis in models/NNN/textured.sdf (the "
                    "grid that grades the labels and that the evaluator reads)")

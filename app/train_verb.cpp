@@ -57,6 +57,10 @@ std::vector<int> trainingScenes(const TrainOptions& o, const io::GraspNetLayout&
   const std::string split = o.evaluate ? "test" : "train";
   for (const auto& s : io::datasetSplits(o.dataset, layout.scenes()))
     if (s.name == split && !s.scenes.empty()) return s.scenes;
+  // Training on every scene would silently train on the test split too.
+  if (!o.evaluate)
+    throw Error(o.dataset, "has no scene in its train split (splits.json, or GraspNet's scenes "
+                           "0-99 without one): pass --scenes A:B to choose the scenes to train on");
   return layout.scenes();
 }
 
@@ -270,42 +274,54 @@ void addTrainVerb(CLI::App& root) {
   CLI::App* verb = root.add_subcommand(
       "train", "Train GSNet (LibTorch, CPU) on a dataset's training scenes; resumable");
   verb->add_option("DATASET_ROOT", o->dataset, "Dataset root in the GraspNet layout")->required();
-  verb->add_option("--camera", o->camera, "kinect or realsense")->capture_default_str();
+  verb->add_option("--camera", o->camera, "kinect or realsense")->capture_default_str()
+      ->check(cameraName());
   verb->add_option("--out", o->out,
                    "Model folder: model.pt, last.pt and epoch_NN.pt checkpoints, losses.csv/png")
       ->required();
   verb->add_option("--scenes", o->scenes, "Scenes A:B (default: the dataset's train split)");
-  verb->add_option("--epochs", o->epochs, "Epochs (GSNet: 10)")->capture_default_str();
-  verb->add_option("--batch", o->batch, "Samples per step (GSNet: 4)")->capture_default_str();
+  verb->add_option("--epochs", o->epochs, "Epochs (GSNet: 10)")->capture_default_str()
+      ->check(positiveInteger());
+  verb->add_option("--batch", o->batch, "Samples per step (GSNet: 4)")->capture_default_str()
+      ->check(positiveInteger());
   verb->add_option("--repeat", o->repeat,
                    "Visit every frame this many times per epoch, each with its own point draw "
-                   "(e.g. --scenes 0:0 --repeat 300 overfits one scene to check the pipeline)")
-      ->capture_default_str();
+                   "(e.g. --scenes 0 --repeat 250 --batch 1 --no-augment overfits scene 0 to "
+                   "check the pipeline)")
+      ->capture_default_str()
+      ->check(positiveInteger());
   verb->add_option("--points", o->points, "Points per sample (GSNet: 15000)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveInteger());
   verb->add_option("--cache-mb", o->cacheMb,
                    "Memory for scene labels and prepared frames (a synthetic scene needs ~100 "
                    "MB, a GraspNet scene gigabytes); beyond it scenes are read again")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb->add_option("--width", o->width, "small (widths / 4) or paper (C = 512)")
       ->capture_default_str();
   verb->add_option("--lr", o->learningRate, "Adam learning rate (x 0.95 per epoch)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveNumber());
   verb->add_option("--seed", o->seed, "Seed of shuffling, sampling and augmentation")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb->add_option("--validate-every", o->validateEvery,
                    "Every K epochs, the held-out losses and ranking errors of the new checkpoint "
-                   "on the test split (or --validate-scenes), into OUT/validation.csv/png");
+                   "on the test split (or --validate-scenes), into OUT/validation.csv/png")
+      ->check(nonNegativeInteger());
   verb->add_option("--validate-scenes", o->validateScenes,
                    "Held-out scenes A:B for --validate-every (default: the test split)");
   verb->add_option("--checkpoint-every", o->checkpointEvery,
                    "Also save OUT/last.pt and model.pt every N steps inside an epoch, so a killed "
                    "run loses at most N steps (0: at epoch ends only; Ctrl-C always saves)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb->add_option("--stop-after-steps", o->stopAfterSteps,
                    "Save and stop after N steps of this run (a time-limited cluster job: the next "
                    "job with the same command continues); 0: run to the last epoch")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb->add_option("--init", o->init,
                    "Start from this model's weights (same --width; a fresh optimiser) instead of "
                    "random ones; ignored when resuming from OUT/last.pt");

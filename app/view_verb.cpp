@@ -21,7 +21,7 @@ struct ViewOptions {
   PictureFlags picture;
   std::string view, replay;
   int width = 1280, height = 720;
-  bool zUp = false, hidden = false, stats = false, noNms = false;
+  bool zUp = false, hidden = false, stats = false;
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -43,10 +43,9 @@ void runView(const ViewOptions& o, const CLI::App& verb) {
   ViewerOptions vo;
   if (!o.view.empty()) vo.view = io::readViewState(o.view);
   vo.settings = o.picture.settings(verb, vo.view);
-  // The window opens on the README's overlay: NMS on, so the top-50 list holds 50 distinct
-  // grasps and not 50 copies of one. A saved view keeps its own choice; --no-nms turns it off.
-  if (!verb.count("--nms") && !(vo.view && vo.view->display.nms)) vo.settings.nms = !o.noNms;
   vo.session = o.picture.session(o.input, verb, vo.view, vo.settings);
+  for (const std::string& f : {o.view, o.replay})
+    if (!f.empty()) vo.session.otherInputs.push_back(f);
   vo.width = o.width;
   vo.height = o.height;
   if (vo.view && !verb.count("--width") && !verb.count("--height")) {
@@ -66,7 +65,8 @@ void runView(const ViewOptions& o, const CLI::App& verb) {
   wo.visible = !o.hidden;
   wo.continuous = !o.replay.empty() || o.stats;
   const WindowStats stats = runViewerWindow(controller, wo);
-  controller.flushAnnotations();
+  if (!controller.flushAnnotationsOrRescue())
+    throw Error("the annotations of this session could not be saved anywhere (see above)");
   if (o.stats && !stats.frameMs.empty()) {
     // The first frames pay for shader compilation and uploads: report them apart.
     const std::vector<double> steady(
@@ -101,9 +101,6 @@ void addViewVerb(CLI::App& root) {
   verb->add_option("--replay", o->replay,
                    "Play a replay JSON of mouse, key and panel actions (see io/replay_script.h), "
                    "e.g. for tests");
-  verb->add_flag("--no-nms", o->noNms,
-                 "Open with grasp NMS off (the window applies it by default, as the README's "
-                 "overlay does)");
   verb->add_flag("--hidden", o->hidden, "Do not show the window (replays and benchmarks)");
   verb->add_flag("--stats", o->stats,
                  "Redraw continuously and print frame-time statistics on exit");

@@ -1,5 +1,8 @@
 // graspscope: app/viewer_annotations.cpp — the window's annotations: the sidecar it autosaves
 // after every edit, brush strokes, verdicts, undo/redo and exports.
+#include <algorithm>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 
 #include "app/viewer_controller.h"
@@ -11,7 +14,7 @@ namespace graspscope::app {
 namespace fs = std::filesystem;
 
 void ViewerController::loadAnnotations() {
-  flushAnnotations();
+  flushAnnotationsOrRescue();
   annotations_.reset();
   autosaver_.reset();
   const std::string path = session_->annotationPath();
@@ -47,6 +50,53 @@ void ViewerController::flushAnnotations() {
     model_.annotation.saved = false;
     model_.annotation.lastError = e.what();
     fail(std::string("annotations not saved: ") + e.what());
+  }
+}
+
+namespace {
+
+/// A per-user place for annotations whose sidecar cannot be written.
+std::string rescueSidecarPath(const std::string& sidecar) {
+  const char* state = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  fs::path dir = state && *state ? fs::path(state)
+                 : home && *home ? fs::path(home) / ".local" / "state"
+                                 : fs::temp_directory_path();
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+  const std::string stem = fs::path(sidecar).stem().string();
+  return (dir / "graspscope" / "unsaved" / (stem + "-" + stamp + ".json")).string();
+}
+
+}  // namespace
+
+bool ViewerController::flushAnnotationsOrRescue() {
+  flushAnnotations();
+  if (!annotations_ || model_.annotation.saved) return true;
+  // The sidecar's folder refuses the save (read-only, full, gone): the edits are about to be
+  // dropped with the frame or the process, so keep them where the user's own state lives.
+  const std::string rescue =
+      options_.rescueAnnotationsTo.empty() ? rescueSidecarPath(model_.annotation.sidecar)
+                                           : options_.rescueAnnotationsTo;
+  try {
+    std::error_code ec;
+    fs::create_directories(fs::path(rescue).parent_path(), ec);
+    io::saveAnnotations(rescue, annotations_->document());
+    rescuedTo_ = rescue;
+    const std::string note = "annotations could not be saved to " + model_.annotation.sidecar +
+                             " (" + model_.annotation.lastError + "); they were saved to " +
+                             rescue + " instead";
+    Log::warn(note);
+    model_.status = note;
+    autosaver_->markSaved(*annotations_);
+    return true;
+  } catch (const Error& e) {
+    Log::warn("annotations were NOT saved: " + model_.annotation.lastError +
+               "; the rescue copy failed too: " + e.what());
+    return false;
   }
 }
 
@@ -98,6 +148,9 @@ void ViewerController::endStroke() {
   stroke.swap(stroke_);
   for (std::size_t& i : stroke)  // shown points → the frame's pixels (or the cloud's points)
     i = session_->annotationIndexOf(i);
+  // A drag covers most points several times: count each once, as the panel does.
+  std::sort(stroke.begin(), stroke.end());
+  stroke.erase(std::unique(stroke.begin(), stroke.end()), stroke.end());
   const PointLabel label = model_.brushLabel;
   editAnnotations([&](AnnotationSession& a) { return a.paintPoints(stroke, label); });
   syncAnnotationField();  // also when the stroke changed nothing: drop the preview
@@ -113,7 +166,12 @@ void ViewerController::exportAnnotations(bool grasps) {
     if (grasps) {
       io::exportAcceptedGrasps(annotations_->document(), path);
     } else {
-      io::exportPointLabels(annotations_->document(), path);
+      // A frame's labels are its depth image: (H, W), as the README promises.
+      std::vector<std::size_t> shape;
+      const auto& frame = session_->input().frame;
+      if (annotations_->document().pointSpace == AnnotationPointSpace::FramePixels && frame)
+        shape = {static_cast<std::size_t>(frame->height), static_cast<std::size_t>(frame->width)};
+      io::exportPointLabels(annotations_->document(), path, shape);
     }
     model_.status = "wrote " + path;
     Log::info(model_.status);

@@ -33,6 +33,7 @@ ViewerController::ViewerController(ViewerOptions options) : options_(std::move(o
   if (options_.view) model_.settings.apply(options_.view->display);
   options_.session.groundTruthGraspness =
       model_.settings.color == "graspness" || model_.settings.color == "error";
+  options_.session.editsAnnotations = true;  // the window saves over a damaged sidecar
   session_ = std::make_unique<SceneSession>(options_.session);
   composer_ = std::make_unique<PictureComposer>(*session_, options_.gripper);
   if (options_.view) {
@@ -55,7 +56,7 @@ ViewerController::ViewerController(ViewerOptions options) : options_(std::move(o
 
 ViewerController::~ViewerController() {
   try {
-    flushAnnotations();
+    flushAnnotationsOrRescue();
   } catch (const std::exception& e) {
     Log::warn(std::string("annotations were not saved: ") + e.what());
   }

@@ -34,6 +34,9 @@ struct ViewerOptions {
   double interactiveFrameMs = 1000.0 / 60.0;
   GripperSpec gripper;
   std::string annotations;  ///< sidecar path (default: beside the input)
+  /// Where unsaveable annotations go on quit or frame change (empty: see
+  /// ViewerController::flushAnnotationsOrRescue).
+  std::string rescueAnnotationsTo;
   bool zUp = false;
   std::vector<io::ReplayAction> replay;
 };
@@ -68,6 +71,13 @@ class ViewerController final : public ViewerClient {
   std::size_t pointStride() const { return pointStride_; }
   /// Saves the annotations now if they changed (also done after every edit).
   void flushAnnotations();
+  /// flushAnnotations(), and when the sidecar cannot be written, saves the document to
+  /// `ViewerOptions::rescueAnnotationsTo` (default: $XDG_STATE_HOME or ~/.local/state,
+  /// graspscope/unsaved/NAME-<UTC time>.json) and says where. Called before the document is
+  /// dropped (another frame, quit). False only when both saves failed.
+  bool flushAnnotationsOrRescue();
+  /// Where the last rescue save went (empty: none).
+  const std::string& rescuedTo() const { return rescuedTo_; }
 
  private:
   void loadAnnotations();
@@ -119,6 +129,7 @@ class ViewerController final : public ViewerClient {
   // Annotations.
   std::unique_ptr<AnnotationSession> annotations_;
   std::unique_ptr<io::Autosaver> autosaver_;
+  std::string rescuedTo_;
   std::vector<std::size_t> stroke_;  ///< points the brush touched since the press
   bool annotationFieldStale_ = false;
   int predictedSeed_ = -1;  ///< bundle seed of the inspected point

@@ -64,7 +64,7 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
   const int count = session_->frameCount();
   if (camera == session_->camera() && (frame < 0 || frame >= count))
     return fail("frame " + std::to_string(frame) + " is outside 0.." + std::to_string(count - 1));
-  flushAnnotations();
+  flushAnnotationsOrRescue();
   try {
     session_->loadFrame(frame, camera);
   } catch (const Error& e) {

@@ -16,6 +16,7 @@
 #include "io/eval_run.h"
 #include "io/grasp_files.h"
 #include "io/synthetic_dataset.h"
+#include "bench/bench_args.h"
 
 namespace fs = std::filesystem;
 using namespace graspscope;
@@ -93,6 +94,8 @@ void benchParityDataset(const std::string& parity) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::checkBenchArgs(argc, argv, "Times eval (AP and verdicts) on a synthetic dataset, and on a parity dataset when given.",
+                        {{"DATASET_ROOT", bench::BenchArg::Kind::Text, "dataset to evaluate (default out/default-dataset, else a new synthetic one)"}, {"PARITY_ROOT", bench::BenchArg::Kind::Path, "a second dataset, timed on its own"}});
   Log::setLevel(LogLevel::Quiet);
   std::string root = argc > 1 ? argv[1] : "out/default-dataset";
   if (!io::GraspNetLayout::looksLikeDataset(root)) {

@@ -13,6 +13,7 @@
 #include "engine/grasp/model_free_collision.h"
 #include "io/grasp_files.h"
 #include "io/input.h"
+#include "bench/bench_args.h"
 
 using namespace graspscope;
 using bench::printRow;
@@ -37,6 +38,8 @@ GraspGroup sceneLikeGrasps(std::size_t n, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::checkBenchArgs(argc, argv, "Times grasp NMS and the collision check on the shared fixtures and the real frame.",
+                        {{"FIXTURES_DIR", bench::BenchArg::Kind::Path, "../shared/data/fixtures"}, {"FRAME_DIR", bench::BenchArg::Kind::Path, "../shared/data/graspnet-baseline"}});
   app::reexecWithHugePages(argc, argv);
   const std::string fixtures = argc > 1 ? argv[1] : GRASPSCOPE_SHARED_DIR "/data/fixtures";
   const std::string frame = argc > 2 ? argv[2] : GRASPSCOPE_SHARED_DIR "/data/graspnet-baseline";

@@ -13,6 +13,7 @@
 #include "engine/core/random.h"
 #include "engine/interaction/camera_controller.h"
 #include "engine/interaction/picking.h"
+#include "bench/bench_args.h"
 
 using namespace graspscope;
 using bench::printRow;
@@ -61,7 +62,8 @@ void onOneCore(Body body) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  bench::checkBenchArgs(argc, argv, "Times CPU picking (points, brush, grippers) on a synthetic million-point cloud.", {});
   Aabb box;
   box.min = Eigen::Vector3f::Constant(-0.5f);
   box.max = Eigen::Vector3f::Constant(0.5f);

@@ -16,12 +16,15 @@
 #include "viewer/picture_renderer.h"
 #include "viewer/render/backend.h"
 #include "viewer/render/renderer.h"
+#include "bench/bench_args.h"
 
 using namespace graspscope;
 using bench::printRow;
 using bench::timeRepeated;
 
 int main(int argc, char** argv) {
+  bench::checkBenchArgs(argc, argv, "Times each stage of render on the real frame, in process and as the CLI.",
+                        {{"FRAME_DIR", bench::BenchArg::Kind::Path, "../shared/data/graspnet-baseline"}, {"BINARY", bench::BenchArg::Kind::Path, "the graspscope CLI (default build/bin/graspscope)"}, {"REPEATS", bench::BenchArg::Kind::Count, "runs per case (default 10)"}});
   // Same memory set-up as the CLI, so the in-process stages add up to the process time.
   app::reexecWithHugePages(argc, argv);
   const std::string frameDir = argc > 1 ? argv[1] : GRASPSCOPE_SHARED_DIR "/data/graspnet-baseline";

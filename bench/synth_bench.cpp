@@ -21,6 +21,7 @@
 #include "io/grasp_files.h"
 #include "io/grasp_label_files.h"
 #include "io/graspnet_layout.h"
+#include "bench/bench_args.h"
 
 using namespace graspscope;
 
@@ -37,6 +38,8 @@ std::vector<Eigen::Vector3f> pointsOf(const std::vector<SurfaceSample>& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::checkBenchArgs(argc, argv, "Times the look-ahead grasp labeller on one library model.",
+                        {{"POINTS", bench::BenchArg::Kind::Count, "label points wanted (default 3000)"}, {"MODEL_ID", bench::BenchArg::Kind::Text, "library model id (default 6)"}});
   app::reexecWithHugePages(argc, argv);
   const std::size_t wantPoints = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 3000;
   const int modelId = argc > 2 ? std::atoi(argv[2]) : 6;

@@ -18,6 +18,7 @@
 #include "io/input.h"
 #include "io/prediction_bundle.h"
 #include "viewer/window/viewer_window.h"
+#include "bench/bench_args.h"
 
 using namespace graspscope;
 namespace fs = std::filesystem;
@@ -94,6 +95,8 @@ void run(const std::string& filter, const std::string& name, const app::ViewerOp
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::checkBenchArgs(argc, argv, "Times the window's frames (bench_viewer_frames) on the real frame: still, moving, at rest.",
+                        {{"FRAME_DIR", bench::BenchArg::Kind::Path, "../shared/data/graspnet-baseline"}, {"STEPS", bench::BenchArg::Kind::Count, "frames per case (default 150)"}, {"FILTER", bench::BenchArg::Kind::Text, "run only the cases whose name contains this"}});
   app::reexecWithHugePages(argc, argv);
   Log::setLevel(LogLevel::Quiet);
   const std::string frame = argc > 1 ? argv[1] : GRASPSCOPE_SHARED_DIR "/data/graspnet-baseline";

@@ -59,6 +59,21 @@ EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
       jobs.push_back({item.first, item.second, item.second});
     jobs.back().end = item.second + 1;
   }
+  // A dump that lacks a frame is refused before the first frame is scored: finding out after
+  // every other frame was evaluated costs hours on the full benchmark.
+  if (!q.missingAsEmpty) {
+    std::vector<std::string> missing;
+    for (const EvalItem& item : mine) {
+      const std::string path = dumpPath(q.dump, item.first, q.camera, item.second);
+      if (!fs::exists(path)) missing.push_back(path);
+    }
+    if (!missing.empty())
+      throw Error(q.dump, "lacks " + std::to_string(missing.size()) + " of the " +
+                              std::to_string(mine.size()) + " frames to evaluate (first: " +
+                              missing.front() +
+                              "); finish the dump, or score the missing frames as zero with "
+                              "--missing-as-empty");
+  }
   const std::size_t total = mine.size();
   EvalRun run;
   run.dataset = q.dataset;

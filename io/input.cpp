@@ -49,9 +49,11 @@ LoadedInput loadInput(const std::string& path, const InputOptions& options) {
       bool fromFile = false;
       FrameGraspness g = loadFrameGraspness(layout, options.scene, options.camera, options.frame,
                                             options.graspness, &fromFile);
-      Log::info(std::string("ground-truth graspness ") +
-                (fromFile ? "read from " : "computed for ") +
-                layout.graspnessPath(options.scene, options.camera, options.frame));
+      const std::string file = layout.graspnessPath(options.scene, options.camera, options.frame);
+      Log::info(fromFile ? "ground-truth graspness read from " + file
+                         : "ground-truth graspness computed (not saved; `graspscope graspness` "
+                           "writes " +
+                               file + ")");
       frame = std::move(g.frame);
       graspness = std::move(g.values);
     } else {

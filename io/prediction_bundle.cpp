@@ -86,6 +86,7 @@ PredictionBundle readPredictionBundle(const std::string& path, int batch) {
       expectDims(s, {2, n}, src("objectness_score"),
                  "point_clouds' " + std::to_string(n) + " points");
     n = s.dims[1];
+    b.objectnessLogits = s.values;
     b.objectness.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double bg = s.values[i], obj = s.values[n + i];
@@ -150,8 +151,11 @@ std::vector<BundleArray> bundleArrays(const PredictionBundle& b) {
     return v;
   };
   if (n) out.push_back({"point_clouds", {1, n, 3}, points(b.points), {}});
-  if (b.objectness.size() == n && n) {
-    std::vector<float> logits(2 * n, 0.f);  // logits that give back P(object): (0, log(p/(1-p)))
+  if (b.objectnessLogits.size() == 2 * n && n) {
+    out.push_back({"objectness_score", {1, 2, n}, b.objectnessLogits, {}});
+  } else if (b.objectness.size() == n && n) {
+    // Only probabilities (a bundle built in memory): logits that give them back, (0, logit p).
+    std::vector<float> logits(2 * n, 0.f);
     for (std::size_t i = 0; i < n; ++i) {
       const double p = std::clamp<double>(b.objectness[i], 1e-7, 1 - 1e-7);
       logits[n + i] = static_cast<float>(std::log(p / (1 - p)));

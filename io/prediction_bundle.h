@@ -27,6 +27,9 @@ struct PredictionBundle {
   std::string source;
   std::vector<Eigen::Vector3f> points;  ///< the network's input points (camera frame)
   std::vector<float> objectness;        ///< P(object) per point: softmax of the two logits
+  /// objectness_score exactly as GSNet's end_points hold it: (2, N) logits, the background
+  /// row then the object row (empty when a bundle had only probabilities to give).
+  std::vector<float> objectnessLogits;
   std::vector<float> graspness;         ///< predicted point graspness per point
   std::vector<Eigen::Vector3f> seeds;   ///< xyz_graspable: the M sampled graspable points
   std::vector<float> viewScores;        ///< M × 300 predicted view graspness

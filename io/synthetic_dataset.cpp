@@ -257,7 +257,6 @@ SynthSummary generateSyntheticDataset(const SynthOptions& options) {
   if (o.labels.gripper.height == 0) o.labels.gripper = defaultGripperSpec().evaluation;
   const GraspNetLayout layout(o.out);
   SynthSummary summary;
-  fs::create_directories(o.out);
 
   const std::vector<ObjectModel> library = makeObjectLibrary(o.libraryModels, o.seed);
   std::vector<std::vector<PlacedObject>> layouts;
@@ -268,6 +267,8 @@ SynthSummary generateSyntheticDataset(const SynthOptions& options) {
     lo.maxObjects = o.maxObjects;
     layouts.push_back(layoutScene(library, lo, rng));
   }
+  // Only now, when every layout fits its table (--objects 50:60 does not), is a byte written.
+  fs::create_directories(o.out);
   // Every layout is drawn (they are cheap and fix which models a scene uses); only this
   // shard's scenes are filmed and labelled.
   std::vector<int> scenes(static_cast<std::size_t>(o.scenes));

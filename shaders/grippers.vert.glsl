@@ -9,13 +9,17 @@ layout(location = 3) in vec3 i_axis_x;        // rotation column 0: approach
 layout(location = 4) in vec3 i_axis_y;        // rotation column 1: closing
 layout(location = 5) in vec3 i_axis_z;        // rotation column 2: height
 layout(location = 6) in vec3 i_translation;
-layout(location = 7) in vec4 i_params;        // width, depth, colour value, flagged (0/1)
+layout(location = 7) in vec4 i_params;        // width, depth, colour value, flags (1 flagged, 2 inspected)
 
 uniform mat4 u_view_proj;
 uniform vec2 u_range;
 uniform sampler2D u_colormap;
 uniform vec3 u_flag_color;
 uniform int u_categorical;  // 1: the colour value is a palette id (verdicts)
+// While one grasp is inspected the others fade towards the background by u_dim (0: none), so
+// the inspected gripper stands out in its own colour.
+uniform float u_dim;
+uniform vec3 u_dim_color;
 
 out vec3 v_world;
 flat out vec3 v_color;
@@ -27,7 +31,9 @@ void main() {
   vec3 world = mat3(i_axis_x, i_axis_y, i_axis_z) * local + i_translation;
   v_world = world;
   gl_Position = u_view_proj * vec4(world, 1.0);
-  if (i_params.w > 0.5) {
+  float flags = floor(i_params.w + 0.5);
+  bool inspected = flags >= 2.0;
+  if (flags - 2.0 * floor(flags / 2.0) > 0.5) {
     v_color = u_flag_color;
   } else if (u_categorical == 1) {
     float id = floor(i_params.z + 0.5);
@@ -39,4 +45,5 @@ void main() {
     float t = span > 0.0 ? clamp((i_params.z - u_range.x) / span, 0.0, 1.0) : 0.5;
     v_color = texture(u_colormap, vec2((t * (kTableSize - 1.0) + 0.5) / kTableSize, 0.5)).rgb;
   }
+  if (!inspected && u_dim > 0.0) v_color = mix(v_color, u_dim_color, u_dim);
 }

@@ -69,7 +69,7 @@ add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp app/
                app/view_window_input_test.cpp app/window_layout_test.cpp
                app/cli_strictness_test.cpp app/bundle_frame_test.cpp
                app/graspness_parameters_test.cpp app/annotated_frame_test.cpp
-               app/output_checks_test.cpp)
+               app/output_checks_test.cpp app/trust_test.cpp)
 
 target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support graspscope_io_annotation nlohmann_json::nlohmann_json
                       GTest::gtest_main)

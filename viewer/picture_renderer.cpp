@@ -38,8 +38,9 @@ void PictureRenderer::setCloud(const PointCloud& cloud) {
 }
 
 void PictureRenderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                                const DrawingGripper& gripper, const std::vector<float>* values) {
-  renderer_->setGrasps(grasps, flagged, gripper, values);
+                                const DrawingGripper& gripper, const std::vector<float>* values,
+                                std::optional<std::size_t> inspected) {
+  renderer_->setGrasps(grasps, flagged, gripper, values, inspected);
 }
 
 void PictureRenderer::setVisibility(const std::vector<std::uint8_t>& visible) {

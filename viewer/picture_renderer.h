@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,8 @@ class PictureRenderer {
   void setCloud(const PointCloud& cloud);
   /// Uploads the grippers of `grasps` (see Renderer::setGrasps).
   void setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                 const DrawingGripper& gripper, const std::vector<float>* values = nullptr);
+                 const DrawingGripper& gripper, const std::vector<float>* values = nullptr,
+                 std::optional<std::size_t> inspected = std::nullopt);
 
   /// Hides points whose flag is 0 (see Renderer::setVisibility).
   void setVisibility(const std::vector<std::uint8_t>& visible);

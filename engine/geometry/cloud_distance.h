@@ -33,4 +33,20 @@ inline bool looksSampledFrom(const CloudDistance& d) {
   return d.withinTolerance >= kSampledPointFraction;
 }
 
+/// A grasp's centre (its translation) lies on the object it closes on, so grasps of this cloud
+/// have their centres within a couple of centimetres of its points, apart from grasps on
+/// surfaces the camera does not see. Grasps of another scene or frame float beside it.
+constexpr double kGraspCentreTolerance = 0.02;
+/// Below this share of centres within kGraspCentreTolerance the grasps are refused (the
+/// shared collision fixture, grasps at and near the real frame's surface points: 84.8 %; the
+/// same grasps 30 cm off: 27.3 %) ...
+constexpr double kGraspCentreFraction = 0.4;
+/// ... and below this one they are drawn with a warning (random poses around the scene: 51 %).
+constexpr double kGraspCentreWarnFraction = 0.7;
+
+/// True when `d` (grasp centres against a cloud) says the grasps belong to the cloud.
+inline bool looksPlacedOn(const CloudDistance& d) {
+  return d.count == 0 || d.withinTolerance >= kGraspCentreFraction;
+}
+
 }  // namespace graspscope

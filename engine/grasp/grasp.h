@@ -32,6 +32,10 @@ struct Grasp {
 /// An ordered set of grasps, like graspnetAPI's GraspGroup (an N×17 array).
 using GraspGroup = std::vector<Grasp>;
 
+/// The widest grasp a parallel-jaw gripper in this field opens to (GraspNet's is 0.1 m; 0.2 m
+/// leaves room for others): wider ones, or widths <= 0, are data errors worth a warning.
+inline constexpr double kMaxPlausibleGraspWidth = 0.2;
+
 /// Largest |RᵀR − I| entry and |det R − 1| accepted as a rotation. float32 dumps reach about
 /// 1e-6; 1e-4 keeps every honest rounding and refuses matrices that are not rotations.
 inline constexpr double kRotationTolerance = 1e-4;

@@ -1,6 +1,8 @@
 // graspscope: engine/grasp/grasp_selection.cpp
 #include "engine/grasp/grasp_selection.h"
 
+#include <cstdio>
+
 namespace graspscope {
 
 GraspGroup subset(const GraspGroup& group, const std::vector<std::size_t>& indices) {
@@ -16,8 +18,16 @@ GraspSelection selectGrasps(const GraspGroup& grasps, const GraspSelectionOption
   s.input = grasps.size();
   std::vector<std::size_t> order = o.nms ? graspNms(grasps, o.nmsThresholds) : orderByScore(grasps);
   s.afterNms = order.size();
-  if (o.minScore)
+  s.nmsApplied = o.nms;
+  if (o.minScore) {
     std::erase_if(order, [&](std::size_t i) { return grasps[i].score < *o.minScore; });
+    s.minScoreApplied = true;
+    s.minScore = *o.minScore;
+  }
+  s.afterMinScore = order.size();
+  s.collisionChecked = static_cast<bool>(o.collisionCheck);
+  s.collidedDropped = s.collisionChecked && o.dropCollided;
+  s.topK = o.topK;
 
   std::vector<GraspCollision> checks;
   if (o.collisionCheck) checks = o.collisionCheck(subset(grasps, order));
@@ -33,6 +43,27 @@ GraspSelection selectGrasps(const GraspGroup& grasps, const GraspSelectionOption
   }
   s.afterCollision = survivors;
   return s;
+}
+
+std::string describeSelection(const GraspSelection& s) {
+  std::string text = std::to_string(s.input) + " read";
+  if (s.nmsApplied) text += ", " + std::to_string(s.afterNms) + " after NMS";
+  if (s.minScoreApplied) {
+    char floor[48];
+    std::snprintf(floor, sizeof floor, "%.4g", s.minScore);
+    text += ", " + std::to_string(s.afterMinScore) + " with score >= " + floor;
+  }
+  if (s.collisionChecked) {
+    std::size_t flagged = 0;
+    for (bool f : s.flagged)
+      flagged += f ? 1 : 0;
+    text += s.collidedDropped
+                ? ", " + std::to_string(s.afterCollision) + " after the collision filter"
+                : ", " + std::to_string(flagged) + " of those drawn flagged as collided";
+  }
+  text += ", " + std::to_string(s.indices.size()) + " drawn";
+  if (s.topK) text += " (top " + std::to_string(s.topK) + ")";
+  return text;
 }
 
 }  // namespace graspscope

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/grasp/grasp.h"
@@ -30,7 +31,18 @@ struct GraspSelection {
   std::vector<bool> flagged;               ///< per selected grasp: collided (kept, flagged)
   std::vector<GraspCollision> collisions;  ///< per selected grasp, when checked
   std::size_t input = 0, afterNms = 0, afterCollision = 0;
+  std::size_t afterMinScore = 0;  ///< after NMS and the score floor
+  /// Which steps ran (so a log names only those): NMS, the score floor, the collision check,
+  /// and whether collided grasps were dropped (else flagged); the top-K cap (0 = none).
+  bool nmsApplied = false, minScoreApplied = false, collisionChecked = false,
+       collidedDropped = false;
+  double minScore = 0;
+  std::size_t topK = 0;
 };
+
+/// "629 read, 41 after NMS, 38 after the collision filter, 38 drawn (top 50)": each step that
+/// ran, with the count after it.
+std::string describeSelection(const GraspSelection& selection);
 
 GraspSelection selectGrasps(const GraspGroup& grasps, const GraspSelectionOptions& options);
 

@@ -18,6 +18,8 @@ namespace graspscope::gsnet {
 struct GsnetOutput {
   std::vector<Eigen::Vector3f> points;  ///< the sampled input points (point_clouds)
   std::vector<float> objectness;        ///< P(object) per point (softmax of the two logits)
+  /// objectness_score as the network gave it: (2, N) logits, background row then object row.
+  std::vector<float> objectnessLogits;
   std::vector<float> graspness;         ///< graspness_score per point
   std::vector<Eigen::Vector3f> seeds;   ///< xyz_graspable (M ≤ 1024; repeats when short)
   std::vector<float> viewScores;        ///< M × 300 view_score
@@ -104,7 +106,7 @@ struct ModelInfo {
 /// The plugin's entry points. Errors are thrown as std::runtime_error whose what() names the
 /// file and the problem (graspscope::Error's type does not cross the dlopen boundary).
 struct GsnetPluginApi {
-  int abiVersion = 3;
+  int abiVersion = 4;
   void (*predict)(const std::string& modelPath, const std::vector<Eigen::Vector3f>& cloud,
                   const InferenceOptions& options, GsnetOutput& out);
   void (*train)(const TrainRequest& request, const SampleSource& samples,

@@ -92,14 +92,14 @@ std::string keepDamagedBytes(const std::string& path, const std::vector<std::uin
 
 }  // namespace
 
-SidecarRead readSidecarKeepingDamage(const std::string& path) {
+SidecarRead readSidecar(const std::string& path, DamagedSidecar damaged) {
   const std::vector<std::uint8_t> bytes = readFileBytes(path);
   SidecarRead r;
   try {
     r.document = parseAnnotationJson(std::string(bytes.begin(), bytes.end()), path);
   } catch (const Error& e) {
     r.problem = bytes.empty() ? "the file is empty" : e.what();
-    r.keptAs = keepDamagedBytes(path, bytes);
+    if (damaged == DamagedSidecar::CopyAside) r.keptAs = keepDamagedBytes(path, bytes);
   }
   return r;
 }
@@ -119,7 +119,14 @@ void exportAcceptedGrasps(const AnnotationDocument& document, const std::string&
   writeGraspGroup(npyPath, accepted);
 }
 
-void exportPointLabels(const AnnotationDocument& document, const std::string& npyPath) {
+void exportPointLabels(const AnnotationDocument& document, const std::string& npyPath,
+                       const std::vector<std::size_t>& shape) {
+  std::size_t cells = 1;
+  for (std::size_t d : shape)
+    cells *= d;
+  if (!shape.empty() && cells != document.pointCount)
+    throw Error(npyPath, "a label image of " + std::to_string(cells) + " pixels cannot hold " +
+                             std::to_string(document.pointCount) + " point labels");
   if (!document.pointLabels.empty() && document.pointLabels.size() != document.pointCount)
     throw Error(npyPath, "annotation document has " + std::to_string(document.pointLabels.size()) +
                              " point labels for " + std::to_string(document.pointCount) +
@@ -127,7 +134,8 @@ void exportPointLabels(const AnnotationDocument& document, const std::string& np
   std::vector<std::uint8_t> labels(document.pointCount, 0);
   for (std::size_t i = 0; i < document.pointLabels.size(); ++i)
     labels[i] = static_cast<std::uint8_t>(document.pointLabels[i]);
-  writeNpy(npyPath, DType::UInt8, {labels.size()}, labels.data());
+  writeNpy(npyPath, DType::UInt8, shape.empty() ? std::vector<std::size_t>{labels.size()} : shape,
+           labels.data());
 }
 
 std::string sidecarPathFor(const std::string& input) {

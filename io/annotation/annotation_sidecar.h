@@ -69,11 +69,18 @@ struct SidecarRead {
   std::string problem;  ///< why it could not be read
 };
 
+/// What a reader does with a damaged sidecar's bytes.
+enum class DamagedSidecar {
+  Leave,      ///< a read-only verb: warn, write nothing (keptAs stays empty)
+  CopyAside,  ///< a writer that may save over it later (the window): copy the bytes first
+};
+
 /// Reads the sidecar `path`. When its bytes are not a sidecar (empty, truncated, not JSON, a
-/// malformed field) they are copied to `NAME.corrupt-<UTC time>.json` beside it (an identical
-/// earlier copy is reused), so that the next save cannot lose them, and no document is
-/// returned. Throws graspscope::Error when the file cannot be read or the copy not written.
-SidecarRead readSidecarKeepingDamage(const std::string& path);
+/// malformed field) no document is returned; with DamagedSidecar::CopyAside they are first
+/// copied to `NAME.corrupt-<UTC time>.json` beside it (an identical earlier copy is reused), so
+/// that the next save cannot lose them. Throws graspscope::Error when the file cannot be read
+/// or the copy not written.
+SidecarRead readSidecar(const std::string& path, DamagedSidecar damaged);
 
 /// Saves a session's document whenever it changed since this saver last saved it.
 class Autosaver {
@@ -97,8 +104,11 @@ class Autosaver {
 /// The grasps judged Good, in grasp-index order, as a GraspGroup .npy ((N, 17) float64).
 void exportAcceptedGrasps(const AnnotationDocument& document, const std::string& npyPath);
 
-/// One uint8 label per point ((pointCount,), PointLabel values; all 0 when nothing is painted).
-void exportPointLabels(const AnnotationDocument& document, const std::string& npyPath);
+/// One uint8 label per point (PointLabel values; all 0 when nothing is painted), of shape
+/// `shape` (a frame's {height, width}: row-major depth pixels) or, when it is empty,
+/// (pointCount,). Throws graspscope::Error when `shape` does not hold pointCount labels.
+void exportPointLabels(const AnnotationDocument& document, const std::string& npyPath,
+                       const std::vector<std::size_t>& shape = {});
 
 /// Where the sidecar of `input` lives: `<folder>/graspscope_annotations.json` for an existing
 /// folder (a frame folder), `<input>.graspscope.json` for anything else (a cloud file).

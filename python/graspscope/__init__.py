@@ -63,8 +63,9 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
     input   a path (frame folder, dataset root with scene=/frame=/camera=, cloud file,
             'builtin:tabletop', a bundle .npz), a Frame, or an (N, 3) points array.
     output  also write this PNG (the CLI's exact bytes); None: only return the array.
-    grasps  (N, 17) GraspGroup array or a .npy path / dump folder; drawn with top=50 by default,
-            nms=True, collision=True, show_collided=True, min_score=, grasp_range=(0, 1), ...
+    grasps  (N, 17) GraspGroup array or a .npy path / dump folder; drawn as the top 50 after
+            grasp NMS by default (nms=False: without it; with verdicts= NMS is off unless
+            nms=True), collision=True, show_collided=True, min_score=, grasp_range=(0, 1), ...
     view    'sensor', 'orbit', 'fit', a view JSON path, or a view dict (as --save-view writes).
     bundle  GSNet end_points: a bundle .npz path or the dict detect() returns (or any dict of
             GSNet's end_points names as numpy arrays, e.g. dumped from graspness_implementation).
@@ -103,6 +104,9 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
             else:
                 memory_grasps = grasps
         for name, value in flags.items():
+            if value is False and name == "nms":  # NMS is on by default, as in the CLI
+                args.append("--no-nms")
+                continue
             if value is None or value is False:
                 continue
             flag = "--" + name.replace("_", "-")

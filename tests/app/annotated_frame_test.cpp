@@ -43,7 +43,7 @@ TEST(AnnotatedFrame, EveryColouringRendersAFrameAnnotatedInAnother) {
     EXPECT_EQ(r.exitCode, 0) << r.output;
   }
   // And one written per pixel, as this version writes them.
-  AnnotationDocument d = *io::readSidecarKeepingDamage(sidecar).document;
+  AnnotationDocument d = *io::readSidecar(sidecar, io::DamagedSidecar::Leave).document;
   io::InputOptions in;
   const io::LoadedInput frame = io::loadInput(root.string(), in);
   d.pointSpace = AnnotationPointSpace::FramePixels;
@@ -58,7 +58,7 @@ TEST(AnnotatedFrame, EveryColouringRendersAFrameAnnotatedInAnother) {
   }
 }
 
-TEST(AnnotatedFrame, ADamagedSidecarWarnsWhereItsBytesAreAndTheFrameRenders) {
+TEST(AnnotatedFrame, ADamagedSidecarWarnsAndARenderWritesNothingBesideIt) {
   const fs::path root = datasetCopy("annotated_damaged");
   const std::string sidecar = io::datasetSidecarPath(root.string(), 0, "kinect", 0);
   fs::create_directories(fs::path(sidecar).parent_path());
@@ -67,16 +67,16 @@ TEST(AnnotatedFrame, ADamagedSidecarWarnsWhereItsBytesAreAndTheFrameRenders) {
   const test::CliResult r = renderFrame(root, "annotation", root.parent_path() / "a.png");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(says(r, sidecar + " is damaged")) << r.output;
-  EXPECT_TRUE(says(r, ".corrupt-")) << r.output;
-  std::size_t copies = 0;
-  for (const auto& e : fs::directory_iterator(fs::path(sidecar).parent_path()))
-    if (e.path().filename().string().rfind("0000.corrupt-", 0) == 0) {
-      ++copies;
-      const auto bytes = io::readFileBytes(e.path().string());
-      EXPECT_EQ(std::string(bytes.begin(), bytes.end()), damaged);
-    }
-  EXPECT_EQ(copies, 1u);
-  const auto now = io::readFileBytes(sidecar);  // render never writes the sidecar
+  EXPECT_TRUE(says(r, "drawn without annotations, and the file is left as it is")) << r.output;
+  // A read-only verb writes nothing but its output: no .corrupt- copy (only the window, which
+  // may save over the file, copies it aside first), and the sidecar keeps its bytes.
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(sidecar).parent_path())) {
+    ++files;
+    EXPECT_EQ(e.path().filename().string().find(".corrupt-"), std::string::npos) << e.path();
+  }
+  EXPECT_EQ(files, 1u);
+  const auto now = io::readFileBytes(sidecar);
   EXPECT_EQ(std::string(now.begin(), now.end()), damaged);
 }
 

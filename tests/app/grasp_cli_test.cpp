@@ -72,14 +72,23 @@ TEST(GraspCli, RenderDrawsTheTopGraspsAfterNmsAndCollision) {
   const auto plain = runCli({"render", "builtin:tabletop", "--grasps", g, "--width", "320",
                              "--height", "240", "-o", (dir / "a.png").string()});
   ASSERT_EQ(plain.exitCode, 0) << plain.output;
-  EXPECT_NE(plain.output.find("5 read, 5 after NMS, 5 after the collision filter, 5 drawn"),
-            std::string::npos)
+  // NMS is on by default (the README's overlay); the log names only the steps that ran.
+  EXPECT_NE(plain.output.find("grasps: 5 read, 5 after NMS, 5 drawn (top 50)"), std::string::npos)
       << plain.output;
+  EXPECT_EQ(plain.output.find("collision"), std::string::npos) << plain.output;
+  const auto raw = runCli({"render", "builtin:tabletop", "--grasps", g, "--no-nms", "--top", "0",
+                           "--width", "320", "--height", "240", "-o", (dir / "c.png").string()});
+  ASSERT_EQ(raw.exitCode, 0) << raw.output;
+  EXPECT_NE(raw.output.find("grasps: 5 read, 5 drawn\n"), std::string::npos) << raw.output;
+  test::expectUserError(runCli({"render", "builtin:tabletop", "--grasps", g, "--nms", "--no-nms",
+                                "-o", (dir / "d.png").string()}),
+                        "--nms and --no-nms contradict");
   const auto filtered =
       runCli({"render", "builtin:tabletop", "--grasps", g, "--nms", "--collision", "--top", "2",
               "--width", "320", "--height", "240", "-o", (dir / "b.png").string()});
   ASSERT_EQ(filtered.exitCode, 0) << filtered.output;
-  EXPECT_NE(filtered.output.find("2 drawn"), std::string::npos) << filtered.output;
+  EXPECT_NE(filtered.output.find("after the collision filter, 2 drawn (top 2)"), std::string::npos)
+      << filtered.output;
   EXPECT_NE(io::readFileBytes((dir / "a.png").string()),
             io::readFileBytes((dir / "b.png").string()));
 }

@@ -131,8 +131,11 @@ TEST(EvalCli, AMissingFrameFailsUnlessAskedToScoreItZero) {
   fs::remove(gone);
   const auto r = eval(dump.string(), dir / "out");
   EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_TRUE(says(r, gone + ": is missing from the dump")) << r.output;
+  // Refused up front, before any frame is scored (no progress line, no results).
+  EXPECT_TRUE(says(r, "lacks 1 of the 2 frames to evaluate (first: " + gone + ")")) << r.output;
   EXPECT_TRUE(says(r, "--missing-as-empty")) << r.output;
+  EXPECT_FALSE(says(r, "eval kinect")) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "results.json"));
 
   const auto ok = eval(dump.string(), dir / "out", {"--missing-as-empty"});
   ASSERT_EQ(ok.exitCode, 0) << ok.output;

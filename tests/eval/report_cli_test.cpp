@@ -134,6 +134,37 @@ TEST(Report, WritesPicturesPageAndResults) {
   EXPECT_TRUE(fs::exists(io::verdictPath((dir / "verdicts").string(), 0, "kinect", 1)));
 }
 
+TEST(Report, CaptionsSayWhatThePicturesShowAndHowContactsWereFound) {
+  const auto& d = test::evalTestDataset();
+  fs::path dir;
+  const auto page = [&](const std::string& name, std::vector<std::string> extra) {
+    dir = test::freshOutputDir("report_caption_" + name) / "report";
+    std::vector<std::string> args = {"report", d.root, "--dump", d.randomDump, "--width", "160",
+                                      "-o", dir.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = runCli(args);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    const auto bytes = io::readFileBytes((dir / "index.html").string());
+    return std::string(bytes.begin(), bytes.end());
+  };
+  const std::string plain = page("default", {});
+  const std::string height = page("height", {"--color", "height", "--show", "failed"});
+  EXPECT_NE(plain, height);
+  EXPECT_NE(plain.find("ground-truth graspness (viridis, 0 to 1)"), std::string::npos) << plain;
+  EXPECT_NE(plain.find("<code>evaluated</code>"), std::string::npos);
+  EXPECT_NE(height.find("height above the table (viridis, m)"), std::string::npos) << height;
+  EXPECT_NE(height.find("<code>failed</code>"), std::string::npos);
+  EXPECT_EQ(height.find("graspness (viridis"), std::string::npos);
+  // The contact model named is the one results.json records, not a fixed phrase.
+  const io::EvalRun run = io::readEvalResults((dir / "results.json").string());
+  ASSERT_FALSE(run.scenes.empty());
+  ASSERT_FALSE(run.scenes[0].contactModels.empty());
+  EXPECT_NE(height.find("contacts: " + run.scenes[0].contactModels.begin()->second),
+            std::string::npos)
+      << height;
+  EXPECT_EQ(height.find("contacts on the meshes"), std::string::npos);
+}
+
 PixelRect rectFrom(const nlohmann::json& a) {
   return {a[0].get<float>(), a[1].get<float>(), a[2].get<float>(), a[3].get<float>()};
 }

@@ -143,6 +143,35 @@ TEST(GsnetReferenceCli, DetectWithThePublishedCheckpointGivesTheReferenceGrasps)
   }
   EXPECT_LE(worst, 1e-4);
 
+  // Every end_point in the bundle holds the reference's values under the reference's key:
+  // objectness_score the two raw logits (not [0, obj1 - obj0]), widths as GSNet's 10 x width.
+  const io::NpzReader bundle((dir / "b.npz").string());
+  const io::NpzReader reference((referenceDir() / "expected_end_points.npz").string());
+  int compared = 0;
+  for (const std::string& key : bundle.names()) {
+    if (key == "grasps" || !reference.has(key)) continue;
+    const io::NpyArray a = bundle.read(key), b = reference.read(key);
+    ASSERT_EQ(a.shape, b.shape) << key;
+    const std::vector<double> x = a.toDouble(), y = b.toDouble();
+    double diff = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (key == "grasp_top_view_inds" && x[i] != y[i]) {
+        // A view whose lead over the runner-up is below the reference's float noise may differ.
+        const std::vector<float> row = reference.read("view_score").toFloat();
+        std::vector<float> r(row.begin() + static_cast<long>(300 * i),
+                             row.begin() + static_cast<long>(300 * (i + 1)));
+        std::partial_sort(r.begin(), r.begin() + 2, r.end(), std::greater<>());
+        if (r[0] - r[1] < 1e-5f) continue;
+      }
+      diff = std::max(diff, std::abs(x[i] - y[i]));
+    }
+    EXPECT_LE(diff, 1e-4) << key;
+    ++compared;
+  }
+  EXPECT_TRUE(bundle.has("objectness_score"));
+  EXPECT_GE(compared, 7) << "point_clouds, objectness_score, graspness_score, xyz_graspable, "
+                            "view_score, grasp_top_view_inds, grasp_score_pred, grasp_width_pred";
+
   // render --model takes the checkpoint too (the model is read by content, not extension).
   const auto pic = runCli({"render", input, "--model", referenceTar().string(), "--color",
                            "graspness_pred", "-o", (dir / "pred.png").string()});

@@ -48,6 +48,9 @@ struct GripperDraw {
   ValueRange range;
   bool categorical = false;  ///< colour value = palette id (verdicts), not a scalar
   Eigen::Vector3f flaggedColor{1.f, 0.84f, 0.f};
+  /// 0, or how far the grippers that are not inspected fade towards dimColor (0–1).
+  float dim = 0.f;
+  Eigen::Vector3f dimColor = Eigen::Vector3f::Zero();
 
   Eigen::Vector3f eye = Eigen::Vector3f::Zero();  ///< for the headlight
 };
@@ -68,6 +71,7 @@ struct BackendCounters {
   std::size_t bytesUploaded = 0;
   std::size_t pointDraws = 0;
   std::size_t gripperDraws = 0;
+  float lastGripperDim = 0.f;  ///< GripperDraw::dim of the last gripper draw
   std::size_t meshDraws = 0;
   std::size_t frames = 0;
 };

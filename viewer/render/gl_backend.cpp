@@ -151,6 +151,8 @@ class GlBackend final : public Backend {
     glUniform3f(grippers_->uniform("u_flag_color"), d.flaggedColor.x(), d.flaggedColor.y(),
                 d.flaggedColor.z());
     glUniform3f(grippers_->uniform("u_eye"), d.eye.x(), d.eye.y(), d.eye.z());
+    glUniform1f(grippers_->uniform("u_dim"), d.dim);
+    glUniform3f(grippers_->uniform("u_dim_color"), d.dimColor.x(), d.dimColor.y(), d.dimColor.z());
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, colormapTexture(d.colormap));
     glUniform1i(grippers_->uniform("u_colormap"), 0);

@@ -18,8 +18,9 @@ class MockBackend final : public Backend {
     ++counters_.frames;
   }
   void drawPoints(const PointDraw&, const Eigen::Matrix4f&) override { ++counters_.pointDraws; }
-  void drawGrippers(const GripperDraw&, const Eigen::Matrix4f&) override {
+  void drawGrippers(const GripperDraw& d, const Eigen::Matrix4f&) override {
     ++counters_.gripperDraws;
+    counters_.lastGripperDim = d.dim;
   }
   void drawMesh(const MeshDraw&, const Eigen::Matrix4f&) override { ++counters_.meshDraws; }
 

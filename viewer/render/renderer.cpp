@@ -3,6 +3,11 @@
 
 namespace graspscope::render {
 
+namespace {
+/// How far the grippers that are not inspected fade towards the background.
+constexpr float kInspectedGraspDim = 0.7f;
+}  // namespace
+
 Renderer::~Renderer() {
   release();
   backend_.destroyBuffer(gripperTemplate_);
@@ -35,11 +40,13 @@ void Renderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
 }
 
 void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                         const DrawingGripper& gripper, const std::vector<float>* values) {
+                         const DrawingGripper& gripper, const std::vector<float>* values,
+                         std::optional<std::size_t> inspected) {
   backend_.destroyBuffer(gripperTemplate_);
   backend_.destroyBuffer(gripperInstances_);
   gripperTemplate_ = gripperInstances_ = 0;
   graspCount_ = grasps.size();
+  graspInspected_ = inspected && *inspected < grasps.size();
   if (grasps.empty()) return;
   const GripperTemplate t = gripperTemplate(gripper);
   std::vector<float> vertices;
@@ -62,7 +69,9 @@ void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flag
     instances.push_back(static_cast<float>(g.width));
     instances.push_back(static_cast<float>(g.depth));
     instances.push_back(values && i < values->size() ? (*values)[i] : static_cast<float>(g.score));
-    instances.push_back(i < flagged.size() && flagged[i] ? 1.f : 0.f);
+    const bool isFlagged = i < flagged.size() && flagged[i];
+    const bool isInspected = graspInspected_ && i == *inspected;
+    instances.push_back((isFlagged ? 1.f : 0.f) + (isInspected ? 2.f : 0.f));
   }
   gripperInstances_ = backend_.createBuffer(instances.data(), instances.size() * sizeof(float));
 }
@@ -151,6 +160,10 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
     g.categorical = colormap(g.colormap).categorical();
 
     g.flaggedColor = grasps->style.flaggedColor;
+    if (graspInspected_) {
+      g.dim = kInspectedGraspDim;
+      g.dimColor = background;
+    }
     g.eye = view.eye.cast<float>();
     backend_.drawGrippers(g, viewProjection(view));
   }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "engine/camera/view_spec.h"
@@ -39,8 +40,11 @@ class Renderer {
   /// Uploads grippers for `grasps` (drawn in this order; `flagged` ones in the flagged colour),
   /// shaped like `gripper`. Replaces any previous grasps; an empty group removes them.
   /// `values` (one per grasp) replace the scores as colour values, e.g. verdict palette ids.
+  /// `inspected` (an index into `grasps`) is drawn in its own colour while the others fade
+  /// towards the background, so the grasp a person inspects stands out.
   void setGrasps(const GraspGroup& grasps, const std::vector<bool>& flagged,
-                 const DrawingGripper& gripper, const std::vector<float>* values = nullptr);
+                 const DrawingGripper& gripper, const std::vector<float>* values = nullptr,
+                 std::optional<std::size_t> inspected = std::nullopt);
 
   std::size_t graspCount() const { return graspCount_; }
 
@@ -79,6 +83,7 @@ class Renderer {
   BufferHandle overlayPositions_ = 0, overlayValues_ = 0, overlayMesh_ = 0;
   std::size_t overlayPointCount_ = 0, overlayMeshVertices_ = 0;
   std::size_t gripperTemplateVertices_ = 0, graspCount_ = 0;
+  bool graspInspected_ = false;
   std::map<std::string, BufferHandle> fields_;
   std::size_t pointStride_ = 1;
 };

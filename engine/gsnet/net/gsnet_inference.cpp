@@ -226,6 +226,7 @@ void predictGsnet(GsnetNet& net, const std::vector<Eigen::Vector3f>& cloud,
   GsnetEndPoints ep;
   forwardGsnet(net, out.points, options.uniformSeeds, ep);
   out.objectness = toFloatVector(torch::softmax(ep.objectness, 1).select(1, 1));
+  out.objectnessLogits = toFloatVector(ep.objectness);  // (1, 2, N): the end_points' values
   out.graspness = toFloatVector(ep.graspness);
   out.graspableCount = ep.graspableCount;
   out.msSample = msSampling + ep.msVoxels;

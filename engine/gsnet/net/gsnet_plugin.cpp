@@ -119,7 +119,7 @@ ModelInfo describeEntry(const std::string& modelPath) {
 extern "C" __attribute__((visibility("default"))) const graspscope::gsnet::GsnetPluginApi*
 graspscopeGsnetPlugin() {
   using namespace graspscope::gsnet;
-  static const GsnetPluginApi api{.abiVersion = 3,
+  static const GsnetPluginApi api{.abiVersion = 4,
                                   .predict = &predictEntry,
                                   .train = &trainEntry,
                                   .evaluate = &evaluateEntry,

@@ -1,0 +1,187 @@
+// graspscope: tests/app/trust_test.cpp — nothing silently wrong (issue "Nothing silently
+// wrong"): usage errors exit 1 and name the option, every bad value is refused before a byte is
+// written, no input is ever touched, and logs name only what happened.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "engine/grasp/grasp.h"
+#include "io/atomic_file.h"
+#include "io/grasp_files.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/frame_fixtures.h"
+#include "tests/support/scene_grasps.h"
+#include "tests/support/shared_dataset.h"
+#include "tests/support/test_paths.h"
+
+namespace graspscope {
+namespace {
+namespace fs = std::filesystem;
+using test::expectUserError;
+using test::runCli;
+using test::says;
+
+std::string bytesOf(const fs::path& p) {
+  const auto b = io::readFileBytes(p.string());
+  return std::string(b.begin(), b.end());
+}
+
+TEST(Trust, UsageErrorsExitOneAndAMisspelledVerbGetsASuggestion) {
+  auto r = runCli({"rendr", "builtin:tabletop"});
+  expectUserError(r, "unknown verb 'rendr'; did you mean 'render'?");
+  r = runCli({"evl"});
+  expectUserError(r, "did you mean 'eval'?");
+  expectUserError(runCli({"render", "builtin:tabletop", "-o"}), "-o");  // a missing value
+  expectUserError(runCli({"render", "builtin:tabletop", "--no-such-flag", "-o", "x.png"}),
+                  "--no-such-flag");
+  expectUserError(runCli({}), "no verb given");
+  expectUserError(runCli({"-q"}), "no verb given");
+  r = runCli({"--version"});
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(says(r, "graspscope 0.1.0 (")) << r.output;
+  EXPECT_EQ(runCli({"render", "--help"}).exitCode, 0);
+}
+
+TEST(Trust, BadOptionValuesAreRefusedNamingTheOptionBeforeAnyWork) {
+  const fs::path dir = test::freshOutputDir("trust_options");
+  const std::string out = (dir / "o.png").string(), npy = (dir / "o.npy").string();
+  const std::string ds = test::sharedSyntheticDataset();
+  io::writeGraspGroup((dir / "g.npy").string(), test::tableTopGrasps());
+  const std::string g = (dir / "g.npy").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"render", "builtin:tabletop", "--grasps", g, "--top", "-1", "-o", out}, "--top: must be"},
+      {{"render", "builtin:tabletop", "--grasps", g, "--min-score", "nan", "-o", out},
+       "--min-score: must be a finite number"},
+      {{"render", "builtin:tabletop", "--grasps", g, "--threshold", "-1", "-o", out},
+       "--threshold: must be a number >= 0"},
+      {{"collide", "builtin:tabletop", "--grasps", g, "--threshold", "-1", "-o", npy},
+       "--threshold: must be a number >= 0"},
+      {{"collide", "builtin:tabletop", "--grasps", g, "--voxel", "0", "-o", npy},
+       "--voxel: must be a number > 0"},
+      {{"nms", g, "-o", npy, "--rotation-deg", "400"}, "--rotation-deg: must be an angle in"},
+      {{"graspness", ds, "--frames", "-3:2"}, "no negative ids"},
+      {{"graspness", ds, "--frames", "5:2"}, "B must be greater than A"},
+      {{"eval", ds, "--dump", ds, "--scenes", "3:1", "-o", (dir / "r.json").string()},
+       "B must be greater than A"},
+      {{"synth", "--out", (dir / "s").string(), "--models", "0"}, "--models: must be"},
+      {{"synth", "--out", (dir / "s").string(), "--seed", "-1"}, "--seed: must be an integer"},
+      {{"synth", "--out", (dir / "s").string(), "--frames", "300"}, "--frames: must be"},
+      {{"labels-to-grasps", ds, "--camera", "azure", "-o", npy},
+       "--camera: must be kinect or realsense"},
+      {{"render", ds, "--camera", "azure", "-o", out}, "--camera: must be kinect or realsense"},
+      {{"eval", ds, "--dump", ds, "--camera", "azure", "-o", (dir / "r.json").string()},
+       "--camera: must be kinect or realsense"},
+      {{"render", ds, "--scene", "-1", "-o", out}, "--scene: must be an integer >= 0"},
+      {{"labels-to-grasps", ds, "--frame", "-2", "-o", npy}, "--frame: must be an integer >= 0"},
+      {{"train", ds, "--out", (dir / "m").string(), "--lr", "-1"}, "--lr: must be a number > 0"},
+      {{"train", ds, "--out", (dir / "m").string(), "--epochs", "0"}, "--epochs: must be"},
+      {{"detect", "builtin:tabletop", "--points", "0", "-o", (dir / "b.npz").string()},
+       "--points: must be"},
+  };
+  for (const auto& [args, message] : cases) {
+    std::string line;
+    for (const auto& a : args)
+      line += a + " ";
+    SCOPED_TRACE(line);
+    expectUserError(runCli(args), message);
+  }
+  for (const char* written : {"o.png", "o.npy", "s", "m", "r.json", "b.npz"})
+    EXPECT_FALSE(fs::exists(dir / written)) << written;
+}
+
+TEST(Trust, SynthAndTrainRefuseWhatCannotWorkBeforeCreatingTheirFolders) {
+  const fs::path dir = test::freshOutputDir("trust_no_folders");
+  // 50 to 60 objects cannot be laid out on one table: refused before the folder exists.
+  expectUserError(runCli({"synth", "--out", (dir / "crowded").string(), "--objects", "50:60",
+                          "--scenes", "1", "--frames", "1", "--no-labels"}),
+                  "could place only");
+  EXPECT_FALSE(fs::exists(dir / "crowded"));
+  // A dataset whose train split is empty is refused unless --scenes says what to train on (the
+  // shared dataset's splits.json puts its only scene in "test").
+  const std::string ds = test::sharedSyntheticDataset();
+  expectUserError(runCli({"train", ds, "--out", (dir / "model").string(), "--epochs", "1"}),
+                  "has no scene in its train split");
+  EXPECT_FALSE(fs::exists(dir / "model"));
+}
+
+TEST(Trust, ASidecarPathThatIsAnInputIsRefusedAndTheInputKeepsItsBytes) {
+  const fs::path dir = test::freshOutputDir("trust_sidecar_input");
+  test::writeSyntheticFrame(dir / "frame");
+  const fs::path g = dir / "g.npy";
+  GraspGroup grasps(3);
+  for (std::size_t i = 0; i < grasps.size(); ++i)
+    grasps[i].translation = Eigen::Vector3d(-0.2 + 0.01 * double(i), -0.15, 0.5);  // on the plane
+  io::writeGraspGroup(g.string(), grasps);
+  const std::string before = bytesOf(g);
+  const auto r = runCli({"render", (dir / "frame").string(), "--grasps", g.string(),
+                         "--annotations", g.string(), "-o", (dir / "o.png").string()});
+  expectUserError(r, "a sidecar path must end in .json");
+  // A .json that is an input (here the view file) is refused too.
+  ASSERT_EQ(runCli({"render", (dir / "frame").string(), "--save-view", (dir / "v.json").string(),
+                    "-o", (dir / "a.png").string()})
+                .exitCode,
+            0);
+  const std::string view = bytesOf(dir / "v.json");
+  expectUserError(runCli({"render", (dir / "frame").string(), "--view", (dir / "v.json").string(),
+                          "--annotations", (dir / "v.json").string(), "-o",
+                          (dir / "o.png").string()}),
+                  "is also an input");
+  EXPECT_EQ(bytesOf(g), before);
+  EXPECT_EQ(bytesOf(dir / "v.json"), view);
+  EXPECT_FALSE(fs::exists(dir / "o.png"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".corrupt-"), std::string::npos) << e.path();
+}
+
+TEST(Trust, GraspsOfAnotherFrameAreRefusedUnlessAskedForAndThenWarned) {
+  const std::string ds = test::sharedSyntheticDataset();
+  const fs::path dir = test::freshOutputDir("trust_far_grasps");
+  const std::string g0 = (dir / "frame0.npy").string();
+  ASSERT_EQ(runCli({"labels-to-grasps", ds, "--frame", "0", "-o", g0}).exitCode, 0);
+  // The same grasps, half a metre to the side: what another scene's file looks like.
+  GraspGroup moved = io::readGraspGroup(g0);
+  ASSERT_FALSE(moved.empty());
+  for (Grasp& x : moved)
+    x.translation.x() += 0.5;
+  io::writeGraspGroup((dir / "moved.npy").string(), moved);
+  auto r = runCli({"render", ds, "--grasps", g0, "-o", (dir / "ok.png").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(says(r, "grasp centres")) << r.output;
+  const std::string png = (dir / "far.png").string();
+  r = runCli({"render", ds, "--grasps", (dir / "moved.npy").string(), "-o", png});
+  expectUserError(r, "its grasps do not sit on");
+  EXPECT_TRUE(says(r, "median distance")) << r.output;
+  EXPECT_FALSE(fs::exists(png));
+  r = runCli({"render", ds, "--grasps", (dir / "moved.npy").string(), "--allow-far-grasps", "-o",
+              png});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(says(r, "WARNING: " + (dir / "moved.npy").string() + " does not sit on"))
+      << r.output;
+}
+
+TEST(Trust, ImpossibleWidthsAndScoresAreReported) {
+  const fs::path dir = test::freshOutputDir("trust_widths");
+  GraspGroup grasps = test::tableTopGrasps();
+  grasps[0].width = 5.0;
+  grasps[1].width = -0.01;
+  io::writeGraspGroup((dir / "g.npy").string(), grasps);
+  const auto r = runCli({"render", "builtin:tabletop", "--grasps", (dir / "g.npy").string(),
+                         "--allow-far-grasps", "-o", (dir / "o.png").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(says(r, "2 of " + std::to_string(grasps.size()) +
+                          " grasps have a width outside (0, 0.2] m"))
+      << r.output;
+}
+
+TEST(Trust, GroundTruthGraspnessComputedOnTheFlySaysItWasNotSaved) {
+  const std::string ds = test::sharedSyntheticDatasetCopy("trust_graspness_log");
+  const fs::path dir = test::freshOutputDir("trust_graspness_log_out");
+  const auto r = runCli({"render", ds, "--color", "graspness", "-o", (dir / "g.png").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(says(r, "ground-truth graspness computed (not saved")) << r.output;
+  EXPECT_FALSE(fs::exists(fs::path(ds) / "graspness"));
+}
+
+}  // namespace
+}  // namespace graspscope
