@@ -19,11 +19,11 @@ using test::runCli;
 
 const std::vector<std::string> kXvfb = {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24"};
 
-// One synthetic frame, made once per test directory.
-std::string dataset(const fs::path& dir) {
+// One synthetic scene of `frames` frames, made once per test directory.
+std::string dataset(const fs::path& dir, int frames = 1) {
   const std::string root = (dir / "ds").string();
-  const auto r =
-      runCli({"-q", "synth", "--out", root, "--frames", "1", "--objects", "3:3", "--camera",
+  const auto r = runCli({"-q", "synth", "--out", root, "--frames", std::to_string(frames),
+                         "--objects", "3:3", "--camera",
               "kinect", "--models", "5", "--label-spacing", "0.03", "--seed", "5"});
   EXPECT_EQ(r.exitCode, 0) << r.output;
   return root;
@@ -122,6 +122,60 @@ TEST(ViewWindowInput, ARealXClickOnAPanelButtonPressesIt) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "view.json")) << "the X click did not press the button\n"
                                              << r.output;
+}
+
+TEST(ViewWindowInput, AShortcutWorksBeforeAnyClick) {
+  // The window opens with a panel focused; its keys must still reach the scene.
+  const fs::path dir = test::freshOutputDir("view_key_first");
+  const std::string root = dataset(dir, 2);
+  const std::string view = (dir / "v.json").string();
+  const auto r = runCli({"view", root, "--hidden", "--replay",
+                         writeReplay(dir, "k.json",
+                                     R"({"wait": 3}, {"key": "next_frame"}, {"wait": 2},
+                                        {"save_view": ")" +
+                                         view + R"("}, {"quit": true})")},
+                        kXvfb);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const ViewState v = io::readViewState(view);
+  ASSERT_TRUE(v.frame);
+  EXPECT_EQ(v.frame->frame, 1) << "next_frame did nothing before a click\n" << r.output;
+}
+
+TEST(ViewWindowInput, RealXKeysWorkAfterAPanelClick) {
+  ASSERT_EQ(std::system("command -v xdotool > /dev/null"), 0)
+      << "xdotool is missing: scripts/setup.sh installs it";
+  const fs::path dir = test::freshOutputDir("view_x_key_after_click");
+  const std::string root = dataset(dir, 2);
+  const std::string layout = (dir / "layout.json").string();
+  const std::string replay =
+      writeReplay(dir, "r.json", R"({"wait": 2}, {"save_layout": ")" + layout + R"("})");
+  // Click "save view JSON" (the panel now has the keyboard focus), press N with XTest, click
+  // the button again: the second view must be of frame 1.
+  const std::string script = (dir / "x_keys.sh").string();
+  std::ofstream(script)
+      << "set -u\ncd '" << dir.string() << "'\n"
+      << "\"$@\" & app=$!\n"
+      << "for i in $(seq 600); do [ -s '" << layout << "' ] && break; sleep 0.1; done\n"
+      << "win=$(xdotool search --sync --name graspscope | head -1)\n"
+      << "xdotool windowactivate --sync $win 2>/dev/null || true\n"
+      << "read x y < <(python3 -c \"import json; r=json.load(open('" << layout
+      << "'))['buttons']['save view JSON']; print(int(r[0]+r[2]/2), int(r[1]+r[3]/2))\")\n"
+      << "xdotool mousemove --window $win $x $y; sleep 0.5; xdotool click 1\n"
+      << "for i in $(seq 300); do [ -s view.json ] && break; sleep 0.1; done\n"
+      << "mv view.json first.json; xdotool key n; sleep 1.5; xdotool click 1\n"
+      << "for i in $(seq 300); do [ -s view.json ] && break; sleep 0.1; done\n"
+      << "xdotool key ctrl+q\n"
+      << "for i in $(seq 100); do kill -0 $app 2>/dev/null || break; sleep 0.1; done\n"
+      << "kill $app 2>/dev/null; wait $app; [ -s view.json ]\n";
+  const auto r = runCli({"view", root, "--replay", replay},
+                        {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24", "bash", script});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_TRUE(fs::exists(dir / "first.json")) << r.output;
+  ASSERT_TRUE(fs::exists(dir / "view.json")) << r.output;
+  EXPECT_EQ(io::readViewState((dir / "first.json").string()).frame->frame, 0);
+  EXPECT_EQ(io::readViewState((dir / "view.json").string()).frame->frame, 1)
+      << "N after a panel click did nothing\n"
+      << r.output;
 }
 
 }  // namespace

@@ -6,12 +6,28 @@ namespace graspscope::render {
 namespace {
 /// How far the grippers that are not inspected fade towards the background.
 constexpr float kInspectedGraspDim = 0.7f;
+/// How much thicker the inspected gripper's fingers, palm and height are drawn.
+constexpr double kInspectedGripperThickening = 2.0;
+
+/// The gripper template as the vertex buffer drawGrippers reads (base, per width, per depth).
+std::vector<float> templateVertices(const DrawingGripper& gripper) {
+  const GripperTemplate t = gripperTemplate(gripper);
+  std::vector<float> vertices;
+  for (const auto& tri : t.triangles)
+    for (int k = 0; k < 3; ++k)
+      for (const auto* v : {&t.base, &t.perWidth, &t.perDepth})
+        for (int c = 0; c < 3; ++c)
+          vertices.push_back((*v)[tri[k]][c]);
+  return vertices;
+}
 }  // namespace
 
 Renderer::~Renderer() {
   release();
   backend_.destroyBuffer(gripperTemplate_);
   backend_.destroyBuffer(gripperInstances_);
+  backend_.destroyBuffer(inspectedTemplate_);
+  backend_.destroyBuffer(inspectedInstance_);
   backend_.destroyBuffer(overlayPositions_);
   backend_.destroyBuffer(overlayValues_);
   backend_.destroyBuffer(overlayMesh_);
@@ -44,17 +60,13 @@ void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flag
                          std::optional<std::size_t> inspected) {
   backend_.destroyBuffer(gripperTemplate_);
   backend_.destroyBuffer(gripperInstances_);
-  gripperTemplate_ = gripperInstances_ = 0;
+  backend_.destroyBuffer(inspectedTemplate_);
+  backend_.destroyBuffer(inspectedInstance_);
+  gripperTemplate_ = gripperInstances_ = inspectedTemplate_ = inspectedInstance_ = 0;
   graspCount_ = grasps.size();
   graspInspected_ = inspected && *inspected < grasps.size();
   if (grasps.empty()) return;
-  const GripperTemplate t = gripperTemplate(gripper);
-  std::vector<float> vertices;
-  for (const auto& tri : t.triangles)
-    for (int k = 0; k < 3; ++k)
-      for (const auto* v : {&t.base, &t.perWidth, &t.perDepth})
-        for (int c = 0; c < 3; ++c)
-          vertices.push_back((*v)[tri[k]][c]);
+  const std::vector<float> vertices = templateVertices(gripper);
   gripperTemplateVertices_ = vertices.size() / kGripperTemplateFloats;
   gripperTemplate_ = backend_.createBuffer(vertices.data(), vertices.size() * sizeof(float));
   std::vector<float> instances;
@@ -74,6 +86,17 @@ void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flag
     instances.push_back((isFlagged ? 1.f : 0.f) + (isInspected ? 2.f : 0.f));
   }
   gripperInstances_ = backend_.createBuffer(instances.data(), instances.size() * sizeof(float));
+  if (graspInspected_) {
+    // The inspected gripper once more, drawn bolder (fingers and palm thicker, outwards only),
+    // so it stands out even when it is small in the picture.
+    DrawingGripper bold = gripper;
+    bold.fingerWidth *= kInspectedGripperThickening;
+    bold.height *= kInspectedGripperThickening;
+    const std::vector<float> v = templateVertices(bold);
+    inspectedTemplate_ = backend_.createBuffer(v.data(), v.size() * sizeof(float));
+    const float* one = instances.data() + *inspected * kGripperInstanceFloats;
+    inspectedInstance_ = backend_.createBuffer(one, kGripperInstanceFloats * sizeof(float));
+  }
 }
 
 void Renderer::release() {
@@ -166,6 +189,12 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
     }
     g.eye = view.eye.cast<float>();
     backend_.drawGrippers(g, viewProjection(view));
+    if (graspInspected_) {
+      g.templateVertices = inspectedTemplate_;
+      g.instances = inspectedInstance_;
+      g.instanceCount = 1;
+      backend_.drawGrippers(g, viewProjection(view));
+    }
   }
   if (!style || !cloud_ || cloud_->empty()) return;
   const ResolvedPointStyle& resolved = *style;

@@ -80,6 +80,7 @@ class Renderer {
   BufferHandle positions_ = 0, colors_ = 0, visibility_ = 0;
 
   BufferHandle gripperTemplate_ = 0, gripperInstances_ = 0;
+  BufferHandle inspectedTemplate_ = 0, inspectedInstance_ = 0;  ///< the inspected one, bolder
   BufferHandle overlayPositions_ = 0, overlayValues_ = 0, overlayMesh_ = 0;
   std::size_t overlayPointCount_ = 0, overlayMeshVertices_ = 0;
   std::size_t gripperTemplateVertices_ = 0, graspCount_ = 0;

@@ -102,7 +102,10 @@ bool ImGuiFrontend::wantsMouse() const {
 
 bool ImGuiFrontend::wantsKeyboard() const {
   ImGui::SetCurrentContext(context_);
-  return ImGui::GetIO().WantCaptureKeyboard;
+  // Only a text field being edited keeps the keys. WantCaptureKeyboard is also true whenever a
+  // panel has keyboard focus (after any click on it, and at start-up with keyboard navigation),
+  // which silently swallowed every shortcut ("click a row, then G" did nothing).
+  return ImGui::GetIO().WantTextInput;
 }
 
 }  // namespace graspscope::ui
