@@ -75,7 +75,7 @@ LandscapeOverlay buildLandscape(const Eigen::Vector3f& point, float radius,
                                          input.frame, point);
   drawLandscape(o, point, radius);
   o.style.legend =
-      LegendSpec{"view graspness", ColormapId::GraspNet, {0.f, 1.f}, {}, false, false, {}, {}};
+      LegendSpec{"view graspness", ColormapId::GraspNet, {0.f, 1.f}, {}, false, false, {}, {}, 0.f, {}};
   Log::info("landscape at (" + std::to_string(point.x()) + ", " + std::to_string(point.y()) + ", " +
             std::to_string(point.z()) + "): model " + std::to_string(o.landscape.modelId) +
             " label point " + std::to_string(o.landscape.labelIndex) + " (" +
@@ -126,7 +126,8 @@ LandscapeOverlay buildPredictedLandscape(const Eigen::Vector3f& point, float rad
                    : static_cast<int>(std::max_element(scores, scores + kNumViews) - scores);
   drawLandscape(o, l.labelPoint, radius);
   o.style.legend = LegendSpec{
-      "predicted view graspness", ColormapId::GraspNet, {0.f, 1.f}, {}, false, false, {}, {}};
+      "predicted view graspness", ColormapId::GraspNet, {0.f, 1.f}, {}, false, false, {}, {},
+      0.f, {}};
   Log::info("predicted landscape of seed " + std::to_string(seed) + " (" +
             std::to_string(l.labelDistance * 1000).substr(0, 5) +
             " mm from the point), decoded view " + std::to_string(l.bestView));

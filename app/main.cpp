@@ -117,9 +117,8 @@ int main(int argc, char** argv) {
     std::string verb;
     for (int i = 1; i < argc && verb.empty(); ++i)
       if (argv[i][0] != '-') verb = argv[i];
-    std::fprintf(stderr, "graspscope%s%s: error: %s\nRun 'graspscope%s%s --help' for the options.\n",
-                 verb.empty() ? "" : " ", verb.c_str(), e.what(), verb.empty() ? "" : " ",
-                 verb.c_str());
+    std::fprintf(stderr, "graspscope: error: %s\nRun 'graspscope%s%s --help' for the options.\n",
+                 e.what(), verb.empty() ? "" : " ", verb.c_str());
     return 1;
   } catch (const Error& e) {
     std::fprintf(stderr, "graspscope: error: %s\n", e.what());

@@ -131,8 +131,13 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
   if (s.background) style.background = *s.background;
   if (s.pointSize > 0) {
     ps.pointSize = s.pointSize;
-  } else if (sensor && session_.input().frame) {
-    // One pixel per depth pixel fills a sensor view exactly; scale it with the picture.
+  } else if (sensor && session_.input().frame &&
+             4 * cloud.size() >= static_cast<std::size_t>(session_.input().frame->width) *
+                                     static_cast<std::size_t>(session_.input().frame->height) /
+                                     4) {
+    // One pixel per depth pixel fills a sensor view exactly; scale it with the picture. (A
+    // sparse cloud in the sensor view, a 15,000-point bundle, would be dust at 1 px: it takes
+    // the density's size below.)
     const double scale = double(view.width) / session_.input().frame->width;
     ps.pointSize = static_cast<float>(std::max(1.0, std::ceil(scale - 1e-9)));
   } else {

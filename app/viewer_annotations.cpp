@@ -1,6 +1,7 @@
 // graspscope: app/viewer_annotations.cpp — the window's annotations: the sidecar it autosaves
 // after every edit, brush strokes, verdicts, undo/redo and exports.
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -132,6 +133,17 @@ void ViewerController::paintAt(const Eigen::Vector2d& pixel) {
                                     visible.empty() ? nullptr : &visible);
   if (points.empty()) return;
   stroke_.insert(stroke_.end(), points.begin(), points.end());
+  // The stroke shows over whatever colouring is on (the field preview below only shows in the
+  // annotation colouring).
+  const auto& positions = session_->cloud().positions;
+  for (std::size_t i : points) {
+    strokeOverlay_.positions.push_back(positions[i]);
+    strokeOverlay_.values.push_back(static_cast<float>(model_.brushLabel));
+  }
+  strokeStyle_.colormap = ColormapId::Categorical;
+  strokeStyle_.pointSize = std::max(3.f, picture().points.style.pointSize + 2.f);
+  strokeStyle_.legend.reset();
+  strokeOverlayStale_ = true;
   // Preview the stroke in the field; the document changes once, on release (one undo step).
   const ScalarField* f = session_->cloud().field(kAnnotationField);
   if (!f) return;
@@ -142,7 +154,18 @@ void ViewerController::paintAt(const Eigen::Vector2d& pixel) {
   annotationFieldStale_ = true;
 }
 
+void ViewerController::paintAlong(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  const double step = std::max(1.0, 0.5 * static_cast<double>(model_.brushRadius));
+  const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm() / step)));
+  for (int k = 1; k <= steps; ++k)
+    paintAt(from + (to - from) * (static_cast<double>(k) / steps));
+}
+
 void ViewerController::endStroke() {
+  if (!strokeOverlay_.positions.empty()) {
+    strokeOverlay_ = {};
+    pending_.overlay = true;  // the picture's own overlay again
+  }
   if (stroke_.empty()) return;
   std::vector<std::size_t> stroke;
   stroke.swap(stroke_);

@@ -11,6 +11,7 @@
 #include "io/png_io.h"
 #include "io/view_spec_json.h"
 #include "viewer/picture_renderer.h"
+#include "viewer/render/backend.h"
 #include "viewer/render/renderer.h"
 
 namespace graspscope::app {
@@ -106,6 +107,7 @@ void ViewerController::recompose() {
     pending_.overlay |= c.overlay;
     composed_ = model_.settings;
     composedOnce_ = true;
+    ++sceneRevision_;
   } catch (const Error& e) {
     if (!composedOnce_) throw;  // a bad --color before the window opens: the verb fails
     fail(e.what());
@@ -115,6 +117,16 @@ void ViewerController::recompose() {
 }
 
 void ViewerController::draw(PictureRenderer& renderer) {
+  const SceneKey key{view(),           pointStride_,           sceneRevision_,
+                     model_.legendArea, model_.legendTextScale, model_.showUi};
+  const bool uploads = uploadedGeneration_ != session_->generation() || annotationFieldStale_ ||
+                       pending_.grasps || pending_.visibility || pending_.overlay ||
+                       strokeOverlayStale_;
+  // At rest nothing of the scene changed: show its cached image (a copy, so screenshots stay
+  // exact) instead of drawing every point again.
+  if (!uploads && drawnScene_ == key &&
+      renderer.backend().restoreCachedTarget(key.view.width, key.view.height))
+    return;
   if (uploadedGeneration_ != session_->generation()) {
     renderer.setCloud(session_->cloud());
     uploadedGeneration_ = session_->generation();
@@ -126,20 +138,24 @@ void ViewerController::draw(PictureRenderer& renderer) {
   }
   uploadPicture(renderer, picture(), options_.gripper, &pending_);
   pending_ = {};
+  const bool stroking = !strokeOverlay_.positions.empty();
+  if (stroking && strokeOverlayStale_) renderer.setOverlay(strokeOverlay_, {});
+  strokeOverlayStale_ = false;
   renderer.renderer().setPointStride(pointStride_);
   const Picture& p = picture();
+  PictureStyle style = p.style;
   if (model_.legendArea && model_.showUi) {  // legends beside the panels, in their text size
-    PictureStyle style = p.style;
     const PanelRect& a = *model_.legendArea;
     style.legendArea = PixelRect{a.x, a.y, a.x + a.width, a.y + a.height};
     style.legendTextScale = model_.legendTextScale;
-    renderer.draw(&p.points, style, view(), p.grasps ? &*p.grasps : nullptr, p.overlayStyle());
-  } else {
-    drawPicture(renderer, p, view());
   }
+  renderer.draw(&p.points, style, view(), p.grasps ? &*p.grasps : nullptr,
+                stroking ? &strokeStyle_ : p.overlayStyle());
   model_.legends.clear();
   for (const PixelRect& r : renderer.legendRects())
     model_.legends.push_back({r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, "legend"});
+  renderer.backend().cacheTarget();
+  drawnScene_ = key;
 }
 
 void ViewerController::resize(int width, int height) {
@@ -275,7 +291,7 @@ void ViewerController::handle(const InputEvent& e) {
       if (dragged_) {
         const bool pan = *pressed_ != MouseButton::Left || pressShift_;
         if (model_.tool == ClickTool::Paint && !pan) {
-          paintAt(e.pixel);
+          paintAlong(lastPixel_, e.pixel);
         } else if (pan) {
           camera_ = camera_.pan(e.pixel - lastPixel_);
         } else {

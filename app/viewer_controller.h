@@ -93,6 +93,9 @@ class ViewerController final : public ViewerClient {
   void inspectGraspRow(std::size_t row);
   void chooseView(int view);
   void paintAt(const Eigen::Vector2d& pixel);
+  /// Paints every brush position from `from` to `to` (a fast drag moves many pixels between
+  /// two events: without the steps between them the stroke would be dotted).
+  void paintAlong(const Eigen::Vector2d& from, const Eigen::Vector2d& to);
   void endStroke();
   void syncAnnotationField();
   void exportAnnotations(bool grasps);
@@ -123,6 +126,19 @@ class ViewerController final : public ViewerClient {
   PictureChanges pending_{true, true, true};
   std::uint64_t uploadedGeneration_ = ~0ull;
   std::optional<ViewSpec> previousView_;  ///< the camera of the previous frame
+  /// Everything the scene image depends on besides uploads: a frame with the same key shows
+  /// the cached image (hovering, panel clicks and inspector updates redraw only the panels).
+  struct SceneKey {
+    ViewSpec view;
+    std::size_t stride = 1;
+    std::uint64_t revision = 0;
+    std::optional<PanelRect> legendArea;
+    int legendTextScale = 0;
+    bool showUi = true;
+    friend bool operator==(const SceneKey&, const SceneKey&) = default;
+  };
+  std::optional<SceneKey> drawnScene_;
+  std::uint64_t sceneRevision_ = 0;  ///< grows with every recomposition
   std::size_t pointStride_ = 1;
   std::size_t movingBudget_ = 0;  ///< points drawn while moving (adapts to the frame time)
   bool wasMoving_ = false;
@@ -131,6 +147,10 @@ class ViewerController final : public ViewerClient {
   std::unique_ptr<io::Autosaver> autosaver_;
   std::string rescuedTo_;
   std::vector<std::size_t> stroke_;  ///< points the brush touched since the press
+  /// The stroke so far as overlay discs in the label's colour, drawn over every colouring.
+  OverlayPoints strokeOverlay_;
+  ResolvedOverlayStyle strokeStyle_;
+  bool strokeOverlayStale_ = false;
   bool annotationFieldStale_ = false;
   int predictedSeed_ = -1;  ///< bundle seed of the inspected point
   // Mouse state.

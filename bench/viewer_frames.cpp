@@ -43,6 +43,21 @@ std::string script(int steps, const std::string& fieldA = "", const std::string&
   return "{\"version\": 1, \"actions\": [" + actions + "{\"quit\": true}]}";
 }
 
+// At rest: the mouse hovers across the picture and over the panels, and every tenth step
+// clicks a panel's title bar, while the camera and the colouring stay as they are. With
+// `dragFirst`, an orbit drag comes first, so the max frame is the exact one after it stops.
+std::string restScript(int steps, bool dragFirst) {
+  std::string actions =
+      dragFirst ? "{\"drag\": {\"from\": [450, 400], \"to\": [1050, 330], \"steps\": 20}},"
+                : "";
+  for (int i = 0; i < steps; ++i) {
+    actions += "{\"move\": [" + std::to_string(60 + 1160 * i / steps) + ", " +
+               std::to_string(200 + (i % 7) * 60) + "]},";
+    if (i % 10 == 5) actions += "{\"click\": [150, 12]},";
+  }
+  return "{\"version\": 1, \"actions\": [" + actions + "{\"quit\": true}]}";
+}
+
 WindowStats play(const std::string& name, app::ViewerOptions o, const std::string& script,
                  bool stageTimes, std::size_t* points = nullptr) {
   o.replay = io::parseReplayScript(script, name);
@@ -157,6 +172,10 @@ int main(int argc, char** argv) {
   run(filter, "real frame, colouring switches every frame", full, script(steps, "depth", "height"));
   run(filter, "20k points + 50 grasps, no panels, every point", everyPoint,
       script(steps, "", "", false));
+  run(filter, "real frame, RGB, panels, at rest, hovering and clicking panels", full,
+      restScript(steps, false));
+  run(filter, "real frame, RGB, panels, drag then rest (max = the exact frame after it)", full,
+      restScript(steps, true));
 
   std::printf(
       "\nstages (median ms, GPU waited for after each)\n\n| scene | update | scene draw | "

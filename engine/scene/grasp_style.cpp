@@ -29,7 +29,9 @@ ResolvedGraspStyle resolveGraspStyle(const GraspGroup& shown, const std::vector<
     if (present.max - present.min > 1e-6f) {
       r.range = present;
       std::snprintf(text, sizeof text, " (shown range %.2f-%.2f)", present.min, present.max);
-    } else {  // one score: nothing to spread, keep 0–1 so its colour still means its value
+    } else {  // one score: nothing to spread, keep 0–1 so its colour still means its value,
+      // widened to take in a score outside it (the bar must contain what it describes)
+      r.range = {std::min(0.f, present.min), std::max(1.f, present.max)};
       std::snprintf(text, sizeof text, " (all %.2f)", present.min);
     }
     title += text;

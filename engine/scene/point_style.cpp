@@ -50,6 +50,9 @@ ResolvedPointStyle resolvePointStyle(const PointCloud& cloud, const PictureStyle
   if (picture.legend) {
     LegendSpec legend;
     legend.title = style.field;
+    // Lengths in metres (back-projected depth, height above the table): the ticks alone would
+    // not say so.
+    if (style.field == "depth" || style.field == "height") legend.unit = "m";
     legend.colormap = out.style.colormap;
     legend.range = out.range;
     legend.muted = style.muted;

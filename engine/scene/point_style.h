@@ -80,6 +80,7 @@ struct LegendSpec {
   std::vector<std::pair<std::string, Eigen::Vector3f>> swatches;
   std::vector<std::string> categoryNames;  ///< Shown instead of the ids when one per id.
   float muted = 0.f;  ///< The points' PointStyle::muted: swatches and bar drawn the same way.
+  std::string unit;   ///< Of the values ("m"), written after the title; empty: none.
 };
 
 /// A style checked against a cloud: the field exists, the range is known.

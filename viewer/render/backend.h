@@ -74,6 +74,7 @@ struct BackendCounters {
   float lastGripperDim = 0.f;  ///< GripperDraw::dim of the last gripper draw
   std::size_t meshDraws = 0;
   std::size_t frames = 0;
+  std::size_t cachedTargetRestores = 0;  ///< frames shown from the cached scene
 };
 
 /// The drawing primitives the Renderer needs, with an OpenGL implementation and a mock that
@@ -95,6 +96,11 @@ class Backend {
   /// Draws into the window's default framebuffer instead of the offscreen target (same
   /// RGBA8 colour and 24-bit depth, so the same pixels), saving a copy per frame.
   virtual void setWindowTarget(bool window) = 0;
+  /// Keeps a copy of the target's colour as drawn now (the scene and its legends, before the
+  /// panels), so a frame in which nothing of the scene changed can show it again.
+  virtual void cacheTarget() = 0;
+  /// Puts the copy back into the target (same size only); false when there is none.
+  virtual bool restoreCachedTarget(int width, int height) = 0;
 
   virtual std::string name() const = 0;
   virtual BackendCounters counters() const = 0;

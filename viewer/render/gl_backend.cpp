@@ -35,6 +35,7 @@ class GlBackend final : public Backend {
     if (vao_) glDeleteVertexArrays(1, &vao_);
     if (gripperVao_) glDeleteVertexArrays(1, &gripperVao_);
     releaseTarget();
+    releaseCache();
   }
 
   BufferHandle createBuffer(const void* data, std::size_t bytes) override {
@@ -188,6 +189,34 @@ class GlBackend final : public Backend {
 
   void setWindowTarget(bool window) override { window_ = window; }
 
+  void cacheTarget() override {
+    if (cacheWidth_ != width_ || cacheHeight_ != height_) {
+      releaseCache();
+      glGenFramebuffers(1, &cacheFbo_);
+      glGenRenderbuffers(1, &cacheColor_);
+      glBindRenderbuffer(GL_RENDERBUFFER, cacheColor_);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+      glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                cacheColor_);
+      cacheWidth_ = width_;
+      cacheHeight_ = height_;
+    }
+    blit(window_ ? 0 : fbo_, cacheFbo_, width_, height_);
+  }
+
+  bool restoreCachedTarget(int width, int height) override {
+    if (!cacheFbo_ || width != cacheWidth_ || height != cacheHeight_) return false;
+    if (!window_) ensureTarget(width, height);
+    width_ = width;
+    height_ = height;
+    blit(cacheFbo_, window_ ? 0 : fbo_, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, window_ ? 0 : fbo_);
+    glViewport(0, 0, width, height);
+    ++counters_.cachedTargetRestores;
+    return true;
+  }
+
   ImageRgba8 readPixels() override {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, window_ ? 0 : fbo_);
     if (window_) glReadBuffer(GL_BACK);
@@ -266,6 +295,24 @@ class GlBackend final : public Backend {
                   " framebuffer (too large for this GL driver?)");
   }
 
+  // Copies colour from one framebuffer to another of the same size (0 = the window's back
+  // buffer), pixel for pixel.
+  static void blit(GLuint from, GLuint to, int width, int height) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    if (from == 0) glReadBuffer(GL_BACK);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    if (to == 0) glDrawBuffer(GL_BACK);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, to);
+  }
+
+  void releaseCache() {
+    if (cacheFbo_) glDeleteFramebuffers(1, &cacheFbo_);
+    if (cacheColor_) glDeleteRenderbuffers(1, &cacheColor_);
+    cacheFbo_ = cacheColor_ = 0;
+    cacheWidth_ = cacheHeight_ = 0;
+  }
+
   void releaseTarget() {
     if (fbo_) glDeleteFramebuffers(1, &fbo_);
     if (color_) glDeleteRenderbuffers(1, &color_);
@@ -276,6 +323,8 @@ class GlBackend final : public Backend {
   std::unique_ptr<ShaderProgram> points_, grippers_, mesh_;
   GLuint gripperVao_ = 0;
   GLuint vao_ = 0, fbo_ = 0, color_ = 0, depth_ = 0;
+  GLuint cacheFbo_ = 0, cacheColor_ = 0;  ///< the last scene, for frames that change nothing
+  int cacheWidth_ = 0, cacheHeight_ = 0;
   bool window_ = false;
   int width_ = 0, height_ = 0;
   std::vector<BufferHandle> buffers_;

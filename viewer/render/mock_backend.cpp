@@ -1,6 +1,8 @@
 // graspscope: viewer/render/mock_backend.cpp
 #include "viewer/render/backend.h"
 
+#include <utility>
+
 namespace graspscope::render {
 namespace {
 
@@ -26,6 +28,12 @@ class MockBackend final : public Backend {
 
   void finish() override {}
   void setWindowTarget(bool) override {}
+  void cacheTarget() override { cached_ = {width_, height_}; }
+  bool restoreCachedTarget(int width, int height) override {
+    if (cached_ != std::pair{width, height}) return false;
+    ++counters_.cachedTargetRestores;
+    return true;
+  }
 
   ImageRgba8 readPixels() override { return ImageRgba8(width_, height_); }
   std::string name() const override { return "mock"; }
@@ -35,6 +43,7 @@ class MockBackend final : public Backend {
   BackendCounters counters_;
   BufferHandle next_ = 0;
   int width_ = 0, height_ = 0;
+  std::pair<int, int> cached_{0, 0};
 };
 
 }  // namespace

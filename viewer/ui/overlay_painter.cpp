@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cmath>
 #include <string>
 
 #include "viewer/ui/ui_helpers.h"
@@ -14,9 +15,25 @@
 namespace graspscope::ui {
 namespace {
 
-std::string formatValue(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", static_cast<double>(v));
+/// The title with the values' unit: "height (m)".
+std::string titleOf(const LegendSpec& legend) {
+  return legend.unit.empty() ? legend.title : legend.title + " (" + legend.unit + ")";
+}
+
+/// A tick label rounded to the decimals the range's span needs (a quarter of the span shows),
+/// so the three ticks read alike ("0.00 0.04 0.08", not "-0.0005928 0.03967 0.07932"); a value
+/// that rounds to zero is written "0", never "-0.00".
+std::string formatTick(float value, float span) {
+  const double s = std::abs(static_cast<double>(span));
+  const int decimals =
+      s > 0 && std::isfinite(s) ? std::clamp(int(std::ceil(-std::log10(s / 4.0))), 0, 6) : 3;
+  double v = value;
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;
+  char buf[48];
+  if (std::abs(v) >= 1e6)
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f", v == 0.0 ? 0 : decimals, v);
   return buf;
 }
 
@@ -174,7 +191,7 @@ ImVec2 OverlayPainter::panelSize(const LegendSpec& legend) const {
   for (const auto& [label, colour] : legend.swatches)
     swatchW = std::max(swatchW, m.swatch + m.pad / 2 + ImGui::CalcTextSize(label.c_str()).x);
   const float swatchH = m.row * static_cast<float>(legend.swatches.size());
-  const float titleW = ImGui::CalcTextSize(legend.title.c_str()).x;
+  const float titleW = ImGui::CalcTextSize(titleOf(legend).c_str()).x;
   if (legend.categories.empty())
     return ImVec2(std::max({m.barW + 2 * m.arrow, swatchW, titleW}) + 2 * m.pad,
                   m.fontSize * 2 + m.barH + 2 * m.pad + m.pad / 4 + swatchH);
@@ -201,7 +218,7 @@ void OverlayPainter::drawOne(const LegendSpec& legend, const PixelRect& rect) {
   const ImVec2 p0(rect.x0, rect.y0);
   const float bottom = rect.y1;
   dl->AddRectFilled(p0, ImVec2(rect.x1, bottom), panel, 4.f * s);
-  dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2), text, legend.title.c_str());
+  dl->AddText(ImVec2(p0.x + pad, p0.y + pad / 2), text, titleOf(legend).c_str());
 
   if (legend.categories.empty()) {
     const float barW = m.barW, barH = m.barH, arrow = m.arrow;
@@ -220,12 +237,19 @@ void OverlayPainter::drawOne(const LegendSpec& legend, const PixelRect& rect) {
       dl->AddTriangleFilled(ImVec2(barX + barW, barY), ImVec2(barX + barW, barY + barH),
                             ImVec2(barX + barW + arrow, barY + barH / 2), shade(map.sample(1.f)));
     const float labelY = barY + barH + pad / 4;
-    const std::string lo = formatValue(legend.range.min), hi = formatValue(legend.range.max),
-                      mid = formatValue(0.5f * (legend.range.min + legend.range.max));
+    const float span = legend.range.max - legend.range.min;
+    const std::string lo = formatTick(legend.range.min, span),
+                      hi = formatTick(legend.range.max, span),
+                      mid = formatTick(0.5f * (legend.range.min + legend.range.max), span);
+    const float loW = ImGui::CalcTextSize(lo.c_str()).x, midW = ImGui::CalcTextSize(mid.c_str()).x,
+                hiW = ImGui::CalcTextSize(hi.c_str()).x, gap = pad;
     dl->AddText(ImVec2(barX, labelY), text, lo.c_str());
-    const float midW = ImGui::CalcTextSize(mid.c_str()).x, hiW = ImGui::CalcTextSize(hi.c_str()).x;
-    dl->AddText(ImVec2(barX + 0.5f * (barW - midW), labelY), text, mid.c_str());
-    dl->AddText(ImVec2(barX + barW - hiW, labelY), text, hi.c_str());
+    // Ticks never overlap: the middle one goes first when the bar is too short for three.
+    const float midX = barX + 0.5f * (barW - midW);
+    if (barX + loW + gap <= midX && midX + midW + gap <= barX + barW - hiW)
+      dl->AddText(ImVec2(midX, labelY), text, mid.c_str());
+    if (barX + loW + gap <= barX + barW - hiW)
+      dl->AddText(ImVec2(barX + barW - hiW, labelY), text, hi.c_str());
     float y = labelY + fontSize + pad / 2;
     for (const auto& [label, colour] : legend.swatches) {
       dl->AddRectFilled(ImVec2(p0.x + pad, y), ImVec2(p0.x + pad + swatch, y + swatch),
