@@ -52,6 +52,9 @@ ViewerController::ViewerController(ViewerOptions options) : options_(std::move(o
   model_.title = options_.session.input.input;
   loadAnnotations();
   recompose();
+  // A view saved with a grasp selected opens with that grasp's inspector.
+  if (model_.settings.inspectGrasp && *model_.settings.inspectGrasp < session_->grasps().size())
+    inspectGraspRow(*model_.settings.inspectGrasp);
   if (!session_->graspsNotice().empty()) model_.status = session_->graspsNotice();
 }
 

@@ -137,6 +137,8 @@ void ViewerController::playReplay() {
       break;
     case K::Set:
       model_.settings.apply(a.display);
+      // A selected grasp opens its inspector, as a click on it does.
+      if (a.display.inspectGrasp) inspectGraspRow(*a.display.inspectGrasp);
       break;
     case K::Tool:
       model_.tool = a.paint ? ClickTool::Paint : ClickTool::Inspect;

@@ -28,7 +28,8 @@ Box box(const nlohmann::json& r) {
 }
 
 /// The layout the window saves after a few frames on a dataset frame with grasps.
-nlohmann::json windowLayout(const std::string& root, const fs::path& dir, int w, int h) {
+nlohmann::json windowLayout(const std::string& root, const fs::path& dir, int w, int h,
+                            const std::string& actions = "") {
   const std::string grasps = (dir / "gt.npy").string();
   if (!fs::exists(grasps)) {
     const auto r = runCli({"-q", "labels-to-grasps", root, "--scene", "0", "--frame", "0",
@@ -37,8 +38,8 @@ nlohmann::json windowLayout(const std::string& root, const fs::path& dir, int w,
   }
   const std::string layout = (dir / ("layout_" + std::to_string(w) + ".json")).string();
   const std::string replay = (dir / "replay.json").string();
-  std::ofstream(replay) << R"({"version": 1, "actions": [{"wait": 3}, {"save_layout": ")" << layout
-                        << R"("}, {"quit": true}]})";
+  std::ofstream(replay) << R"({"version": 1, "actions": [{"wait": 3}, )" << actions
+                        << R"({"wait": 3}, {"save_layout": ")" << layout << R"("}, {"quit": true}]})";
   const auto r = runCli({"view", root, "--scene", "0", "--frame", "0", "--camera", "kinect",
                          "--color", "graspness", "--grasps", grasps, "--width", std::to_string(w),
                          "--height", std::to_string(h), "--replay", replay, "--hidden"},
@@ -92,6 +93,25 @@ TEST(WindowLayout, EverythingFitsAt1280x720And1600x1000) {
         EXPECT_FALSE(b.overlaps(p)) << "a legend hides under a panel";
       (void)image;
     }
+  }
+}
+
+TEST(WindowLayout, TheGraspInspectorsVerdictButtonsAreInViewAt1280x720) {
+  // The inspector sits under the grasp list: with a grasp inspected its Good/Bad buttons come
+  // before the details, so they are on screen however long the details are.
+  const std::string root = test::sharedSyntheticDatasetCopy("window_layout_inspector");
+  const nlohmann::json j = windowLayout(root, fs::path(root).parent_path(), 1280, 720,
+                                        R"({"set": {"grasp": 0}}, )");
+  Box inspector{0, 0, 0, 0};
+  for (const auto& p : j["panels"])
+    if (p["name"] == "inspector") inspector = box(p["rect"]);
+  ASSERT_GT(inspector.y1, inspector.y0);
+  for (const char* name : {"good (G)", "bad (X)"}) {
+    ASSERT_TRUE(j["buttons"].contains(name)) << name;
+    const Box b = box(j["buttons"][name]);
+    EXPECT_TRUE(inspector.contains(b.x0, b.y0) && inspector.contains(b.x1 - 1, b.y1 - 1))
+        << name << " is outside the inspector or below the fold";
+    EXPECT_LE(b.y1, 720.f) << name;
   }
 }
 

@@ -1,6 +1,9 @@
 // graspscope: viewer/ui/annotation_panel.cpp — brush, undo/redo, sidecar state and exports.
 #include <imgui.h>
 
+#include <algorithm>
+#include <string>
+
 #include "viewer/ui/ui_helpers.h"
 #include "viewer/ui/viewer_panels.h"
 
@@ -39,10 +42,24 @@ void drawAnnotationSection(ViewerModel& m) {
   ImGui::EndDisabled();
   ImGui::Text("%zu good, %zu bad grasps; %zu points painted", a.good, a.bad, a.paintedPoints);
   if (!a.sidecar.empty()) {
-    ImGui::TextDisabled("%s %s", a.saved ? "saved to" : "NOT SAVED:", a.sidecar.c_str());
+    // The path's end says which file; its start is elided to fit, never cut at the edge.
+    const std::string head = a.saved ? "saved to " : "NOT SAVED: ";
+    const float room = ImGui::GetContentRegionAvail().x;
+    std::string path = a.sidecar;
+    while (path.size() > 8 && ImGui::CalcTextSize((head + "..." + path).c_str()).x > room)
+      path.erase(0, std::min<std::size_t>(4, path.size() - 8));
+    const std::string line = head + (path.size() < a.sidecar.size() ? "..." : "") + path;
+    if (a.saved)
+      ImGui::TextDisabled("%s", line.c_str());
+    else
+      ImGui::TextColored(ImVec4(1.f, 0.45f, 0.4f, 1.f), "%s", line.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", a.sidecar.c_str());
   }
-  if (!a.lastError.empty())
-    ImGui::TextColored(ImVec4(1.f, 0.45f, 0.4f, 1.f), "%s", a.lastError.c_str());
+  if (!a.lastError.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.45f, 0.4f, 1.f));
+    ImGui::TextWrapped("%s", a.lastError.c_str());
+    ImGui::PopStyleColor();
+  }
   if (ImGui::Button("export accepted grasps")) m.requests.exportGrasps = true;
   ImGui::SameLine();
   if (ImGui::Button("export point labels")) m.requests.exportPointLabels = true;

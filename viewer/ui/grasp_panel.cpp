@@ -36,13 +36,21 @@ void drawGraspSection(ViewerModel& m) {
     ImGui::PopStyleColor();
   }
   if (m.grasps == 0) {
-    if (m.graspsNotice.empty())
-      ImGui::TextDisabled("no grasps (--grasps G.npy or DUMP_DIR, or a bundle with grasps)");
+    if (m.graspsNotice.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      ImGui::TextWrapped("no grasps (--grasps G.npy or DUMP_DIR, or a bundle with grasps)");
+      ImGui::PopStyleColor();
+    }
     return;
   }
   PictureSettings& s = m.settings;
-  ImGui::TextWrapped("%zu grasps -> %zu after NMS -> %zu after the collision filter -> %zu shown",
-                     m.graspsInput, m.graspsAfterNms, m.graspsAfterCollision, m.graspList.size());
+  // Only the steps that are on, each with its count.
+  std::string steps = std::to_string(m.graspsInput) + " grasps";
+  if (s.nms) steps += " -> " + std::to_string(m.graspsAfterNms) + " after NMS";
+  if (s.collision && !s.showCollided)
+    steps += " -> " + std::to_string(m.graspsAfterCollision) + " after the collision filter";
+  steps += " -> " + std::to_string(m.graspList.size()) + " shown";
+  ImGui::TextWrapped("%s", steps.c_str());
   ImGui::Checkbox("NMS", &s.nms);
   helpMarker("graspnetAPI grasp NMS: 0.03 m translation, 30 degrees rotation");
   ImGui::SameLine();

@@ -11,12 +11,19 @@
 namespace graspscope::ui {
 namespace {
 
-void drawHover(const ViewerModel& m) {
+void drawHover(const ViewerModel& m, bool compact) {
   if (!m.hover) {
-    ImGui::TextDisabled("hover a point or a grasp; click to inspect it");
+    if (!compact) ImGui::TextDisabled("hover a point or a grasp; click to inspect it");
     return;
   }
   const HoverInfo& h = *m.hover;
+  if (compact) {  // under a selection: one line, so the selection's buttons stay in view
+    if (h.grasp)
+      ImGui::TextDisabled("hover: grasp %zu", *h.grasp);
+    else if (h.point)
+      ImGui::TextDisabled("hover: point %zu", *h.point);
+    return;
+  }
   if (h.point) {
     ImGui::Text("point %zu  (%.4f, %.4f, %.4f) m", *h.point, static_cast<double>(h.position.x()),
                 static_cast<double>(h.position.y()), static_cast<double>(h.position.z()));
@@ -71,8 +78,29 @@ void drawVerdictEditor(ViewerModel& m) {
     reason = current ? static_cast<int>(current->reason) : 0;
     std::snprintf(note, sizeof note, "%s", current ? current->note.c_str() : "");
   }
-  ImGui::Text("verdict: %s", current ? graspVerdictKey(current->verdict) : "none");
   const auto& reasons = allBadReasons();
+  GraspAnnotation a;
+  a.note = note;
+  if (ImGui::Button("good (G)")) {
+    a.verdict = GraspVerdict::Good;
+    m.requests.annotateGrasp = a;
+  }
+  recordItem(m, "good (G)");
+  ImGui::SameLine();
+  if (ImGui::Button("bad (X)")) {
+    a.verdict = GraspVerdict::Bad;
+    a.reason = reasons[static_cast<std::size_t>(reason)];
+    if (a.reason == BadReason::None) a.reason = BadReason::Other;
+    m.requests.annotateGrasp = a;
+  }
+  recordItem(m, "bad (X)");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!current);
+  if (ImGui::Button("clear")) m.requests.clearGraspAnnotation = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Text("verdict: %s", current ? graspVerdictKey(current->verdict) : "none");
+  // Reason and note under the buttons: the buttons stay on screen in a short window.
   const char* preview = badReasonName(reasons[static_cast<std::size_t>(reason)]);
   ImGui::SetNextItemWidth(200);
   if (ImGui::BeginCombo("reason", preview)) {
@@ -81,31 +109,17 @@ void drawVerdictEditor(ViewerModel& m) {
         reason = static_cast<int>(i);
     ImGui::EndCombo();
   }
-  ImGui::InputTextMultiline("note", note, sizeof note, ImVec2(-1, 50));
-  GraspAnnotation a;
-  a.note = note;
-  if (ImGui::Button("good (G)")) {
-    a.verdict = GraspVerdict::Good;
-    m.requests.annotateGrasp = a;
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("bad (X)")) {
-    a.verdict = GraspVerdict::Bad;
-    a.reason = reasons[static_cast<std::size_t>(reason)];
-    if (a.reason == BadReason::None) a.reason = BadReason::Other;
-    m.requests.annotateGrasp = a;
-  }
-  ImGui::SameLine();
-  ImGui::BeginDisabled(!current);
-  if (ImGui::Button("clear")) m.requests.clearGraspAnnotation = true;
-  ImGui::EndDisabled();
+  ImGui::InputTextMultiline("note", note, sizeof note, ImVec2(-1, 40));
 }
 
 void drawGrasp(ViewerModel& m) {
   const GraspInspection& g = *m.grasp;
   const Grasp& q = g.grasp;
-  ImGui::TextWrapped("grasp row %zu: score %.4f, width %.1f mm, depth %.1f mm, height %.1f mm",
-                     g.index, q.score, q.width * 1000, q.depth * 1000, q.height * 1000);
+  // Two short lines instead of one wrapped one: a wrap must never split a value ("depth 40." /
+  // "0 mm").
+  ImGui::Text("grasp row %zu: score %.4f", g.index, q.score);
+  ImGui::Text("width %.1f mm, depth %.1f mm, height %.1f mm", q.width * 1000, q.depth * 1000,
+              q.height * 1000);
   // The verdict first: its buttons must be on screen however long the details below are.
   drawVerdictEditor(m);
   ImGui::Separator();
@@ -137,10 +151,14 @@ void drawGrasp(ViewerModel& m) {
 
 void drawInspectorWindow(ViewerModel& m, int flags) {
   if (ImGui::Begin("inspector", nullptr, flags)) {
-    drawHover(m);
-    if (m.seed || m.grasp) {
-      ImGui::Separator();
+    const bool selected = m.seed || m.grasp;
+    // The selection first, so its controls are in view at 1280x720; the hover under it.
+    if (selected) {
       if (ImGui::SmallButton("clear selection (Esc)")) m.requests.clearSelection = true;
+      ImGui::SameLine();
+      drawHover(m, true);
+    } else {
+      drawHover(m, false);
     }
     if (m.seed) drawSeed(m);
     if (m.grasp) drawGrasp(m);

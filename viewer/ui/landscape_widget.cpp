@@ -61,15 +61,23 @@ int drawLandscapeSphere(const LandscapeSphere& s, int chosen, const Eigen::Matri
 
 void drawAngleDepthTable(const AngleDepthTable& t) {
   ImGui::TextUnformatted(t.title.c_str());
-  ImGui::SameLine();
-  ImGui::TextDisabled(t.scoreIsFriction ? "(mu: lower grips better, 0 = no grasp; width cm)"
-                                        : "(score, width cm)");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped(t.scoreIsFriction
+                         ? "cells: mu (lower grips better, - = no grasp), width cm; X collides"
+                         : "cells: score, width cm; X collides");
+  ImGui::PopStyleColor();
+  // Compact cells and short headers: the 12 x 4 table fits the inspector's column (330 px at
+  // 1280 x 720) instead of being cut at its right edge.
+  ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(2.f, 1.f));
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit;
-  if (!ImGui::BeginTable(t.title.c_str(), kNumDepths + 1, flags)) return;
-  ImGui::TableSetupColumn("angle");
+  if (!ImGui::BeginTable(t.title.c_str(), kNumDepths + 1, flags)) {
+    ImGui::PopStyleVar();
+    return;
+  }
+  ImGui::TableSetupColumn("deg");
   for (int d = 0; d < kNumDepths; ++d) {
     char head[24];
-    std::snprintf(head, sizeof head, "depth %.0f cm", depthOfBin(d) * 100);
+    std::snprintf(head, sizeof head, "%.0f cm deep", depthOfBin(d) * 100);
     ImGui::TableSetupColumn(head);
   }
   ImGui::TableHeadersRow();
@@ -77,7 +85,7 @@ void drawAngleDepthTable(const AngleDepthTable& t) {
   for (int a = 0; a < kNumAngles; ++a) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::Text("%3.0f deg", angleOfBin(a) * 180.0 / 3.14159265358979323846);
+    ImGui::Text("%3.0f", angleOfBin(a) * 180.0 / 3.14159265358979323846);
     for (int d = 0; d < kNumDepths; ++d) {
       ImGui::TableNextColumn();
       const std::size_t k = static_cast<std::size_t>(a * kNumDepths + d);
@@ -101,6 +109,7 @@ void drawAngleDepthTable(const AngleDepthTable& t) {
     }
   }
   ImGui::EndTable();
+  ImGui::PopStyleVar();
 }
 
 }  // namespace graspscope::ui
