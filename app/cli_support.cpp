@@ -56,6 +56,12 @@ CLI::Validator finiteNumber() {
   return numberCheck("a finite number", [](double) { return true; });
 }
 
+void requireCamera(const std::string& camera) {
+  if (camera != "kinect" && camera != "realsense")
+    throw Error("--camera must be kinect or realsense (GraspNet-1Billion's cameras), not '" +
+                camera + "'");
+}
+
 CLI::Validator cameraName() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

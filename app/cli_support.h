@@ -22,6 +22,9 @@ CLI::Validator nonNegativeNumber();   ///< finite and >= 0
 CLI::Validator finiteNumber();        ///< any finite number
 /// kinect or realsense (GraspNet-1Billion's two cameras).
 CLI::Validator cameraName();
+/// Throws graspscope::Error "--camera must be kinect or realsense ..., not 'X'" for any other
+/// camera: the check of the request functions that Python calls without CLI11.
+void requireCamera(const std::string& camera);
 
 /// "0:1" → {0, 1}; throws graspscope::Error for anything else.
 ValueRange parseRange(const std::string& text, const std::string& option);

@@ -21,16 +21,13 @@ void EvalFlags::add(CLI::App& verb) {
   verb.add_option("--dump", dump,
                   "Predictions: DUMP/scene_XXXX/<camera>/NNNN.npy (GraspGroup N x 17)")
       ->required();
-  verb.add_option("--camera", camera, "kinect or realsense")->capture_default_str()
-      ->check(cameraName());
+  verb.add_option("--camera", camera, "kinect or realsense")->capture_default_str();
   verb.add_option("--scenes", scenes, "Scenes A:B (B excluded) or one id; default all");
   verb.add_option("--frames", frames, "Frames A:B (B excluded) or one id; default all");
   verb.add_option("--top", top, "Grasps per frame that count (graspnetAPI's TOP_K)")
-      ->capture_default_str()
-      ->check(positiveInteger());
+      ->capture_default_str();
   verb.add_option("--max-width", maxWidth, "Widths are clipped to [0, this] (m)")
-      ->capture_default_str()
-      ->check(positiveNumber());
+      ->capture_default_str();
   verb.add_flag(
       "--missing-as-empty", missingAsEmpty,
       "Score a frame whose dump file is missing as zero (with a warning) instead of failing");
@@ -76,8 +73,7 @@ io::EvalRequest EvalFlags::request() const {
   q.dataset = dataset;
   q.dump = dump;
   q.camera = camera;
-  if (camera != "kinect" && camera != "realsense")
-    throw Error("--camera must be kinect or realsense");
+  requireCamera(camera);
   if (!io::GraspNetLayout::looksLikeDataset(dataset))
     throw Error(dataset, "is not a dataset root in the GraspNet layout (scenes/, models/)");
   const io::GraspNetLayout layout(dataset);

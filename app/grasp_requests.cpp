@@ -1,8 +1,11 @@
 // graspscope: app/grasp_requests.cpp
 #include "app/grasp_requests.h"
 
+#include <cmath>
 #include <sstream>
+#include <utility>
 
+#include "app/cli_support.h"
 #include "engine/core/error.h"
 #include "engine/core/stage_timer.h"
 #include "engine/grasp/grasp_nms.h"
@@ -26,9 +29,16 @@ void requireDataset(const std::string& root) {
 
 }  // namespace
 
+void checkNmsThresholds(double translation, double rotationDeg) {
+  if (!(translation >= 0) || !std::isfinite(translation))
+    throw Error("--translation must be >= 0 (metres), not " + formatNumber(translation));
+  if (!(rotationDeg >= 0 && rotationDeg <= 180))
+    throw Error("--rotation-deg must be an angle in [0, 180] degrees, not " +
+                formatNumber(rotationDeg));
+}
+
 GraspGroup nmsGrasps(const GraspGroup& grasps, double translation, double rotationDeg) {
-  if (!(translation >= 0) || !(rotationDeg >= 0))
-    throw Error("--translation and --rotation-deg must be >= 0");
+  checkNmsThresholds(translation, rotationDeg);
   const auto kept = graspNms(grasps, {translation, rotationDeg / 180.0 * 3.14159265358979323846});
   return subset(grasps, kept);
 }
@@ -36,7 +46,12 @@ GraspGroup nmsGrasps(const GraspGroup& grasps, double translation, double rotati
 std::vector<GraspCollision> collideGrasps(const std::vector<Eigen::Vector3d>& scene,
                                           const GraspGroup& grasps, const CollisionFlags& flags,
                                           const GripperSpec& gripper) {
-  if (!(flags.voxel > 0)) throw Error("--voxel must be > 0");
+  if (!(flags.voxel > 0) || !std::isfinite(flags.voxel)) throw Error("--voxel must be > 0");
+  for (const auto& [name, value] : {std::pair{"--approach", flags.approach},
+                                    std::pair{"--threshold", flags.threshold},
+                                    std::pair{"--empty-threshold", flags.emptyThreshold}})
+    if (!(value >= 0) || !std::isfinite(value))
+      throw Error(std::string(name) + " must be a number >= 0, not " + formatNumber(value));
   StageTimer t("collision check");
   const ModelFreeCollisionDetector detector(scene, flags.voxel, gripper.detector);
   return detector.detect(grasps, flags.options());
@@ -45,6 +60,10 @@ std::vector<GraspCollision> collideGrasps(const std::vector<Eigen::Vector3d>& sc
 GraspGroup labelsToGrasps(const std::string& root, int scene, int frame, const std::string& camera,
                           double friction) {
   requireDataset(root);
+  requireCamera(camera);
+  if (scene < 0 || frame < 0)
+    throw Error(std::string(scene < 0 ? "--scene" : "--frame") + " must be an id >= 0, not " +
+                std::to_string(scene < 0 ? scene : frame));
   if (!isValidFriction(friction))
     throw Error("--friction must be in (0, 1.2] (a grasp is kept when 0 < mu <= friction), not " +
                 std::to_string(friction));
@@ -57,8 +76,7 @@ io::GraspnessOptions graspnessOptions(double friction, const std::string& measur
   if (!isValidFriction(friction))
     throw Error("--friction must be in (0, 1.2] (a grasp counts when 0 < mu <= friction), not " +
                 formatNumber(friction));
-  if (camera != "kinect" && camera != "realsense")
-    throw Error("--camera must be kinect or realsense, not '" + camera + "'");
+  requireCamera(camera);
   io::GraspnessOptions o;
   o.friction = friction;
   o.sceneCollision = !objectLevel;

@@ -13,6 +13,9 @@
 
 namespace graspscope::app {
 
+/// Throws graspscope::Error naming --translation (>= 0 m) or --rotation-deg ([0, 180]).
+void checkNmsThresholds(double translation, double rotationDeg);
+
 /// graspnetAPI's grasp NMS: the kept grasps, score descending. Throws graspscope::Error for
 /// negative thresholds.
 GraspGroup nmsGrasps(const GraspGroup& grasps, double translation, double rotationDeg);

@@ -25,8 +25,7 @@ struct NmsOptions {
 };
 
 void runNms(const NmsOptions& o) {
-  if (!(o.translation >= 0) || !(o.rotationDeg >= 0))
-    throw Error("--translation and --rotation-deg must be >= 0");
+  checkNmsThresholds(o.translation, o.rotationDeg);  // before anything is read
   checkOutputPath(o.output, {o.input}, ".npy");
   const GraspGroup grasps = io::readGraspGroup(o.input);
   const GraspGroup kept = nmsGrasps(grasps, o.translation, o.rotationDeg);
@@ -124,12 +123,9 @@ void addGraspVerbs(CLI::App& root) {
       "labels-to-grasps",
       "Ground-truth grasps of a dataset frame as a GraspGroup (graspnetAPI loadGrasp)");
   ltg->add_option("DATASET_ROOT", l->root, "Dataset root in the GraspNet layout")->required();
-  ltg->add_option("--scene", l->scene, "Scene id")->capture_default_str()
-      ->check(nonNegativeInteger());
-  ltg->add_option("--frame", l->frame, "Frame (annotation) id")->capture_default_str()
-      ->check(nonNegativeInteger());
-  ltg->add_option("--camera", l->camera, "kinect or realsense")->capture_default_str()
-      ->check(cameraName());
+  ltg->add_option("--scene", l->scene, "Scene id")->capture_default_str();
+  ltg->add_option("--frame", l->frame, "Frame (annotation) id")->capture_default_str();
+  ltg->add_option("--camera", l->camera, "kinect or realsense")->capture_default_str();
   ltg->add_option("--friction", l->friction,
                   "Keep grasps with 0 < mu <= this (graspnetAPI default 0.4)")
       ->capture_default_str();
@@ -145,11 +141,9 @@ void addGraspVerbs(CLI::App& root) {
   nms->add_option("IN", n->input, "GraspGroup .npy (N x 17)")->required();
   nms->add_option("-o,--output", n->output, "Kept grasps, float64, score descending")->required();
   nms->add_option("--translation", n->translation, "Translation threshold (m)")
-      ->capture_default_str()
-      ->check(nonNegativeNumber());
+      ->capture_default_str();
   nms->add_option("--rotation-deg", n->rotationDeg, "Rotation threshold (degrees)")
-      ->capture_default_str()
-      ->check(numberCheck("an angle in [0, 180] degrees",[](double v) { return v >= 0 && v <= 180; }));
+      ->capture_default_str();
   nms->callback([n] { runNms(*n); });
 
   auto c = std::make_shared<CollideOptions>();

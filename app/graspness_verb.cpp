@@ -73,8 +73,7 @@ void addGraspnessVerb(CLI::App& root) {
       "graspness",
       "Ground-truth point graspness of dataset frames (graspness/scene_XXXX/<camera>/NNNN.npy)");
   verb->add_option("DATASET_ROOT", f->root, "Dataset root in the GraspNet layout")->required();
-  verb->add_option("--camera", f->camera, "kinect or realsense")->capture_default_str()
-      ->check(cameraName());
+  verb->add_option("--camera", f->camera, "kinect or realsense")->capture_default_str();
   verb->add_option("--scenes", f->scenes, "Scenes A:B (B excluded) or one id; default all");
   verb->add_option("--frames", f->frames, "Frames A:B (B excluded) or one id; default all");
   verb->add_option("--friction", f->friction,

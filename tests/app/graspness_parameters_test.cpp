@@ -30,7 +30,7 @@ TEST(GraspnessParameters, FrictionOutsideTheLabelledRangeIsRefusedBeforeAnyWrite
   }
   const test::CliResult camera = runCli({"graspness", root.string(), "--camera", "kinnect"});
   EXPECT_EQ(camera.exitCode, 1) << camera.output;
-  EXPECT_TRUE(says(camera, "--camera: must be kinect or realsense")) << camera.output;
+  EXPECT_TRUE(says(camera, "--camera must be kinect or realsense")) << camera.output;
   EXPECT_FALSE(fs::exists(root / "graspness"));
   // The edge of the range is accepted and writes.
   const test::CliResult ok =
