@@ -127,7 +127,7 @@ void ViewerController::draw(PictureRenderer& renderer) {
                        strokeOverlayStale_;
   // At rest nothing of the scene changed: show its cached image (a copy, so screenshots stay
   // exact) instead of drawing every point again.
-  if (!uploads && drawnScene_ == key &&
+  if (!uploads && drawnScene_ == key && options_.cacheSceneAtRest &&
       renderer.backend().restoreCachedTarget(key.view.width, key.view.height))
     return;
   if (uploadedGeneration_ != session_->generation()) {

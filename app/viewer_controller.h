@@ -33,6 +33,9 @@ struct ViewerOptions {
   /// milliseconds (between 4,000 points and interactivePointBudget); 0: a fixed budget.
   double interactiveFrameMs = 1000.0 / 60.0;
   GripperSpec gripper;
+  /// Show the cached scene image in frames that change nothing of it (false: draw every frame,
+  /// as before the cache; for benchmarks).
+  bool cacheSceneAtRest = true;
   std::string annotations;  ///< sidecar path (default: beside the input)
   /// Where unsaveable annotations go on quit or frame change (empty: see
   /// ViewerController::flushAnnotationsOrRescue).

@@ -174,6 +174,10 @@ int main(int argc, char** argv) {
       script(steps, "", "", false));
   run(filter, "real frame, RGB, panels, at rest, hovering and clicking panels", full,
       restScript(steps, false));
+  app::ViewerOptions uncached = full;
+  uncached.cacheSceneAtRest = false;  // every frame draws every point: the window before
+  run(filter, "real frame, RGB, panels, at rest, hovering and clicking panels, no cache",
+      uncached, restScript(steps, false));
   run(filter, "real frame, RGB, panels, drag then rest (max = the exact frame after it)", full,
       restScript(steps, true));
 
