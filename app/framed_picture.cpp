@@ -34,6 +34,23 @@ float spriteSizeFor(const ViewSpec& view, const SceneSession& session) {
   return static_cast<float>(std::max(2.0, std::ceil(scale - 1e-6)));
 }
 
+/// True when some content point, seen through `view`, lands on a legend (grown by a gap).
+bool contentUnderLegends(const ViewSpec& view, const std::vector<Eigen::Vector3d>& content,
+                         const std::vector<PixelRect>& legends) {
+  const Eigen::Matrix4d toCamera = worldToCamera(view);
+  const PinholeIntrinsics k = effectiveIntrinsics(view);
+  constexpr float kGap = 8.f;
+  for (const auto& p : content) {
+    const Eigen::Vector4d c = toCamera * p.homogeneous();
+    if (!(c.z() > view.zNear)) continue;
+    const double u = k.fx * c.x() / c.z() + k.cx + 0.5, v = k.fy * c.y() / c.z() + k.cy + 0.5;
+    for (const PixelRect& r : legends)
+      if (u >= r.x0 - kGap && u <= r.x1 + kGap && v >= r.y0 - kGap && v <= r.y1 + kGap)
+        return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 FramedPicture renderFramedPicture(PictureRenderer& renderer, SceneSession& session,
@@ -51,13 +68,21 @@ FramedPicture renderFramedPicture(PictureRenderer& renderer, SceneSession& sessi
   const std::vector<PixelRect> legends = renderer.layoutLegends(
       &p.points, p.style, camera, p.grasps ? &*p.grasps : nullptr, p.overlayStyle());
   FramedPicture out;
-  out.sceneArea = {0, 0, static_cast<float>(camera.width), static_cast<float>(camera.height)};
-  for (const PixelRect& r : legends)  // the scene ends where the legend column begins
-    out.sceneArea.x1 = std::min(out.sceneArea.x1, r.x0);
+  const PixelRect whole{0, 0, static_cast<float>(camera.width), static_cast<float>(camera.height)};
   // The gripper as thickened for the unfitted view is at least as thick as the final one
   // (zooming in only thins it in metres), so framing with it leaves the drawn grippers inside.
   const DrawingGripper framing = p.drawnGripper ? *p.drawnGripper : composer.gripper().drawing;
-  out.view = fitViewToContent(camera, framedContent(session, p, framing), out.sceneArea);
+  const std::vector<Eigen::Vector3d> content = framedContent(session, p, framing);
+  // Centred in the whole picture when the legends (top right) then cover none of it: a subject
+  // narrower than the picture leaves room beside it, and a column kept free for the legends
+  // would push it left and leave a third of the picture empty. Else left of the legend column.
+  out.sceneArea = whole;
+  out.view = fitViewToContent(camera, content, whole);
+  if (!legends.empty() && contentUnderLegends(out.view, content, legends)) {
+    for (const PixelRect& r : legends)  // the scene ends where the legend column begins
+      out.sceneArea.x1 = std::min(out.sceneArea.x1, r.x0);
+    out.view = fitViewToContent(camera, content, out.sceneArea);
+  }
   // Automatic sprites close the frame's pixels at the new zoom; an explicit --point-size wins
   // (a bundle's ~15k sampled points need larger discs than the frame's own pixels).
   if (!(settings.pointSize > 0)) settings.pointSize = spriteSizeFor(out.view, session);

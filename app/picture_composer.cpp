@@ -146,11 +146,24 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
   // Verdict colours are a few saturated hues; under them the points go grey-ish and lighter,
   // so a purple "no contact" never sits on a viridis-purple table.
   if (s.graspColor == "verdict" && !session_.grasps().empty()) ps.muted = 0.8f;
+  // Painted labels over the scene in grey (its RGB shaded), so the objects stay visible.
+  ps.zeroAsContext = color == kAnnotationField && cloud.hasColors();
   p.points = resolvePointStyle(session_.cloud(), style, session_.input().source);
   if (p.points.legend && color == "error")
     p.points.legend->title = s.range ? "error = pred - GT" : "error = pred - GT (0 at centre)";
   p.style = style;
   nameLabels(p.points);
+  if (p.points.legend && color == kAnnotationField) {  // names, not the uint8 values
+    LegendSpec& legend = *p.points.legend;
+    legend.title = "painted labels";
+    legend.categoryNames.clear();
+    for (int id : legend.categories)
+      legend.categoryNames.push_back(
+          id == 0 && ps.zeroAsContext
+              ? std::string("unlabelled (the scene in grey)")
+              : id >= 0 && id <= 3 ? pointLabelName(static_cast<PointLabel>(id))
+                                   : std::to_string(id));
+  }
 }
 
 void PictureComposer::composeGrasps(const PictureSettings& s) {

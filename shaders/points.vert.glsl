@@ -16,6 +16,7 @@ uniform sampler2D u_colormap;  // 256 x 1, linear filtering
 uniform vec3 u_uniform_color;
 uniform vec3 u_nan_color;
 uniform float u_muted;  // 0 = as coloured; towards light grey (engine mutedColor, same formula)
+uniform int u_zero_context;  // categorical: id 0 shows the point's RGB as grey (a_color bound)
 
 flat out vec3 v_color;
 
@@ -38,6 +39,8 @@ void main() {
     float id = floor(a_scalar + 0.5);
     id -= 256.0 * floor(id / 256.0);  // wrap negatives too (GLSL's % is undefined for them)
     v_color = texelFetch(u_colormap, ivec2(int(id), 0), 0).rgb;
+    if (u_zero_context == 1 && id == 0.0)
+      v_color = vec3(0.15 + 0.6 * dot(a_color, vec3(0.299, 0.587, 0.114)));
   } else {
     float span = u_range.y - u_range.x;
     float t = span > 0.0 ? clamp((a_scalar - u_range.x) / span, 0.0, 1.0) : 0.5;

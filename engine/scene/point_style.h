@@ -27,6 +27,9 @@ struct PointStyle {
   /// 0..1: every colour pushed towards light grey (mutedColor), so that grippers coloured by
   /// verdict stand out from the points under them. The legend shows the muted colours too.
   float muted = 0.f;
+  /// Categorical colouring: points of id 0 (unlabelled) show their RGB as shaded grey instead
+  /// of the palette's flat grey, so the objects stay visible around painted labels.
+  bool zeroAsContext = false;
   /// The automatic range is ±max|value| instead of min–max, so 0 sits at the colormap's centre
   /// (signed differences on a diverging map). Last, so brace-initialised styles keep working.
   bool centredAtZero = false;

@@ -5,8 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
+#include "engine/annotation/annotations.h"
 #include "engine/grasp/grasp.h"
+#include "io/annotation/annotation_sidecar.h"
+#include "tests/support/image_compare.h"
 #include "io/atomic_file.h"
 #include "io/grasp_files.h"
 #include "tests/support/cli_runner.h"
@@ -181,6 +185,31 @@ TEST(Trust, GroundTruthGraspnessComputedOnTheFlySaysItWasNotSaved) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(says(r, "ground-truth graspness computed (not saved")) << r.output;
   EXPECT_FALSE(fs::exists(fs::path(ds) / "graspness"));
+}
+
+TEST(Trust, PaintedLabelsAreNamedAndTheSceneStaysVisibleAroundThem) {
+  const std::string ds = test::sharedSyntheticDatasetCopy("trust_painted");
+  const fs::path dir = test::freshOutputDir("trust_painted_out");
+  AnnotationDocument d;
+  d.pointSpace = AnnotationPointSpace::FramePixels;
+  d.pointCount = 1280u * 720u;
+  d.pointLabels.assign(d.pointCount, PointLabel::Unlabelled);
+  for (std::size_t y = 300; y < 400; ++y)
+    for (std::size_t x = 500; x < 700; ++x)
+      d.pointLabels[y * 1280 + x] = y < 350 ? PointLabel::Graspable : PointLabel::NotGraspable;
+  const std::string sidecar = io::datasetSidecarPath(ds, 0, "kinect", 0);
+  fs::create_directories(fs::path(sidecar).parent_path());
+  io::saveAnnotations(sidecar, d);
+  const std::string png = (dir / "a.png").string();
+  const auto r = runCli({"render", ds, "--color", "annotation", "-o", png});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const ImageRgba8 image = test::readPngRgba(png);
+  // Unlabelled points show the scene's RGB in grey: many shades, not the palette's one grey.
+  std::set<int> greys;
+  for (std::size_t k = 0; k + 3 < image.pixels.size(); k += 4)
+    if (image.pixels[k] == image.pixels[k + 1] && image.pixels[k + 1] == image.pixels[k + 2])
+      greys.insert(image.pixels[k]);
+  EXPECT_GT(greys.size(), 30u);
 }
 
 }  // namespace

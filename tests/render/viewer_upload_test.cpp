@@ -2,6 +2,9 @@
 // colormap changes upload no geometry, and the controller's picture equals the headless one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "engine/color/colormap.h"
 #include "tests/support/image_compare.h"
 #include "tests/viewer/viewer_fixture.h"
 #include "viewer/picture_renderer.h"
@@ -101,6 +104,107 @@ TEST_F(ViewerDraw, LevelOfDetailOnlyWhileTheCameraMovesAndNeverHeadless) {
   const ImageRgba8 png = app::renderPicture(headless, c.picture(), c.view(), o.gripper);
   EXPECT_EQ(headless.renderer().pointStride(), 16u);
   EXPECT_TRUE(test::imagesMatch(png, stopped, "lod_exact_after_stop", "the headless render"));
+}
+
+TEST_F(ViewerDraw, AFrameAtRestShowsTheCachedSceneAndAnyChangeRedrawsIt) {
+  app::ViewerOptions o = options(freshRoot("at_rest"));
+  o.settings.color = "graspness";
+  app::ViewerController c(o);
+  PictureRenderer r;
+  const auto frame = [&] {
+    c.update();
+    c.draw(r);
+    r.backend().finish();
+    return r.backend().counters();
+  };
+  const auto first = frame();
+  const ImageRgba8 drawn = r.readPixels();
+  // Hovering changes nothing of the scene: the cached image, not one more point draw.
+  InputEvent move;
+  move.kind = InputEvent::Kind::Move;
+  move.pixel = {200, 150};
+  c.handle(move);
+  const auto rest = frame();
+  EXPECT_EQ(rest.pointDraws, first.pointDraws);
+  EXPECT_EQ(rest.cachedTargetRestores, first.cachedTargetRestores + 1);
+  EXPECT_TRUE(test::imagesMatch(drawn, r.readPixels(), "at_rest_cache", "the cached scene"));
+  // A colour change and a camera move each draw the scene again.
+  c.model().settings.colormap = "turbo";
+  EXPECT_EQ(frame().pointDraws, rest.pointDraws + 1);
+  InputEvent wheel;
+  wheel.kind = InputEvent::Kind::Scroll;
+  wheel.pixel = {320, 180};
+  wheel.scrollSteps = 1;
+  c.handle(wheel);
+  const std::size_t before = r.backend().counters().pointDraws;
+  EXPECT_GT(frame().pointDraws, before);
+}
+
+TEST_F(ViewerDraw, TheInspectedGraspFadesTheOthers) {
+  app::ViewerOptions o = options(freshRoot("inspected"));
+  o.session.grasps = grasps_;
+  o.settings.nms = true;
+  app::ViewerController c(o);
+  PictureRenderer r;
+  c.update();
+  c.draw(r);
+  ASSERT_FALSE(c.picture().selection.indices.empty());
+  EXPECT_EQ(r.backend().counters().lastGripperDim, 0.f);
+  const std::size_t drawsBefore = r.backend().counters().gripperDraws;
+  c.model().requests.inspectGrasp = c.picture().selection.indices[1];
+  c.update();
+  c.draw(r);
+  ASSERT_TRUE(c.picture().inspectedShown);
+  EXPECT_EQ(*c.picture().inspectedShown, 1u);
+  EXPECT_GT(r.backend().counters().lastGripperDim, 0.f);
+  // The others once, faded; the inspected one once more, bolder.
+  EXPECT_EQ(r.backend().counters().gripperDraws, drawsBefore + 2);
+}
+
+TEST_F(ViewerDraw, APaintStrokeShowsInRgbAndAFastDragPaintsALine) {
+  app::ViewerOptions o = options(freshRoot("stroke"));
+  o.settings.color = "rgb";
+  app::ViewerController c(o);
+  PictureRenderer r;
+  c.update();
+  c.draw(r);
+  c.model().tool = ClickTool::Paint;
+  c.model().brushLabel = PointLabel::Graspable;
+  c.model().brushRadius = 6.f;
+  const int y = c.view().height / 2, x0 = c.view().width / 4, x1 = 3 * c.view().width / 4;
+  InputEvent e;
+  e.kind = InputEvent::Kind::Press;
+  e.button = MouseButton::Left;
+  e.pixel = {double(x0), double(y)};
+  c.handle(e);
+  e.kind = InputEvent::Kind::Move;  // one event across half the picture: a fast drag
+  e.pixel = {double(x1), double(y)};
+  c.handle(e);
+  c.update();
+  c.draw(r);
+  const ImageRgba8 image = r.readPixels();
+  const Rgb8 want = toRgb8(colormap(ColormapId::Categorical).category(1));
+  const auto painted = [&](int x) {
+    const std::size_t k = 4 * (std::size_t(y) * std::size_t(image.width) + std::size_t(x));
+    return std::abs(int(image.pixels[k]) - want.r) <= 2 &&
+           std::abs(int(image.pixels[k + 1]) - want.g) <= 2 &&
+           std::abs(int(image.pixels[k + 2]) - want.b) <= 2;
+  };
+  int run = 0;
+  for (int x = x0; x <= x1; ++x)
+    run += painted(x) ? 1 : 0;
+  // The stroke shows in the RGB colouring, continuous from press to release point (a few
+  // pixels of the line have no depth reading; two brush discs alone would cover 8 %).
+  EXPECT_GE(run, (x1 - x0) * 3 / 4) << "painted " << run << " of " << (x1 - x0 + 1) << " pixels";
+  // Released: one stroke, and the painted-labels legend names the labels.
+  e.kind = InputEvent::Kind::Release;
+  c.handle(e);
+  c.model().settings.color = "annotation";
+  c.update();
+  ASSERT_TRUE(c.picture().points.legend);
+  const auto& names = c.picture().points.legend->categoryNames;
+  EXPECT_NE(std::find(names.begin(), names.end(), "graspable"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "unlabelled (the scene in grey)"), names.end());
 }
 
 }  // namespace

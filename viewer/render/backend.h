@@ -34,6 +34,7 @@ struct PointDraw {
   bool round = true;
   Eigen::Vector3f uniformColor{0.8f, 0.8f, 0.8f};
   float muted = 0.f;  ///< 0..1: colours pushed towards light grey (mutedColor)
+  bool zeroAsContext = false;  ///< Categorical, with colours bound: id 0 shows the RGB as grey
 };
 
 /// One instanced draw of grippers. The template holds 9 floats per vertex (base, perWidth,

@@ -115,6 +115,7 @@ class GlBackend final : public Backend {
     glUniform3f(points_->uniform("u_nan_color"), 0.5f, 0.5f, 0.5f);
     glUniform1i(points_->uniform("u_round"), d.round ? 1 : 0);
     glUniform1f(points_->uniform("u_muted"), d.muted);
+    glUniform1i(points_->uniform("u_zero_context"), d.zeroAsContext && d.colors ? 1 : 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, colormapTexture(d.colormap));
     glUniform1i(points_->uniform("u_colormap"), 0);
@@ -168,6 +169,7 @@ class GlBackend final : public Backend {
     glDisable(GL_CULL_FACE);
     glBindVertexArray(0);
     ++counters_.gripperDraws;
+    counters_.lastGripperDim = d.dim;
   }
 
   void drawMesh(const MeshDraw& d, const Eigen::Matrix4f& viewProjection) override {

@@ -225,6 +225,10 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
     case ColorSource::Field:
       d.mode = resolved.field->categorical ? PointColorMode::Categorical : PointColorMode::Scalar;
       d.scalars = fieldBuffer(*resolved.field);
+      if (s.zeroAsContext && d.mode == PointColorMode::Categorical && colors_) {
+        d.colors = colors_;
+        d.zeroAsContext = true;
+      }
       break;
   }
   backend_.drawPoints(d, viewProjection(view));
