@@ -38,6 +38,11 @@ void GraspFlags::add(CLI::App& verb) {
                 "Apply grasp NMS first (0.03 m, 30 degrees, graspnetAPI semantics); the default "
                 "unless --verdicts is given (the evaluator's own NMS decided those)");
   verb.add_flag("--no-nms", noNms, "Draw the grasps without grasp NMS");
+  verb.add_option("--per-object", perObject,
+                  "At most K grasps per object (after NMS, by score; GraspNet's evaluator keeps "
+                  "10), so the top-K spread over the objects; 0 = no cap")
+      ->capture_default_str()
+      ->check(nonNegativeInteger());
   verb.add_flag("--allow-far-grasps", allowFar,
                 "Draw grasps whose centres lie away from the cloud (refused by default: a file "
                 "of another scene or frame), with a warning");
@@ -57,7 +62,9 @@ void GraspFlags::add(CLI::App& verb) {
                   "Verdicts of these grasps written by graspscope eval "
                   "(verdicts/scene_XXXX/<camera>/NNNN.npy): colours grasps by verdict");
   verb.add_option("--grasp-color", color,
-                  "score (through --grasp-colormap) or verdict (default with --verdicts)");
+                  "score (through --grasp-colormap), friction (ground truth: mu = 1.1 - score, "
+                  "the smallest friction that closes the grasp; lower is better) or verdict "
+                  "(default with --verdicts)");
   verb.add_option("--verdict-filter", verdictFilter,
                   "With --verdicts, show only: evaluated (default: the frame's top-50), all, "
                   "success, failed, collision, empty, no-contact, no-force-closure, removed, nms, "

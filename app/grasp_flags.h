@@ -23,6 +23,7 @@ struct GraspFlags {
   std::string path;         ///< --grasps G.npy
   std::string gripperPath;  ///< --gripper FILE.json (default: the embedded GraspNet gripper)
   std::size_t top = 50;
+  std::size_t perObject = 0;  ///< --per-object K
   bool nms = false, noNms = false, collision = false, showCollided = false;
   bool allowFar = false;  ///< --allow-far-grasps
   double minScore = -1e300;

@@ -17,7 +17,7 @@ struct PictureComposer::Keys {
   std::uint64_t generation = ~0ull;
   std::optional<bool> hideBackground;
   // Grasps.
-  std::optional<std::tuple<bool, bool, bool, std::size_t, std::optional<double>, std::string,
+  std::optional<std::tuple<bool, bool, bool, std::size_t, std::size_t, std::optional<double>, std::string,
                            std::optional<ValueRange>, bool, double, double, double, double,
                            std::string, std::string>>
       grasps;
@@ -70,7 +70,8 @@ PictureChanges PictureComposer::update(const PictureSettings& s, const ViewSpec&
   }
   const auto& co = s.collisionOptions;
   const auto graspKey =
-      std::make_tuple(s.nms, s.collision, s.showCollided, s.top, s.minScore, s.graspColormap,
+      std::make_tuple(s.nms, s.collision, s.showCollided, s.top, s.perObject, s.minScore,
+                      s.graspColormap,
                       s.graspRange, s.graspAutoRange, s.collisionVoxel, co.approachDistance,
                       co.collisionThreshold, co.emptyThreshold, s.graspColor, s.verdictFilter);
   if (keys_->grasps != graspKey) {
@@ -176,8 +177,9 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
   if (session_.grasps().empty()) return;
   const std::vector<GraspEvalVerdict>& verdicts = session_.verdicts();
   const bool byVerdict = s.graspColor == "verdict";
-  if (s.graspColor != "score" && !byVerdict)
-    throw Error("--grasp-color must be score or verdict, not " + s.graspColor);
+  const bool byFriction = s.graspColor == "friction";
+  if (s.graspColor != "score" && !byVerdict && !byFriction)
+    throw Error("--grasp-color must be score, friction or verdict, not " + s.graspColor);
   if ((byVerdict || !s.verdictFilter.empty()) && verdicts.empty())
     throw Error(session_.input().source,
                 "colouring or filtering grasps by verdict needs --verdicts V.npy (written by "
@@ -200,6 +202,7 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
   GraspSelectionOptions o;
   o.nms = s.nms;
   o.topK = s.top;
+  o.perObject = s.perObject;
   o.minScore = s.minScore;
   if (s.collision || s.showCollided) {
     o.dropCollided = !s.showCollided;
@@ -227,6 +230,33 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
       gs.categoryNames.push_back(verdictCategoryName(static_cast<VerdictCategory>(c)));
     for (std::size_t i : p.selection.indices)
       p.graspValues.push_back(static_cast<float>(verdictCategory(verdicts[i])));
+    p.grasps = resolveGraspStyle(p.shownGrasps, p.flagged, gs, &p.graspValues);
+    return;
+  }
+  if (byFriction) {
+    // Ground truth's score is 1.1 - mu: colour by mu itself, red where little friction closes
+    // the grasp (0.1, GraspNet's best) to blue at 1.0, and say so in the legend.
+    std::size_t outside = 0;
+    for (const Grasp& g : p.shownGrasps) {
+      const double mu = 1.1 - g.score;
+      outside += mu < 0.1 - 1e-6 || mu > 1.0 + 1e-6 ? 1 : 0;
+      p.graspValues.push_back(static_cast<float>(mu));
+    }
+    if (outside)
+      Log::warn(std::to_string(outside) + " of the " + std::to_string(p.shownGrasps.size()) +
+                " grasps drawn have a score outside [0.1, 1.0], so 1.1 - score is no friction "
+                "(--grasp-color friction is for ground-truth grasps)");
+    gs.title = "friction mu that closes the grasp";
+    if (!p.graspValues.empty() &&
+        std::all_of(p.graspValues.begin(), p.graspValues.end(),
+                    [&](float v) { return std::abs(v - p.graspValues.front()) < 1e-6f; })) {
+      char all[32];
+      std::snprintf(all, sizeof all, " (all %.2f)", double(p.graspValues.front()));
+      gs.title += all;
+    }
+    gs.colormap = ColormapId::Friction;
+    if (!s.graspRange) gs.range = ValueRange{0.1f, 1.0f};
+    gs.autoRange = false;
     p.grasps = resolveGraspStyle(p.shownGrasps, p.flagged, gs, &p.graspValues);
     return;
   }

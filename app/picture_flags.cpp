@@ -73,6 +73,7 @@ PictureSettings PictureFlags::settings(const CLI::App& verb,
   if (given("--collision")) s.collision = true;
   if (given("--show-collided")) s.showCollided = true;
   if (given("--top") || !state) s.top = grasps.top;
+  if (given("--per-object") || !state) s.perObject = grasps.perObject;
   if (given("--min-score")) s.minScore = grasps.minScore;
   s.graspColormap = grasps.colormap;
   const GraspStyle gs = grasps.style();

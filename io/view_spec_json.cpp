@@ -160,6 +160,8 @@ std::string viewStateToJson(const ViewState& state) {
   put(grasps, "collision", d.collision);
   put(grasps, "show_collided", d.showCollided);
   put(grasps, "top", d.top);
+  put(grasps, "per_object", d.perObject);
+  put(grasps, "grasp_color", d.graspColor);
   put(grasps, "min_score", d.minScore);
   if (d.landscapeAt)
     selection["landscape_at"] = {d.landscapeAt->x(), d.landscapeAt->y(), d.landscapeAt->z()};
@@ -202,6 +204,10 @@ void readGraspSection(const json& g, DisplayState& out, const std::string& sourc
   take(g, "collision", out.collision, source);
   take(g, "show_collided", out.showCollided, source);
   take(g, "top", out.top, source);
+  take(g, "per_object", out.perObject, source);
+  take(g, "grasp_color", out.graspColor, source);
+  if (out.graspColor && *out.graspColor != "score" && *out.graspColor != "friction")
+    throw Error(source, "grasp_color must be score or friction, not '" + *out.graspColor + "'");
   take(g, "min_score", out.minScore, source);
 }
 
@@ -259,7 +265,7 @@ static DisplayState displayStateFromJsonUnchecked(const std::string& text,
   static const std::vector<std::string> known = {
       "color",        "colormap", "range",     "point_size",    "legend", "hide_background",
       "background",   "nms",      "collision", "show_collided", "top",    "min_score",
-      "landscape_at", "grasp"};
+      "landscape_at", "grasp",    "per_object", "grasp_color"};
   for (const auto& [key, value] : j.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw Error(source, "unknown display setting '" + key + "'");

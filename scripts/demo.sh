@@ -19,15 +19,18 @@ $GS synth --out "$DATA" --scenes 1 --frames 8 --objects 6:8 --seed 1
 $GS -q labels-to-grasps "$DATA" --scene 0 --frame 0 --camera kinect -o "$OUT/synthetic_gt_grasps.npy"
 $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color rgb -o "$OUT/synthetic_sensor_rgb.png"
 $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color label -o "$OUT/synthetic_sensor_objects.png"
-$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --view orbit --color label \
-  --grasps "$OUT/synthetic_gt_grasps.npy" --nms --top 50 -o "$OUT/synthetic_top50_grasps.png"
+# The top 50 after grasp NMS, at most 10 per object as the evaluator caps them (else they pile
+# up on the largest object), coloured by the friction mu that closes each grasp.
+$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --view fit --color label \
+  --grasps "$OUT/synthetic_gt_grasps.npy" --top 50 --per-object 10 --grasp-color friction \
+  -o "$OUT/synthetic_top50_grasps.png"
 $GS -q render "$DATA" --scene 0 --frame 4 --camera realsense --color rgb -o "$OUT/synthetic_realsense_rgb.png"
 $GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --color graspness -o "$OUT/synthetic_gt_graspness.png"
 # GSNet (the small model shipped in assets/models, trained on other synthetic scenes) next to
 # the ground truth: predicted graspness, then every frame detected and evaluated with verdicts.
 # Its 50 best grasps after grasp NMS and the collision filter, as `detect --collision` keeps
 # them (without NMS the top 50 are near-duplicates on the single best object).
-$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --model default --color graspness_pred \
+$GS -q render "$DATA" --scene 0 --frame 0 --camera kinect --model default --color graspness_pred --view fit \
   --range 0:1 --point-size 3 --nms --collision --top 50 -o "$OUT/synthetic_pred_graspness.png"
 for F in 0 1 2 3 4 5 6 7; do
   $GS -q detect "$DATA" --scene 0 --frame $F --camera kinect --collision \

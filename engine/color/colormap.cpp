@@ -110,7 +110,7 @@ constexpr Entry kEntries[] = {
     {ColormapId::Viridis, "viridis"},   {ColormapId::Turbo, "turbo"},
     {ColormapId::GraspNet, "graspnet"}, {ColormapId::Coolwarm, "coolwarm"},
     {ColormapId::Gray, "gray"},         {ColormapId::Categorical, "categorical"},
-    {ColormapId::Verdict, "verdict"}};
+    {ColormapId::Verdict, "verdict"},   {ColormapId::Friction, "friction"}};
 
 }  // namespace
 
@@ -139,6 +139,8 @@ const Colormap& colormap(ColormapId id) {
        tabulate([](double s) { return Eigen::Vector3f::Constant(float(s)); })},
       {ColormapId::Categorical, "categorical", categoricalTable()},
       {ColormapId::Verdict, "verdict", verdictTable()},
+      {ColormapId::Friction, "friction",
+       tabulate([](double s) { return Eigen::Vector3f(float(1 - s), 0.f, float(s)); })},
 
   };
   return maps[static_cast<int>(id)];

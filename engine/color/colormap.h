@@ -15,7 +15,9 @@ namespace graspscope {
 /// red = good, blue = bad. `Categorical` is a discrete palette for ids (0 = grey background).
 /// `Verdict` is a discrete palette with fixed meanings: the ids of VerdictCategory
 /// (engine/eval/verdict_category.h), greens for force closure, warm colours for failures.
-enum class ColormapId { Viridis, Turbo, GraspNet, Coolwarm, Gray, Categorical, Verdict };
+/// `Friction` is GraspNet's colouring for friction mu (1−t, 0, t): red where little friction
+/// closes a grasp (mu 0.1, the best), blue where it takes 1.0.
+enum class ColormapId { Viridis, Turbo, GraspNet, Coolwarm, Gray, Categorical, Verdict, Friction };
 
 /// A colormap as a 256-entry lookup table. The same table is uploaded to the GPU as a texture
 /// and sampled here on the CPU for legends and tests, so the two cannot drift apart.

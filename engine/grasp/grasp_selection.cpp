@@ -2,6 +2,7 @@
 #include "engine/grasp/grasp_selection.h"
 
 #include <cstdio>
+#include <map>
 
 namespace graspscope {
 
@@ -25,6 +26,12 @@ GraspSelection selectGrasps(const GraspGroup& grasps, const GraspSelectionOption
     s.minScore = *o.minScore;
   }
   s.afterMinScore = order.size();
+  if (o.perObject > 0) {
+    std::map<double, std::size_t> perId;
+    std::erase_if(order, [&](std::size_t i) { return ++perId[grasps[i].objectId] > o.perObject; });
+  }
+  s.perObject = o.perObject;
+  s.afterPerObject = order.size();
   s.collisionChecked = static_cast<bool>(o.collisionCheck);
   s.collidedDropped = s.collisionChecked && o.dropCollided;
   s.topK = o.topK;
@@ -53,6 +60,9 @@ std::string describeSelection(const GraspSelection& s) {
     std::snprintf(floor, sizeof floor, "%.4g", s.minScore);
     text += ", " + std::to_string(s.afterMinScore) + " with score >= " + floor;
   }
+  if (s.perObject)
+    text += ", " + std::to_string(s.afterPerObject) + " with at most " +
+            std::to_string(s.perObject) + " per object";
   if (s.collisionChecked) {
     std::size_t flagged = 0;
     for (bool f : s.flagged)

@@ -24,6 +24,8 @@ DisplayState PictureSettings::toDisplayState() const {
   d.collision = collision;
   d.showCollided = showCollided;
   d.top = top;
+  if (perObject) d.perObject = perObject;
+  if (graspColor == "friction") d.graspColor = graspColor;
   d.minScore = minScore;
   d.landscapeAt = landscapeAt;
   d.inspectGrasp = inspectGrasp;
@@ -42,6 +44,8 @@ void PictureSettings::apply(const DisplayState& d) {
   if (d.collision) collision = *d.collision;
   if (d.showCollided) showCollided = *d.showCollided;
   if (d.top) top = *d.top;
+  if (d.perObject) perObject = *d.perObject;
+  if (d.graspColor) graspColor = *d.graspColor;
   if (d.minScore) minScore = d.minScore;
   if (d.landscapeAt) landscapeAt = d.landscapeAt;
   if (d.inspectGrasp) inspectGrasp = d.inspectGrasp;

@@ -24,11 +24,14 @@ struct PictureSettings {
   // Grasps.
   bool nms = false, collision = false, showCollided = false;
   std::size_t top = 50;
+  std::size_t perObject = 0;  ///< at most this many grasps per object (0: no cap)
   std::optional<double> minScore;
   std::string graspColormap = "graspnet";
   std::optional<ValueRange> graspRange;
   bool graspAutoRange = true;        ///< colour over the shown scores' range unless graspRange
-  std::string graspColor = "score";  ///< "score", or "verdict" (needs evaluation verdicts)
+  /// "score", "friction" (ground truth's mu = 1.1 - score, lower is better) or "verdict"
+  /// (needs evaluation verdicts).
+  std::string graspColor = "score";
   std::string verdictFilter;         ///< VerdictFilter name; empty: "evaluated" with verdicts
 
   double collisionVoxel = 0.01;

@@ -24,7 +24,9 @@ struct DisplayState {
   // Grasp filters.
   std::optional<bool> nms, collision, showCollided;
   std::optional<std::size_t> top;
+  std::optional<std::size_t> perObject;
   std::optional<double> minScore;
+  std::optional<std::string> graspColor;  ///< "score" or "friction" (verdicts need their file)
   // Selection: the point whose view landscape is drawn (camera frame).
   std::optional<Eigen::Vector3f> landscapeAt;
   /// Selection: the grasp (row of the input grasps) whose gripper contents are drawn.
