@@ -212,5 +212,34 @@ TEST(Trust, PaintedLabelsAreNamedAndTheSceneStaysVisibleAroundThem) {
   EXPECT_GT(greys.size(), 30u);
 }
 
+TEST(Trust, TheDrawnTopKCanBeCappedPerObjectAndColouredByFriction) {
+  const std::string ds = test::sharedSyntheticDataset();
+  const fs::path dir = test::freshOutputDir("trust_per_object");
+  const std::string g = (dir / "gt.npy").string();
+  ASSERT_EQ(runCli({"labels-to-grasps", ds, "-o", g}).exitCode, 0);
+  const std::string view = (dir / "v.json").string();
+  auto r = runCli({"render", ds, "--grasps", g, "--per-object", "2", "--grasp-color", "friction",
+                   "--save-view", view, "-o", (dir / "a.png").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(says(r, "with at most 2 per object")) << r.output;
+  // At most 2 of each object id are drawn: the log's count after the cap is <= 2 x objects.
+  std::set<double> ids;
+  for (const Grasp& x : io::readGraspGroup(g))
+    ids.insert(x.objectId);
+  const auto at = r.output.find(" with at most 2 per object");
+  const auto start = r.output.rfind(", ", at) + 2;
+  EXPECT_LE(std::stoul(r.output.substr(start, at - start)), 2 * ids.size()) << r.output;
+  // The saved view keeps both, so render --view draws the same picture.
+  const std::string text = bytesOf(view);
+  EXPECT_NE(text.find("\"per_object\": 2"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"grasp_color\": \"friction\""), std::string::npos) << text;
+  r = runCli({"render", ds, "--grasps", g, "--view", view, "-o", (dir / "b.png").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(bytesOf(dir / "a.png"), bytesOf(dir / "b.png"));
+  expectUserError(runCli({"render", ds, "--grasps", g, "--grasp-color", "mu", "-o",
+                          (dir / "c.png").string()}),
+                  "--grasp-color must be score, friction or verdict");
+}
+
 }  // namespace
 }  // namespace graspscope
