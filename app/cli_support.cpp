@@ -41,10 +41,12 @@ CLI::Validator numberCheck(const std::string& rule, bool (*ok)(double), bool int
 }
 
 CLI::Validator nonNegativeInteger() {
-  return numberCheck("an integer >= 0", [](double v) { return v >= 0; }, true);
+  return numberCheck(
+      "an integer >= 0", [](double v) { return v >= 0; }, true);
 }
 CLI::Validator positiveInteger() {
-  return numberCheck("an integer >= 1", [](double v) { return v >= 1; }, true);
+  return numberCheck(
+      "an integer >= 1", [](double v) { return v >= 1; }, true);
 }
 CLI::Validator positiveNumber() {
   return numberCheck("a number > 0", [](double v) { return v > 0; });

@@ -139,7 +139,8 @@ void addDetectVerb(CLI::App& root) {
   verb->add_option("--points", o->request.points, "Points sampled from the cloud (GSNet: 15000)")
       ->capture_default_str()
       ->check(positiveInteger());
-  verb->add_option("--seed", o->request.seed, "Seed of that sampling")->capture_default_str()
+  verb->add_option("--seed", o->request.seed, "Seed of that sampling")
+      ->capture_default_str()
       ->check(nonNegativeInteger());
   verb->add_flag("--collision", o->request.collision,
                  "Drop grasps the model-free collision detector rejects (voxel 0.01)");

@@ -45,8 +45,7 @@ bool contentUnderLegends(const ViewSpec& view, const std::vector<Eigen::Vector3d
     if (!(c.z() > view.zNear)) continue;
     const double u = k.fx * c.x() / c.z() + k.cx + 0.5, v = k.fy * c.y() / c.z() + k.cy + 0.5;
     for (const PixelRect& r : legends)
-      if (u >= r.x0 - kGap && u <= r.x1 + kGap && v >= r.y0 - kGap && v <= r.y1 + kGap)
-        return true;
+      if (u >= r.x0 - kGap && u <= r.x1 + kGap && v >= r.y0 - kGap && v <= r.y1 + kGap) return true;
   }
   return false;
 }

@@ -51,8 +51,7 @@ void GraspFlags::add(CLI::App& verb) {
       "Drop grasps that collide with the scene (model-free detector of graspnet-baseline)");
   verb.add_flag("--show-collided", showCollided,
                 "With --collision: draw collided grasps in a distinct colour instead");
-  verb.add_option("--min-score", minScore, "Drop grasps scoring below this")
-      ->check(finiteNumber());
+  verb.add_option("--min-score", minScore, "Drop grasps scoring below this")->check(finiteNumber());
   verb.add_option("--grasp-colormap", colormap,
                   "Colormap of grasp scores (default graspnet: red good, blue bad)");
   verb.add_option("--grasp-range", range,

@@ -47,9 +47,9 @@ std::vector<GraspCollision> collideGrasps(const std::vector<Eigen::Vector3d>& sc
                                           const GraspGroup& grasps, const CollisionFlags& flags,
                                           const GripperSpec& gripper) {
   if (!(flags.voxel > 0) || !std::isfinite(flags.voxel)) throw Error("--voxel must be > 0");
-  for (const auto& [name, value] : {std::pair{"--approach", flags.approach},
-                                    std::pair{"--threshold", flags.threshold},
-                                    std::pair{"--empty-threshold", flags.emptyThreshold}})
+  for (const auto& [name, value] :
+       {std::pair{"--approach", flags.approach}, std::pair{"--threshold", flags.threshold},
+        std::pair{"--empty-threshold", flags.emptyThreshold}})
     if (!(value >= 0) || !std::isfinite(value))
       throw Error(std::string(name) + " must be a number >= 0, not " + formatNumber(value));
   StageTimer t("collision check");

@@ -25,7 +25,8 @@ void LandscapeFlags::add(CLI::App& verb) {
                   "Also write the landscape (views, graspness, 12x4 tables) as JSON");
   verb.add_option("--landscape-closeup", closeup,
                   "Close-up PNG of the sphere alone (default: OUT_closeup.png)");
-  verb.add_option("--landscape-radius", radius, "Sphere radius (m)")->capture_default_str()
+  verb.add_option("--landscape-radius", radius, "Sphere radius (m)")
+      ->capture_default_str()
       ->check(positiveNumber());
 }
 
@@ -74,8 +75,8 @@ LandscapeOverlay buildLandscape(const Eigen::Vector3f& point, float radius,
   o.landscape = io::computeViewLandscape(io::GraspNetLayout(input.input), input.scene, input.camera,
                                          input.frame, point);
   drawLandscape(o, point, radius);
-  o.style.legend =
-      LegendSpec{"view graspness", ColormapId::GraspNet, {0.f, 1.f}, {}, false, false, {}, {}, 0.f, {}};
+  o.style.legend = LegendSpec{
+      "view graspness", ColormapId::GraspNet, {0.f, 1.f}, {}, false, false, {}, {}, 0.f, {}};
   Log::info("landscape at (" + std::to_string(point.x()) + ", " + std::to_string(point.y()) + ", " +
             std::to_string(point.z()) + "): model " + std::to_string(o.landscape.modelId) +
             " label point " + std::to_string(o.landscape.labelIndex) + " (" +
@@ -125,9 +126,16 @@ LandscapeOverlay buildPredictedLandscape(const Eigen::Vector3f& point, float rad
                    ? bundle.topViews[static_cast<std::size_t>(seed)]
                    : static_cast<int>(std::max_element(scores, scores + kNumViews) - scores);
   drawLandscape(o, l.labelPoint, radius);
-  o.style.legend = LegendSpec{
-      "predicted view graspness", ColormapId::GraspNet, {0.f, 1.f}, {}, false, false, {}, {},
-      0.f, {}};
+  o.style.legend = LegendSpec{"predicted view graspness",
+                              ColormapId::GraspNet,
+                              {0.f, 1.f},
+                              {},
+                              false,
+                              false,
+                              {},
+                              {},
+                              0.f,
+                              {}};
   Log::info("predicted landscape of seed " + std::to_string(seed) + " (" +
             std::to_string(l.labelDistance * 1000).substr(0, 5) +
             " mm from the point), decoded view " + std::to_string(l.bestView));

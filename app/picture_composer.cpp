@@ -17,9 +17,9 @@ struct PictureComposer::Keys {
   std::uint64_t generation = ~0ull;
   std::optional<bool> hideBackground;
   // Grasps.
-  std::optional<std::tuple<bool, bool, bool, std::size_t, std::size_t, std::optional<double>, std::string,
-                           std::optional<ValueRange>, bool, double, double, double, double,
-                           std::string, std::string>>
+  std::optional<std::tuple<bool, bool, bool, std::size_t, std::size_t, std::optional<double>,
+                           std::string, std::optional<ValueRange>, bool, double, double, double,
+                           double, std::string, std::string>>
       grasps;
   // Selection.
   std::optional<
@@ -69,11 +69,10 @@ PictureChanges PictureComposer::update(const PictureSettings& s, const ViewSpec&
     changes.visibility = true;
   }
   const auto& co = s.collisionOptions;
-  const auto graspKey =
-      std::make_tuple(s.nms, s.collision, s.showCollided, s.top, s.perObject, s.minScore,
-                      s.graspColormap,
-                      s.graspRange, s.graspAutoRange, s.collisionVoxel, co.approachDistance,
-                      co.collisionThreshold, co.emptyThreshold, s.graspColor, s.verdictFilter);
+  const auto graspKey = std::make_tuple(
+      s.nms, s.collision, s.showCollided, s.top, s.perObject, s.minScore, s.graspColormap,
+      s.graspRange, s.graspAutoRange, s.collisionVoxel, co.approachDistance, co.collisionThreshold,
+      co.emptyThreshold, s.graspColor, s.verdictFilter);
   if (keys_->grasps != graspKey) {
     composeGrasps(s);
     keys_->grasps = graspKey;
@@ -134,8 +133,7 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
     ps.pointSize = s.pointSize;
   } else if (sensor && session_.input().frame &&
              4 * cloud.size() >= static_cast<std::size_t>(session_.input().frame->width) *
-                                     static_cast<std::size_t>(session_.input().frame->height) /
-                                     4) {
+                                     static_cast<std::size_t>(session_.input().frame->height) / 4) {
     // One pixel per depth pixel fills a sensor view exactly; scale it with the picture. (A
     // sparse cloud in the sensor view, a 15,000-point bundle, would be dust at 1 px: it takes
     // the density's size below.)
@@ -160,10 +158,9 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
     legend.categoryNames.clear();
     for (int id : legend.categories)
       legend.categoryNames.push_back(
-          id == 0 && ps.zeroAsContext
-              ? std::string("unlabelled (the scene in grey)")
-              : id >= 0 && id <= 3 ? pointLabelName(static_cast<PointLabel>(id))
-                                   : std::to_string(id));
+          id == 0 && ps.zeroAsContext ? std::string("unlabelled (the scene in grey)")
+          : id >= 0 && id <= 3        ? pointLabelName(static_cast<PointLabel>(id))
+                                      : std::to_string(id));
   }
 }
 

@@ -134,8 +134,7 @@ RenderResult renderRequest(const RenderOptions& o, const CLI::App& verb,
   if (!picture.noGroundTruth.empty() && o.landscape.enabled())
     throw Error(o.input.input, "--landscape " + o.landscape.at + ": " + picture.noGroundTruth +
                                    " (pick a point on an object)");
-  if (picture.grasps)
-    Log::info("grasps: " + describeSelection(picture.selection));
+  if (picture.grasps) Log::info("grasps: " + describeSelection(picture.selection));
   if (picture.landscape && !o.landscape.json.empty())
     io::writeFileAtomic(o.landscape.json, io::viewLandscapeJson(picture.landscape->landscape));
 

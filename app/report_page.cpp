@@ -107,8 +107,8 @@ std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& f
        escape(run.camera) + ", top-" + std::to_string(run.topK) +
        ". AP is the mean precision@k (k = 1..top) over friction 0.2&ndash;1.2 (GraspNet-1Billion "
        "semantics; contacts: " +
-       escape(contactCaption(run)) + "). The same numbers: <a href=\"" +
-       escape(resultsFile) + "\">" + escape(resultsFile) + "</a>.</p>\n";
+       escape(contactCaption(run)) + "). The same numbers: <a href=\"" + escape(resultsFile) +
+       "\">" + escape(resultsFile) + "</a>.</p>\n";
   h += "<table><tr><th class=l></th><th>AP</th><th>AP0.8</th><th>AP0.4</th><th>scenes</th></tr>\n";
   h += "<tr><td class=l><b>all</b></td>" + apCells(run.ap, run.ap08, run.ap04) + "<td>" +
        std::to_string(run.scenes.size()) + "</td></tr>\n";
@@ -128,8 +128,7 @@ std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& f
          escape(verdictCategoryName(static_cast<VerdictCategory>(c)));
   }
   h += ". Grippers: the dump's grasps that the verdict filter <code>" + escape(pictures.show) +
-       "</code> selects. Points: " + escape(pointCaption(pictures)) +
-       ".</p>\n<h2>Frames</h2>\n";
+       "</code> selects. Points: " + escape(pointCaption(pictures)) + ".</p>\n<h2>Frames</h2>\n";
   for (const ReportFrame& f : frames) {
     const io::FrameScore& s = f.score;
     char title[96];

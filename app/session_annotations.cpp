@@ -167,9 +167,9 @@ void SceneSession::loadAnnotationSidecar() {
   checkSidecarPath(sidecar, inputFiles(), sidecar == options_.annotations);
   AnnotationDocument doc = newAnnotationDocument();
   if (fs::exists(sidecar)) {
-    io::SidecarRead read = io::readSidecar(sidecar, options_.editsAnnotations
-                                                        ? io::DamagedSidecar::CopyAside
-                                                        : io::DamagedSidecar::Leave);
+    io::SidecarRead read =
+        io::readSidecar(sidecar, options_.editsAnnotations ? io::DamagedSidecar::CopyAside
+                                                           : io::DamagedSidecar::Leave);
     if (read.document) {
       doc = bindAnnotations(std::move(*read.document), sidecar);
     } else if (options_.editsAnnotations) {

@@ -157,11 +157,13 @@ void addSynthVerb(CLI::App& root) {
                                        "Generate synthetic scenes in the GraspNet-1Billion layout, "
                                        "labelled by the look-ahead search");
   verb->add_option("--out", f->options.out, "Dataset root to create or complete")->required();
-  verb->add_option("--scenes", f->options.scenes, "Number of scenes")->capture_default_str()
+  verb->add_option("--scenes", f->options.scenes, "Number of scenes")
+      ->capture_default_str()
       ->check(positiveInteger());
   verb->add_option("--frames", f->options.frames, "Frames per camera and scene (1-256)")
       ->capture_default_str()
-      ->check(numberCheck("an integer in 1..256",[](double v) { return v >= 1 && v <= 256; },true));
+      ->check(numberCheck(
+          "an integer in 1..256", [](double v) { return v >= 1 && v <= 256; }, true));
   verb->add_option("--objects", f->objects, "Objects per scene MIN:MAX")->capture_default_str();
   verb->add_option("--seed", f->options.seed,
                    "Seed: the same seed gives the same dataset, byte for byte")

@@ -59,8 +59,9 @@ std::vector<int> trainingScenes(const TrainOptions& o, const io::GraspNetLayout&
     if (s.name == split && !s.scenes.empty()) return s.scenes;
   // Training on every scene would silently train on the test split too.
   if (!o.evaluate)
-    throw Error(o.dataset, "has no scene in its train split (splits.json, or GraspNet's scenes "
-                           "0-99 without one): pass --scenes A:B to choose the scenes to train on");
+    throw Error(o.dataset,
+                "has no scene in its train split (splits.json, or GraspNet's scenes "
+                "0-99 without one): pass --scenes A:B to choose the scenes to train on");
   return layout.scenes();
 }
 
@@ -274,15 +275,18 @@ void addTrainVerb(CLI::App& root) {
   CLI::App* verb = root.add_subcommand(
       "train", "Train GSNet (LibTorch, CPU) on a dataset's training scenes; resumable");
   verb->add_option("DATASET_ROOT", o->dataset, "Dataset root in the GraspNet layout")->required();
-  verb->add_option("--camera", o->camera, "kinect or realsense")->capture_default_str()
+  verb->add_option("--camera", o->camera, "kinect or realsense")
+      ->capture_default_str()
       ->check(cameraName());
   verb->add_option("--out", o->out,
                    "Model folder: model.pt, last.pt and epoch_NN.pt checkpoints, losses.csv/png")
       ->required();
   verb->add_option("--scenes", o->scenes, "Scenes A:B (default: the dataset's train split)");
-  verb->add_option("--epochs", o->epochs, "Epochs (GSNet: 10)")->capture_default_str()
+  verb->add_option("--epochs", o->epochs, "Epochs (GSNet: 10)")
+      ->capture_default_str()
       ->check(positiveInteger());
-  verb->add_option("--batch", o->batch, "Samples per step (GSNet: 4)")->capture_default_str()
+  verb->add_option("--batch", o->batch, "Samples per step (GSNet: 4)")
+      ->capture_default_str()
       ->check(positiveInteger());
   verb->add_option("--repeat", o->repeat,
                    "Visit every frame this many times per epoch, each with its own point draw "

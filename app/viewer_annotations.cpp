@@ -79,9 +79,9 @@ bool ViewerController::flushAnnotationsOrRescue() {
   if (!annotations_ || model_.annotation.saved) return true;
   // The sidecar's folder refuses the save (read-only, full, gone): the edits are about to be
   // dropped with the frame or the process, so keep them where the user's own state lives.
-  const std::string rescue =
-      options_.rescueAnnotationsTo.empty() ? rescueSidecarPath(model_.annotation.sidecar)
-                                           : options_.rescueAnnotationsTo;
+  const std::string rescue = options_.rescueAnnotationsTo.empty()
+                                 ? rescueSidecarPath(model_.annotation.sidecar)
+                                 : options_.rescueAnnotationsTo;
   try {
     std::error_code ec;
     fs::create_directories(fs::path(rescue).parent_path(), ec);
@@ -96,7 +96,7 @@ bool ViewerController::flushAnnotationsOrRescue() {
     return true;
   } catch (const Error& e) {
     Log::warn("annotations were NOT saved: " + model_.annotation.lastError +
-               "; the rescue copy failed too: " + e.what());
+              "; the rescue copy failed too: " + e.what());
     return false;
   }
 }

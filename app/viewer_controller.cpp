@@ -82,9 +82,9 @@ void ViewerController::update() {
   if (movingBudget_ == 0 || movingBudget_ > budget) movingBudget_ = budget;
   // The previous frame's time says what its level of detail cost (only if it was moving too).
   if (moving && wasMoving_ && budget > 0 && options_.interactiveFrameMs > 0)
-    movingBudget_ = nextPointBudget(
-        movingBudget_, n, model_.frameMs,
-        {std::min<std::size_t>(4000, budget), budget, options_.interactiveFrameMs});
+    movingBudget_ =
+        nextPointBudget(movingBudget_, n, model_.frameMs,
+                        {std::min<std::size_t>(4000, budget), budget, options_.interactiveFrameMs});
   wasMoving_ = moving;
   pointStride_ = moving && budget > 0 && !screenshot_ ? pointStrideFor(n, movingBudget_) : 1;
   model_.pointStride = pointStride_;
@@ -120,8 +120,9 @@ void ViewerController::recompose() {
 }
 
 void ViewerController::draw(PictureRenderer& renderer) {
-  const SceneKey key{view(),           pointStride_,           sceneRevision_,
-                     model_.legendArea, model_.legendTextScale, model_.showUi};
+  const SceneKey key{
+      view(),       pointStride_, sceneRevision_, model_.legendArea, model_.legendTextScale,
+      model_.showUi};
   const bool uploads = uploadedGeneration_ != session_->generation() || annotationFieldStale_ ||
                        pending_.grasps || pending_.visibility || pending_.overlay ||
                        strokeOverlayStale_;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <random>
 
+#include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"
 #include "io/dataset_grasps.h"
@@ -16,7 +17,6 @@
 #include "io/eval_run.h"
 #include "io/grasp_files.h"
 #include "io/synthetic_dataset.h"
-#include "bench/bench_args.h"
 
 namespace fs = std::filesystem;
 using namespace graspscope;
@@ -52,8 +52,8 @@ void printForceClosurePerGrasp(const FrameEvaluation& e, const std::vector<doubl
   for (const auto& v : e.verdicts)
     scored += v.contactModel != ContactModel::None ? 1 : 0;
   if (scored)
-    std::printf("force closure: %zu grasps scored, %.1f us per grasp (median stage time)\n",
-                scored, 1000 * bench::median(stageMs) / static_cast<double>(scored));
+    std::printf("force closure: %zu grasps scored, %.1f us per grasp (median stage time)\n", scored,
+                1000 * bench::median(stageMs) / static_cast<double>(scored));
 }
 
 /// The eval_parity fixture (every model with textured.sdf): its pert dump of frame 0 grown to
@@ -65,8 +65,7 @@ void benchParityDataset(const std::string& parity) {
   std::optional<io::EvalSceneModels> models;
   bench::printRow("scene models (PLY voxel sampling, textured.sdf parse)",
                   bench::timeRepeated(3, [&] { models.emplace(layout, 0, "kinect", options); }));
-  const GraspGroup base =
-      io::readDump(io::dumpPath(parity + "/dumps/pert", 0, "kinect", 0));
+  const GraspGroup base = io::readDump(io::dumpPath(parity + "/dumps/pert", 0, "kinect", 0));
   std::mt19937 rng(11);
   std::normal_distribution<double> offset(0, 0.003);
   std::uniform_real_distribution<double> score(0, 1);
@@ -94,8 +93,12 @@ void benchParityDataset(const std::string& parity) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::checkBenchArgs(argc, argv, "Times eval (AP and verdicts) on a synthetic dataset, and on a parity dataset when given.",
-                        {{"DATASET_ROOT", bench::BenchArg::Kind::Text, "dataset to evaluate (default out/default-dataset, else a new synthetic one)"}, {"PARITY_ROOT", bench::BenchArg::Kind::Path, "a second dataset, timed on its own"}});
+  bench::checkBenchArgs(
+      argc, argv,
+      "Times eval (AP and verdicts) on a synthetic dataset, and on a parity dataset when given.",
+      {{"DATASET_ROOT", bench::BenchArg::Kind::Text,
+        "dataset to evaluate (default out/default-dataset, else a new synthetic one)"},
+       {"PARITY_ROOT", bench::BenchArg::Kind::Path, "a second dataset, timed on its own"}});
   Log::setLevel(LogLevel::Quiet);
   std::string root = argc > 1 ? argv[1] : "out/default-dataset";
   if (!io::GraspNetLayout::looksLikeDataset(root)) {
@@ -138,8 +141,8 @@ int main(int argc, char** argv) {
   bench::printRow("  object assignment", stage(&EvalStageTimes::assignment));
   bench::printRow("  per-object cap + top-50", stage(&EvalStageTimes::cut));
   bench::printRow("  collision + empty", stage(&EvalStageTimes::collision));
-  const std::string fcName = std::string("  force closure (") +
-                             models->contactModels().begin()->second + ")";
+  const std::string fcName =
+      std::string("  force closure (") + models->contactModels().begin()->second + ")";
   bench::printRow(fcName.c_str(), stage(&EvalStageTimes::forceClosure));
   bench::printRow("evaluateFrame total", total);
   std::printf("%zu in, %zu after NMS, %zu after the cap, %zu evaluated; AP %.2f\n", last.input,

@@ -10,17 +10,19 @@
 #include <vector>
 
 #include "app/huge_pages.h"
+#include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"
 #include "io/graspness_files.h"
 #include "io/synthetic_dataset.h"
-#include "bench/bench_args.h"
 
 using namespace graspscope;
 
 int main(int argc, char** argv) {
-  bench::checkBenchArgs(argc, argv, "Times ground-truth graspness over a dataset (default: a new 256-frame synthetic scene).",
-                        {{"DATASET_ROOT", bench::BenchArg::Kind::Path, "dataset in the GraspNet layout"}});
+  bench::checkBenchArgs(
+      argc, argv,
+      "Times ground-truth graspness over a dataset (default: a new 256-frame synthetic scene).",
+      {{"DATASET_ROOT", bench::BenchArg::Kind::Path, "dataset in the GraspNet layout"}});
   app::reexecWithHugePages(argc, argv);
   Log::setLevel(LogLevel::Quiet);
   std::string root = argc > 1 ? argv[1] : "";

@@ -15,11 +15,11 @@
 
 #include <torch/torch.h>
 
+#include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"
 #include "engine/gsnet/net/gsnet_inference.h"
 #include "io/input.h"
-#include "bench/bench_args.h"
 
 namespace fs = std::filesystem;
 using namespace graspscope;
@@ -67,8 +67,11 @@ void timeModel(const std::string& title, gsnet::GsnetNet& net,
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::checkBenchArgs(argc, argv, "Times GSNet inference per stage: the published checkpoint, paper width, the shipped model.",
-                        {{"MODEL", bench::BenchArg::Kind::Path, "graspscope model or checkpoint (default assets/models/gsnet_small.pt)"}});
+  bench::checkBenchArgs(
+      argc, argv,
+      "Times GSNet inference per stage: the published checkpoint, paper width, the shipped model.",
+      {{"MODEL", bench::BenchArg::Kind::Path,
+        "graspscope model or checkpoint (default assets/models/gsnet_small.pt)"}});
   // libgomp reads its wait policy when it loads: set it (as the app does before dlopen) and
   // start again.
   if (!std::getenv("OMP_WAIT_POLICY")) {

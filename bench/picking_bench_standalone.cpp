@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <string>
 
+#include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/parallel.h"
 #include "engine/core/random.h"
 #include "engine/interaction/camera_controller.h"
 #include "engine/interaction/picking.h"
-#include "bench/bench_args.h"
 
 using namespace graspscope;
 using bench::printRow;
@@ -63,7 +63,9 @@ void onOneCore(Body body) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::checkBenchArgs(argc, argv, "Times CPU picking (points, brush, grippers) on a synthetic million-point cloud.", {});
+  bench::checkBenchArgs(
+      argc, argv, "Times CPU picking (points, brush, grippers) on a synthetic million-point cloud.",
+      {});
   Aabb box;
   box.min = Eigen::Vector3f::Constant(-0.5f);
   box.max = Eigen::Vector3f::Constant(0.5f);

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/huge_pages.h"
+#include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/frame/rgbd_frame.h"
 #include "engine/scene/point_style.h"
@@ -16,15 +17,17 @@
 #include "viewer/picture_renderer.h"
 #include "viewer/render/backend.h"
 #include "viewer/render/renderer.h"
-#include "bench/bench_args.h"
 
 using namespace graspscope;
 using bench::printRow;
 using bench::timeRepeated;
 
 int main(int argc, char** argv) {
-  bench::checkBenchArgs(argc, argv, "Times each stage of render on the real frame, in process and as the CLI.",
-                        {{"FRAME_DIR", bench::BenchArg::Kind::Path, "../shared/data/graspnet-baseline"}, {"BINARY", bench::BenchArg::Kind::Path, "the graspscope CLI (default build/bin/graspscope)"}, {"REPEATS", bench::BenchArg::Kind::Count, "runs per case (default 10)"}});
+  bench::checkBenchArgs(
+      argc, argv, "Times each stage of render on the real frame, in process and as the CLI.",
+      {{"FRAME_DIR", bench::BenchArg::Kind::Path, "../shared/data/graspnet-baseline"},
+       {"BINARY", bench::BenchArg::Kind::Path, "the graspscope CLI (default build/bin/graspscope)"},
+       {"REPEATS", bench::BenchArg::Kind::Count, "runs per case (default 10)"}});
   // Same memory set-up as the CLI, so the in-process stages add up to the process time.
   app::reexecWithHugePages(argc, argv);
   const std::string frameDir = argc > 1 ? argv[1] : GRASPSCOPE_SHARED_DIR "/data/graspnet-baseline";
@@ -35,8 +38,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   const char* tunables = std::getenv("GLIBC_TUNABLES");
-  bench::printHeader("render stages, real frame 1280x720, " + std::to_string(repeats) + " runs, GLIBC_TUNABLES=" +
-                     (tunables ? tunables : "(unset)"));
+  bench::printHeader("render stages, real frame 1280x720, " + std::to_string(repeats) +
+                     " runs, GLIBC_TUNABLES=" + (tunables ? tunables : "(unset)"));
   const io::FrameFiles files = io::frameFolderFiles(frameDir);
   RgbdFrame frame;
   printRow("load (PNG decode + meta.mat)",

@@ -7,11 +7,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "bench/bench_args.h"
 #include "engine/core/parallel.h"
 #include "engine/geometry/sdf_builder.h"
 #include "engine/synth/object_library.h"
 #include "io/sdf_file.h"
-#include "bench/bench_args.h"
 
 using namespace graspscope;
 
@@ -22,8 +22,10 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::checkBenchArgs(argc, argv, "Times building a model SDF (graspscope sdf).",
-                        {{"DIM", bench::BenchArg::Kind::Count, "samples on the longest axis (default 100)"}, {"SEED", bench::BenchArg::Kind::Text, "object library seed (default 1)"}});
+  bench::checkBenchArgs(
+      argc, argv, "Times building a model SDF (graspscope sdf).",
+      {{"DIM", bench::BenchArg::Kind::Count, "samples on the longest axis (default 100)"},
+       {"SEED", bench::BenchArg::Kind::Text, "object library seed (default 1)"}});
   SdfBuildOptions options;
   options.dim = argc > 1 ? std::atoi(argv[1]) : 100;
   const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "app/huge_pages.h"
+#include "bench/bench_args.h"
 #include "engine/core/parallel.h"
 #include "engine/geometry/mesh_sampling.h"
 #include "engine/geometry/sdf_builder.h"
@@ -21,7 +22,6 @@
 #include "io/grasp_files.h"
 #include "io/grasp_label_files.h"
 #include "io/graspnet_layout.h"
-#include "bench/bench_args.h"
 
 using namespace graspscope;
 
@@ -38,8 +38,10 @@ std::vector<Eigen::Vector3f> pointsOf(const std::vector<SurfaceSample>& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::checkBenchArgs(argc, argv, "Times the look-ahead grasp labeller on one library model.",
-                        {{"POINTS", bench::BenchArg::Kind::Count, "label points wanted (default 3000)"}, {"MODEL_ID", bench::BenchArg::Kind::Text, "library model id (default 6)"}});
+  bench::checkBenchArgs(
+      argc, argv, "Times the look-ahead grasp labeller on one library model.",
+      {{"POINTS", bench::BenchArg::Kind::Count, "label points wanted (default 3000)"},
+       {"MODEL_ID", bench::BenchArg::Kind::Text, "library model id (default 6)"}});
   app::reexecWithHugePages(argc, argv);
   const std::size_t wantPoints = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 3000;
   const int modelId = argc > 2 ? std::atoi(argv[2]) : 6;

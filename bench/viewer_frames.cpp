@@ -12,13 +12,13 @@
 
 #include "app/huge_pages.h"
 #include "app/viewer_controller.h"
+#include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"
 #include "io/grasp_files.h"
 #include "io/input.h"
 #include "io/prediction_bundle.h"
 #include "viewer/window/viewer_window.h"
-#include "bench/bench_args.h"
 
 using namespace graspscope;
 namespace fs = std::filesystem;
@@ -48,8 +48,7 @@ std::string script(int steps, const std::string& fieldA = "", const std::string&
 // `dragFirst`, an orbit drag comes first, so the max frame is the exact one after it stops.
 std::string restScript(int steps, bool dragFirst) {
   std::string actions =
-      dragFirst ? "{\"drag\": {\"from\": [450, 400], \"to\": [1050, 330], \"steps\": 20}},"
-                : "";
+      dragFirst ? "{\"drag\": {\"from\": [450, 400], \"to\": [1050, 330], \"steps\": 20}}," : "";
   for (int i = 0; i < steps; ++i) {
     actions += "{\"move\": [" + std::to_string(60 + 1160 * i / steps) + ", " +
                std::to_string(200 + (i % 7) * 60) + "]},";
@@ -100,18 +99,21 @@ void run(const std::string& filter, const std::string& name, const app::ViewerOp
   const WindowStats s = play(name, o, script, false, &points);
   // The first frames compile shaders, upload and JIT: reported apart.
   const std::vector<double> steady(s.frameMs.begin() + 5, s.frameMs.end());
-  std::printf("| %s | %zu | %.1f | %.1f | %.0f | %.1f | %zu |\n", name.c_str(),
-              points, s.frameMs.front(), bench::median(steady),
-              1000.0 / bench::median(steady), *std::max_element(steady.begin(), steady.end()),
-              steady.size());
+  std::printf("| %s | %zu | %.1f | %.1f | %.0f | %.1f | %zu |\n", name.c_str(), points,
+              s.frameMs.front(), bench::median(steady), 1000.0 / bench::median(steady),
+              *std::max_element(steady.begin(), steady.end()), steady.size());
   std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::checkBenchArgs(argc, argv, "Times the window's frames (bench_viewer_frames) on the real frame: still, moving, at rest.",
-                        {{"FRAME_DIR", bench::BenchArg::Kind::Path, "../shared/data/graspnet-baseline"}, {"STEPS", bench::BenchArg::Kind::Count, "frames per case (default 150)"}, {"FILTER", bench::BenchArg::Kind::Text, "run only the cases whose name contains this"}});
+  bench::checkBenchArgs(
+      argc, argv,
+      "Times the window's frames (bench_viewer_frames) on the real frame: still, moving, at rest.",
+      {{"FRAME_DIR", bench::BenchArg::Kind::Path, "../shared/data/graspnet-baseline"},
+       {"STEPS", bench::BenchArg::Kind::Count, "frames per case (default 150)"},
+       {"FILTER", bench::BenchArg::Kind::Text, "run only the cases whose name contains this"}});
   app::reexecWithHugePages(argc, argv);
   Log::setLevel(LogLevel::Quiet);
   const std::string frame = argc > 1 ? argv[1] : GRASPSCOPE_SHARED_DIR "/data/graspnet-baseline";
@@ -176,8 +178,8 @@ int main(int argc, char** argv) {
       restScript(steps, false));
   app::ViewerOptions uncached = full;
   uncached.cacheSceneAtRest = false;  // every frame draws every point: the window before
-  run(filter, "real frame, RGB, panels, at rest, hovering and clicking panels, no cache",
-      uncached, restScript(steps, false));
+  run(filter, "real frame, RGB, panels, at rest, hovering and clicking panels, no cache", uncached,
+      restScript(steps, false));
   run(filter, "real frame, RGB, panels, drag then rest (max = the exact frame after it)", full,
       restScript(steps, true));
 

@@ -69,8 +69,8 @@ EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
     }
     if (!missing.empty())
       throw Error(q.dump, "lacks " + std::to_string(missing.size()) + " of the " +
-                              std::to_string(mine.size()) + " frames to evaluate (first: " +
-                              missing.front() +
+                              std::to_string(mine.size()) +
+                              " frames to evaluate (first: " + missing.front() +
                               "); finish the dump, or score the missing frames as zero with "
                               "--missing-as-empty");
   }

@@ -71,9 +71,9 @@ LoadedInput loadInput(const std::string& path, const InputOptions& options) {
         layout.cameraDir(options.scene, options.camera) + " frame " + std::to_string(options.frame);
     const int s = options.scene, f = options.frame;
     const std::string& c = options.camera;
-    in.files = {layout.rgbPath(s, c, f), layout.depthPath(s, c, f), layout.labelPath(s, c, f),
-                layout.metaPath(s, c, f), layout.annotationPath(s, c, f),
-                layout.graspnessPath(s, c, f)};
+    in.files = {layout.rgbPath(s, c, f),        layout.depthPath(s, c, f),
+                layout.labelPath(s, c, f),      layout.metaPath(s, c, f),
+                layout.annotationPath(s, c, f), layout.graspnessPath(s, c, f)};
     if (!graspness.empty())
       in.cloud.setField(
           {"graspness", std::vector<float>(graspness.begin(), graspness.end()), false});

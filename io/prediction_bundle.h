@@ -30,12 +30,12 @@ struct PredictionBundle {
   /// objectness_score exactly as GSNet's end_points hold it: (2, N) logits, the background
   /// row then the object row (empty when a bundle had only probabilities to give).
   std::vector<float> objectnessLogits;
-  std::vector<float> graspness;         ///< predicted point graspness per point
-  std::vector<Eigen::Vector3f> seeds;   ///< xyz_graspable: the M sampled graspable points
-  std::vector<float> viewScores;        ///< M × 300 predicted view graspness
-  std::vector<int> topViews;            ///< M: the view each seed's grasps were decoded from
-  std::vector<float> graspScores;       ///< M × 12 × 4
-  std::vector<float> graspWidths;       ///< M × 12 × 4, metres (the bundle's ×10 undone)
+  std::vector<float> graspness;        ///< predicted point graspness per point
+  std::vector<Eigen::Vector3f> seeds;  ///< xyz_graspable: the M sampled graspable points
+  std::vector<float> viewScores;       ///< M × 300 predicted view graspness
+  std::vector<int> topViews;           ///< M: the view each seed's grasps were decoded from
+  std::vector<float> graspScores;      ///< M × 12 × 4
+  std::vector<float> graspWidths;      ///< M × 12 × 4, metres (the bundle's ×10 undone)
   GraspGroup grasps;
 
   std::size_t pointCount() const { return points.size(); }

@@ -263,8 +263,8 @@ static DisplayState displayStateFromJsonUnchecked(const std::string& text,
   }
   if (!j.is_object()) throw Error(source, "display settings must be a JSON object");
   static const std::vector<std::string> known = {
-      "color",        "colormap", "range",     "point_size",    "legend", "hide_background",
-      "background",   "nms",      "collision", "show_collided", "top",    "min_score",
+      "color",        "colormap", "range",      "point_size",    "legend", "hide_background",
+      "background",   "nms",      "collision",  "show_collided", "top",    "min_score",
       "landscape_at", "grasp",    "per_object", "grasp_color"};
   for (const auto& [key, value] : j.items())
     if (std::find(known.begin(), known.end(), key) == known.end())

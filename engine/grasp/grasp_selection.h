@@ -20,8 +20,8 @@ struct GraspSelectionOptions {
   NmsThresholds nmsThresholds;
   /// Checks the grasps that survive NMS; empty = no collision check.
   std::function<std::vector<GraspCollision>(const GraspGroup&)> collisionCheck;
-  bool dropCollided = true;        ///< false: keep collided grasps, flagged
-  std::size_t topK = 50;           ///< 0 = all
+  bool dropCollided = true;  ///< false: keep collided grasps, flagged
+  std::size_t topK = 50;     ///< 0 = all
   /// At most this many grasps per object id (the evaluator's per-object cap, applied after NMS
   /// and the score floor, in score order), so the top-K spread over the objects; 0 = no cap.
   std::size_t perObject = 0;
@@ -34,7 +34,7 @@ struct GraspSelection {
   std::vector<bool> flagged;               ///< per selected grasp: collided (kept, flagged)
   std::vector<GraspCollision> collisions;  ///< per selected grasp, when checked
   std::size_t input = 0, afterNms = 0, afterCollision = 0;
-  std::size_t afterMinScore = 0;  ///< after NMS and the score floor
+  std::size_t afterMinScore = 0;   ///< after NMS and the score floor
   std::size_t afterPerObject = 0;  ///< after the per-object cap (perObject > 0)
   std::size_t perObject = 0;
   /// Which steps ran (so a log names only those): NMS, the score floor, the collision check,

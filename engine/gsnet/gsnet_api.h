@@ -20,14 +20,14 @@ struct GsnetOutput {
   std::vector<float> objectness;        ///< P(object) per point (softmax of the two logits)
   /// objectness_score as the network gave it: (2, N) logits, background row then object row.
   std::vector<float> objectnessLogits;
-  std::vector<float> graspness;         ///< graspness_score per point
-  std::vector<Eigen::Vector3f> seeds;   ///< xyz_graspable (M ≤ 1024; repeats when short)
-  std::vector<float> viewScores;        ///< M × 300 view_score
-  std::vector<int> topViews;            ///< M grasp_top_view_inds
-  std::vector<float> graspScores;       ///< M × 12 × 4 grasp_score_pred
-  std::vector<float> graspWidths;       ///< M × 12 × 4, metres (grasp_width_pred / 10)
-  GraspGroup grasps;                    ///< pred_decode (§6.6), seed order
-  std::size_t graspableCount = 0;       ///< points passing objectness and graspness > 0.1
+  std::vector<float> graspness;        ///< graspness_score per point
+  std::vector<Eigen::Vector3f> seeds;  ///< xyz_graspable (M ≤ 1024; repeats when short)
+  std::vector<float> viewScores;       ///< M × 300 view_score
+  std::vector<int> topViews;           ///< M grasp_top_view_inds
+  std::vector<float> graspScores;      ///< M × 12 × 4 grasp_score_pred
+  std::vector<float> graspWidths;      ///< M × 12 × 4, metres (grasp_width_pred / 10)
+  GraspGroup grasps;                   ///< pred_decode (§6.6), seed order
+  std::size_t graspableCount = 0;      ///< points passing objectness and graspness > 0.1
   /// Milliseconds: sampling + voxels, backbone + graspable head, FPS, view head, grouping,
   /// operation head, decode.
   double msSample = 0, msBackbone = 0, msFps = 0, msView = 0, msGroup = 0, msOperation = 0,

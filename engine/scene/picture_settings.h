@@ -28,11 +28,11 @@ struct PictureSettings {
   std::optional<double> minScore;
   std::string graspColormap = "graspnet";
   std::optional<ValueRange> graspRange;
-  bool graspAutoRange = true;        ///< colour over the shown scores' range unless graspRange
+  bool graspAutoRange = true;  ///< colour over the shown scores' range unless graspRange
   /// "score", "friction" (ground truth's mu = 1.1 - score, lower is better) or "verdict"
   /// (needs evaluation verdicts).
   std::string graspColor = "score";
-  std::string verdictFilter;         ///< VerdictFilter name; empty: "evaluated" with verdicts
+  std::string verdictFilter;  ///< VerdictFilter name; empty: "evaluated" with verdicts
 
   double collisionVoxel = 0.01;
   CollisionOptions collisionOptions;

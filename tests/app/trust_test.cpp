@@ -10,11 +10,11 @@
 #include "engine/annotation/annotations.h"
 #include "engine/grasp/grasp.h"
 #include "io/annotation/annotation_sidecar.h"
-#include "tests/support/image_compare.h"
 #include "io/atomic_file.h"
 #include "io/grasp_files.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/frame_fixtures.h"
+#include "tests/support/image_compare.h"
 #include "tests/support/scene_grasps.h"
 #include "tests/support/shared_dataset.h"
 #include "tests/support/test_paths.h"
@@ -127,10 +127,10 @@ TEST(Trust, ASidecarPathThatIsAnInputIsRefusedAndTheInputKeepsItsBytes) {
                 .exitCode,
             0);
   const std::string view = bytesOf(dir / "v.json");
-  expectUserError(runCli({"render", (dir / "frame").string(), "--view", (dir / "v.json").string(),
-                          "--annotations", (dir / "v.json").string(), "-o",
-                          (dir / "o.png").string()}),
-                  "is also an input");
+  expectUserError(
+      runCli({"render", (dir / "frame").string(), "--view", (dir / "v.json").string(),
+              "--annotations", (dir / "v.json").string(), "-o", (dir / "o.png").string()}),
+      "is also an input");
   EXPECT_EQ(bytesOf(g), before);
   EXPECT_EQ(bytesOf(dir / "v.json"), view);
   EXPECT_FALSE(fs::exists(dir / "o.png"));
@@ -157,11 +157,10 @@ TEST(Trust, GraspsOfAnotherFrameAreRefusedUnlessAskedForAndThenWarned) {
   expectUserError(r, "its grasps do not sit on");
   EXPECT_TRUE(says(r, "median distance")) << r.output;
   EXPECT_FALSE(fs::exists(png));
-  r = runCli({"render", ds, "--grasps", (dir / "moved.npy").string(), "--allow-far-grasps", "-o",
-              png});
+  r = runCli(
+      {"render", ds, "--grasps", (dir / "moved.npy").string(), "--allow-far-grasps", "-o", png});
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_TRUE(says(r, "WARNING: " + (dir / "moved.npy").string() + " does not sit on"))
-      << r.output;
+  EXPECT_TRUE(says(r, "WARNING: " + (dir / "moved.npy").string() + " does not sit on")) << r.output;
 }
 
 TEST(Trust, ImpossibleWidthsAndScoresAreReported) {
@@ -173,8 +172,8 @@ TEST(Trust, ImpossibleWidthsAndScoresAreReported) {
   const auto r = runCli({"render", "builtin:tabletop", "--grasps", (dir / "g.npy").string(),
                          "--allow-far-grasps", "-o", (dir / "o.png").string()});
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_TRUE(says(r, "2 of " + std::to_string(grasps.size()) +
-                          " grasps have a width outside (0, 0.2] m"))
+  EXPECT_TRUE(
+      says(r, "2 of " + std::to_string(grasps.size()) + " grasps have a width outside (0, 0.2] m"))
       << r.output;
 }
 
@@ -236,9 +235,9 @@ TEST(Trust, TheDrawnTopKCanBeCappedPerObjectAndColouredByFriction) {
   r = runCli({"render", ds, "--grasps", g, "--view", view, "-o", (dir / "b.png").string()});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(bytesOf(dir / "a.png"), bytesOf(dir / "b.png"));
-  expectUserError(runCli({"render", ds, "--grasps", g, "--grasp-color", "mu", "-o",
-                          (dir / "c.png").string()}),
-                  "--grasp-color must be score, friction or verdict");
+  expectUserError(
+      runCli({"render", ds, "--grasps", g, "--grasp-color", "mu", "-o", (dir / "c.png").string()}),
+      "--grasp-color must be score, friction or verdict");
 }
 
 }  // namespace

@@ -22,9 +22,9 @@ const std::vector<std::string> kXvfb = {"xvfb-run", "-a", "-s", "-screen 0 1280x
 // One synthetic scene of `frames` frames, made once per test directory.
 std::string dataset(const fs::path& dir, int frames = 1) {
   const std::string root = (dir / "ds").string();
-  const auto r = runCli({"-q", "synth", "--out", root, "--frames", std::to_string(frames),
-                         "--objects", "3:3", "--camera",
-              "kinect", "--models", "5", "--label-spacing", "0.03", "--seed", "5"});
+  const auto r =
+      runCli({"-q", "synth", "--out", root, "--frames", std::to_string(frames), "--objects", "3:3",
+              "--camera", "kinect", "--models", "5", "--label-spacing", "0.03", "--seed", "5"});
   EXPECT_EQ(r.exitCode, 0) << r.output;
   return root;
 }

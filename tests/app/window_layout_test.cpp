@@ -39,7 +39,8 @@ nlohmann::json windowLayout(const std::string& root, const fs::path& dir, int w,
   const std::string layout = (dir / ("layout_" + std::to_string(w) + ".json")).string();
   const std::string replay = (dir / "replay.json").string();
   std::ofstream(replay) << R"({"version": 1, "actions": [{"wait": 3}, )" << actions
-                        << R"({"wait": 3}, {"save_layout": ")" << layout << R"("}, {"quit": true}]})";
+                        << R"({"wait": 3}, {"save_layout": ")" << layout
+                        << R"("}, {"quit": true}]})";
   const auto r = runCli({"view", root, "--scene", "0", "--frame", "0", "--camera", "kinect",
                          "--color", "graspness", "--grasps", grasps, "--width", std::to_string(w),
                          "--height", std::to_string(h), "--replay", replay, "--hidden"},
@@ -100,8 +101,8 @@ TEST(WindowLayout, TheGraspInspectorsVerdictButtonsAreInViewAt1280x720) {
   // The inspector sits under the grasp list: with a grasp inspected its Good/Bad buttons come
   // before the details, so they are on screen however long the details are.
   const std::string root = test::sharedSyntheticDatasetCopy("window_layout_inspector");
-  const nlohmann::json j = windowLayout(root, fs::path(root).parent_path(), 1280, 720,
-                                        R"({"set": {"grasp": 0}}, )");
+  const nlohmann::json j =
+      windowLayout(root, fs::path(root).parent_path(), 1280, 720, R"({"set": {"grasp": 0}}, )");
   Box inspector{0, 0, 0, 0};
   for (const auto& p : j["panels"])
     if (p["name"] == "inspector") inspector = box(p["rect"]);

@@ -74,7 +74,8 @@ TEST(EvalCli, WritesResultsAccuracyAndVerdicts) {
 
   // One verdict row per dump row, in the dump's order.
   for (int f = 0; f < 2; ++f) {
-    const std::string path = io::verdictPath((dir / "out" / "results_verdicts").string(), 0, "kinect", f);
+    const std::string path =
+        io::verdictPath((dir / "out" / "results_verdicts").string(), 0, "kinect", f);
     ASSERT_TRUE(fs::exists(path)) << path;
     const auto verdicts = io::readVerdicts(path);
     const auto& want = libVerdicts[static_cast<std::size_t>(f)];
@@ -164,8 +165,9 @@ TEST(EvalCli, AnEmptyDumpScoresZeroWithAWarning) {
   EXPECT_EQ(run.ap, 0);
   for (const auto& row : run.scenes[0].frames[0].accuracy)
     EXPECT_EQ(row, (std::array<double, 6>{}));
-  EXPECT_TRUE(io::readVerdicts(io::verdictPath((dir / "out" / "results_verdicts").string(), 0, "kinect", 0))
-                  .empty());
+  EXPECT_TRUE(
+      io::readVerdicts(io::verdictPath((dir / "out" / "results_verdicts").string(), 0, "kinect", 0))
+          .empty());
 }
 
 TEST(EvalCli, TwoEvaluationsIntoOneFolderKeepTheirOwnVerdicts) {
@@ -180,15 +182,17 @@ TEST(EvalCli, TwoEvaluationsIntoOneFolderKeepTheirOwnVerdicts) {
   const auto common = std::vector<std::string>{"eval", d.root, "--camera", "kinect"};
   auto run = [&](const std::string& from, const std::string& name) {
     std::vector<std::string> args = common;
-    for (const std::string& a : {std::string("--dump"), from, std::string("-o"),
-                                 (dir / "out" / name).string()})
+    for (const std::string& a :
+         {std::string("--dump"), from, std::string("-o"), (dir / "out" / name).string()})
       args.push_back(a);
     return runCli(args);
   };
   ASSERT_EQ(run(d.gtDump, "gt.json").exitCode, 0);
   ASSERT_EQ(run(dump.string(), "cut.json").exitCode, 0);
-  const auto gt = io::readVerdicts(io::verdictPath((dir / "out" / "gt_verdicts").string(), 0, "kinect", 0));
-  const auto cut = io::readVerdicts(io::verdictPath((dir / "out" / "cut_verdicts").string(), 0, "kinect", 0));
+  const auto gt =
+      io::readVerdicts(io::verdictPath((dir / "out" / "gt_verdicts").string(), 0, "kinect", 0));
+  const auto cut =
+      io::readVerdicts(io::verdictPath((dir / "out" / "cut_verdicts").string(), 0, "kinect", 0));
   EXPECT_EQ(gt.size(), io::readGraspGroup(io::dumpPath(d.gtDump, 0, "kinect", 0)).size());
   EXPECT_EQ(cut.size(), 5u);
   EXPECT_TRUE(fs::exists(dir / "out" / "gt_accuracy.npy"));

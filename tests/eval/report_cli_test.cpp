@@ -139,8 +139,8 @@ TEST(Report, CaptionsSayWhatThePicturesShowAndHowContactsWereFound) {
   fs::path dir;
   const auto page = [&](const std::string& name, std::vector<std::string> extra) {
     dir = test::freshOutputDir("report_caption_" + name) / "report";
-    std::vector<std::string> args = {"report", d.root, "--dump", d.randomDump, "--width", "160",
-                                      "-o", dir.string()};
+    std::vector<std::string> args = {"report",  d.root, "--dump", d.randomDump,
+                                     "--width", "160",  "-o",     dir.string()};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = runCli(args);
     EXPECT_EQ(r.exitCode, 0) << r.output;

@@ -224,8 +224,7 @@ TEST(GsnetReferenceCli, DamagedCheckpointsFailNamingTheFileAndKey) {
   r = detect(shape);
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_TRUE(says(r, shape.string())) << r.output;
-  EXPECT_TRUE(says(r, "'graspable.conv_graspable.bias' has shape (2,), expected (3,)"))
-      << r.output;
+  EXPECT_TRUE(says(r, "'graspable.conv_graspable.bias' has shape (2,), expected (3,)")) << r.output;
   EXPECT_FALSE(fs::exists(dir / "b.npz"));
   for (const auto& p : {cut, renamed, shape})
     fs::remove(p);

@@ -33,7 +33,7 @@ struct PointDraw {
   float pointSize = 2.f;
   bool round = true;
   Eigen::Vector3f uniformColor{0.8f, 0.8f, 0.8f};
-  float muted = 0.f;  ///< 0..1: colours pushed towards light grey (mutedColor)
+  float muted = 0.f;           ///< 0..1: colours pushed towards light grey (mutedColor)
   bool zeroAsContext = false;  ///< Categorical, with colours bound: id 0 shows the RGB as grey
 };
 

@@ -199,8 +199,7 @@ class GlBackend final : public Backend {
       glBindRenderbuffer(GL_RENDERBUFFER, cacheColor_);
       glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
       glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                cacheColor_);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, cacheColor_);
       cacheWidth_ = width_;
       cacheHeight_ = height_;
     }

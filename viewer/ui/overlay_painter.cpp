@@ -5,9 +5,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cmath>
 #include <string>
 
 #include "viewer/ui/ui_helpers.h"
