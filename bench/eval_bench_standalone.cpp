@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   bench::checkBenchArgs(
       argc, argv,
       "Times eval (AP and verdicts) on a synthetic dataset, and on a parity dataset when given.",
-      {{"DATASET_ROOT", bench::BenchArg::Kind::Text,
+      {{"DATASET_ROOT", bench::BenchArg::Kind::Path,
         "dataset to evaluate (default out/default-dataset, else a new synthetic one)"},
        {"PARITY_ROOT", bench::BenchArg::Kind::Path, "a second dataset, timed on its own"}});
   Log::setLevel(LogLevel::Quiet);

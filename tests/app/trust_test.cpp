@@ -240,5 +240,27 @@ TEST(Trust, TheDrawnTopKCanBeCappedPerObjectAndColouredByFriction) {
       "--grasp-color must be score, friction or verdict");
 }
 
+TEST(Trust, EveryBenchProgramAnswersHelpAndABadPathWithItsUsage) {
+  const fs::path bin = test::cliBinary().parent_path();
+  std::size_t found = 0;
+  for (const char* name :
+       {"bench_viewer_frames", "bench_render_stages", "bench_grasps", "bench_graspness",
+        "bench_eval", "bench_synth", "bench_sdf", "bench_picking", "bench_gsnet"}) {
+    const fs::path program = bin / name;
+    if (!fs::exists(program)) continue;  // GRASPSCOPE_BUILD_BENCH=OFF, or no LibTorch
+    ++found;
+    SCOPED_TRACE(name);
+    const test::CliResult help = test::runProgram(program.string(), {"--help"});
+    EXPECT_EQ(help.exitCode, 0) << help.output;
+    EXPECT_TRUE(says(help, "usage: ")) << help.output;
+    if (std::string(name) != "bench_picking") {  // the one without arguments
+      const test::CliResult bad = test::runProgram(program.string(), {"/no/such/path"});
+      EXPECT_EQ(bad.exitCode, 1) << bad.output;
+      EXPECT_TRUE(says(bad, "usage: ")) << bad.output;
+    }
+  }
+  EXPECT_GE(found, 1u) << "no bench program beside " << test::cliBinary();
+}
+
 }  // namespace
 }  // namespace graspscope

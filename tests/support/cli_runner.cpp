@@ -31,6 +31,14 @@ CliResult runCli(const std::vector<std::string>& args, const std::vector<std::st
   cmd += quote(cliBinary().string());
   for (const auto& a : args)
     cmd += " " + quote(a);
+  return runProgram("", {}, cmd);
+}
+
+CliResult runProgram(const std::string& program, const std::vector<std::string>& args,
+                     const std::string& command) {
+  std::string cmd = command.empty() ? quote(program) : command;
+  for (const auto& a : args)
+    cmd += " " + quote(a);
   cmd += " 2>&1";
   CliResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");

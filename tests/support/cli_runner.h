@@ -20,6 +20,10 @@ void expectUserError(const CliResult& r, const std::string& text);
 
 /// Runs build/bin/graspscope with `args` (each shell-quoted) and captures its output.
 CliResult runCli(const std::vector<std::string>& args);
+/// Runs another program (a bench binary) with `args`, or, when `command` is given, that shell
+/// command line (then `program` is ignored).
+CliResult runProgram(const std::string& program, const std::vector<std::string>& args,
+                     const std::string& command = "");
 /// The same, run through a command prefix ({"xvfb-run", "-a"}, {"env", "-u", "DISPLAY"}, ...).
 CliResult runCli(const std::vector<std::string>& args, const std::vector<std::string>& prefix);
 

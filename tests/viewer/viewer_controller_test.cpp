@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "engine/core/error.h"
 #include "io/annotation/annotation_sidecar.h"
+#include "io/npy.h"
 #include "io/view_spec_json.h"
 #include "tests/viewer/viewer_fixture.h"
 
@@ -305,6 +307,51 @@ TEST_F(ViewerController, BadInputFailsBeforeTheWindowOpens) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("missing.npz"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(ViewerController, PointLabelsExportAsTheDepthImagesShape) {
+  app::ViewerController c(options(freshRoot("export_shape")));
+  c.model().tool = ClickTool::Paint;
+  c.handle(mouse(InputEvent::Kind::Press, {320, 200}));
+  c.handle(mouse(InputEvent::Kind::Release, {320, 200}));
+  c.update();
+  ASSERT_GT(c.model().annotation.paintedPoints, 0u);
+  c.model().requests.exportPointLabels = true;
+  c.update();
+  const std::string sidecar = c.model().annotation.sidecar;
+  const std::string npy = sidecar.substr(0, sidecar.rfind(".json")) + "_point_labels.npy";
+  const io::NpyArray labels = io::readNpy(npy);
+  const auto& frame = *c.session().input().frame;
+  EXPECT_EQ(labels.shape,
+            (std::vector<std::size_t>{std::size_t(frame.height), std::size_t(frame.width)}));
+}
+
+TEST_F(ViewerController, EditsThatCannotBeSavedAreRescuedBeforeTheWindowCloses) {
+  const std::string root = freshRoot("rescue");
+  const fs::path blocker = fs::path(root) / "not_a_folder";
+  { std::ofstream(blocker) << "a file where the sidecar's folder should be"; }
+  app::ViewerOptions o = options(root);
+  o.session.annotations = (blocker / "labels.json").string();  // its folder cannot exist
+  o.rescueAnnotationsTo = (fs::path(root) / "rescued" / "labels.json").string();
+  {
+    app::ViewerController c(o);
+    c.model().tool = ClickTool::Paint;
+    c.handle(mouse(InputEvent::Kind::Press, {320, 200}));
+    c.handle(mouse(InputEvent::Kind::Release, {320, 200}));
+    c.update();
+    ASSERT_GT(c.model().annotation.paintedPoints, 0u);
+    EXPECT_FALSE(c.model().annotation.saved);
+    EXPECT_TRUE(c.flushAnnotationsOrRescue());
+    EXPECT_EQ(c.rescuedTo(), o.rescueAnnotationsTo);
+    EXPECT_NE(c.model().status.find("saved to " + o.rescueAnnotationsTo + " instead"),
+              std::string::npos)
+        << c.model().status;
+  }
+  const AnnotationDocument rescued = io::loadAnnotations(o.rescueAnnotationsTo);
+  std::size_t painted = 0;
+  for (PointLabel l : rescued.pointLabels)
+    painted += l != PointLabel::Unlabelled ? 1 : 0;
+  EXPECT_GT(painted, 0u);
 }
 
 }  // namespace
