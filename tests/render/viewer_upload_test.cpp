@@ -207,5 +207,18 @@ TEST_F(ViewerDraw, APaintStrokeShowsInRgbAndAFastDragPaintsALine) {
   EXPECT_NE(std::find(names.begin(), names.end(), "unlabelled (the scene in grey)"), names.end());
 }
 
+TEST_F(ViewerDraw, ASparseBundleInTheSensorViewGetsDiscsNotDust) {
+  // A frame's own pixels close the sensor view at 1 px; a 15k-point bundle there would be dust.
+  app::ViewerOptions o = options(freshRoot("sparse"));
+  app::ViewerController frame(o);
+  frame.update();
+  EXPECT_EQ(frame.picture().points.style.pointSize, 1.f);
+  o.session.bundle = bundle_;
+  o.settings.color = "graspness_pred";
+  app::ViewerController bundle(o);
+  bundle.update();
+  EXPECT_GE(bundle.picture().points.style.pointSize, 3.f);
+}
+
 }  // namespace
 }  // namespace graspscope
