@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/camera/view_fit.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/interaction/picking.h"
@@ -48,6 +49,7 @@ ViewerController::ViewerController(ViewerOptions options) : options_(std::move(o
   camera_ = camera_.resize(options_.width, options_.height);
   openingCamera_ = camera_;
   openedInSensorView_ = sensorView();
+  openingCameraName_ = session_->camera();
   replay_.assign(options_.replay.begin(), options_.replay.end());
   model_.title = options_.session.input.input;
   loadAnnotations();
@@ -68,8 +70,40 @@ ViewerController::~ViewerController() {
 
 // --- frame cycle -------------------------------------------------------------------------
 
+void ViewerController::fitOpeningViewBetweenPanels() {
+  if (openingFitted_ || !openedInSensorView_ || !model_.showUi || model_.panels.empty()) return;
+  openingFitted_ = true;
+  if (!sensorView()) return;  // the user moved the camera first: leave it
+  // The room between the left and the right column (framebuffer pixels).
+  const float w = static_cast<float>(camera_.width);
+  PixelRect room{0, 0, w, static_cast<float>(camera_.height)};
+  for (const PanelRect& p : model_.panels) {
+    if (p.x + 0.5f * p.width < 0.5f * w)
+      room.x0 = std::max(room.x0, p.x + p.width);
+    else
+      room.x1 = std::min(room.x1, p.x);
+  }
+  if (room.x1 - room.x0 < 0.3f * w) return;  // no room worth framing in
+  std::vector<Eigen::Vector3d> content;
+  const PointCloud& cloud = session_->cloud();
+  const std::vector<std::uint8_t> objects = session_->foregroundMask();
+  const std::size_t step = std::max<std::size_t>(1, cloud.size() / 50000);
+  for (std::size_t i = 0; i < cloud.size(); i += step)
+    if (objects[i]) content.push_back(cloud.positions[i].cast<double>());
+  if (content.size() < 2) return;
+  const ViewSpec fitted = fitViewToContent(view(), content, room);
+  // Only ever zoom out or shift: a sensor view that already shows the objects between the
+  // panels stays as it is.
+  if (fitted.intrinsics && view().intrinsics && fitted.intrinsics->fx > view().intrinsics->fx)
+    return;
+  camera_ = CameraController::fromViewSpec(fitted, worldUp());
+  openingCamera_ = camera_;
+  composed_.pointSize = -1;  // the automatic point size follows the new zoom
+}
+
 void ViewerController::update() {
   playReplay();
+  fitOpeningViewBetweenPanels();
   carryOutRequests();
   followDefaultColormap();
   if (!(model_.settings == composed_)) recompose();
@@ -222,7 +256,8 @@ void ViewerController::orbitCamera() {
 }
 
 void ViewerController::restoreOpeningView() {
-  if (openedInSensorView_ && session_->input().frame) {
+  if (openedInSensorView_ && session_->input().frame &&
+      !(openingFitted_ && session_->camera() == openingCameraName_)) {
     sensorCamera();  // this frame's own sensor (the camera may have been switched since)
     return;
   }

@@ -124,7 +124,13 @@ class ViewerController final : public ViewerClient {
   CameraController camera_;
   CameraController openingCamera_;   ///< what R restores
   bool openedInSensorView_ = false;  ///< then R gives the frame's own sensor view
-  PictureSettings composed_;         ///< the settings the current picture shows
+  /// The opening sensor view was refitted to the room between the panels (once, as soon as the
+  /// window reported where they are, if nobody had moved the camera yet).
+  bool openingFitted_ = false;
+  std::string openingCameraName_;  ///< kinect or realsense at opening
+  /// Refits the untouched opening sensor view so the scene lies between the panels.
+  void fitOpeningViewBetweenPanels();
+  PictureSettings composed_;  ///< the settings the current picture shows
   bool composedOnce_ = false;
   PictureChanges pending_{true, true, true};
   std::uint64_t uploadedGeneration_ = ~0ull;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/input.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/shared_dataset.h"
 #include "tests/support/test_paths.h"
@@ -125,6 +126,60 @@ TEST(WindowLayout, ATinyWindowReportsThePanelThatScrolls) {
   for (const auto& p : j["panels"])
     if (p["name"] == "graspscope") leftScrolls = p["scrolls"].get<bool>();
   EXPECT_TRUE(leftScrolls);
+}
+
+TEST(WindowLayout, TheOpeningSensorViewFramesTheSceneBetweenThePanels) {
+  GRASPSCOPE_REQUIRE_REAL_FRAME();
+  // The real frame's cloud spans the whole 1280 x 720 sensor view, so its sides would lie under
+  // the panels: the window opens zoomed out just enough, between them, and R comes back to that
+  // view; S still gives the exact sensor view.
+  const fs::path dir = test::freshOutputDir("window_opening_view");
+  const std::string layout = (dir / "layout.json").string();
+  const auto view = [&](const char* name) { return (dir / name).string(); };
+  const std::string replay = (dir / "replay.json").string();
+  std::ofstream(replay) << R"({"version": 1, "actions": [{"wait": 4}, {"save_layout": ")" << layout
+                        << R"("}, {"save_view": ")" << view("first.json")
+                        << R"("}, {"drag": {"from": [600, 400], "to": [700, 380], "steps": 4}},)"
+                        << R"( {"key": "reset_camera"}, {"wait": 2}, {"save_view": ")"
+                        << view("reset.json") << R"("}, {"key": "sensor_view"}, {"wait": 2},)"
+                        << R"( {"save_view": ")" << view("sensor.json")
+                        << R"("}, {"quit": true}]})";
+  const auto r = runCli({"view", test::realFrameDir().string(), "--width", "1280", "--height",
+                         "720", "--replay", replay, "--hidden"},
+                        {"xvfb-run", "-a", "-s", "-screen 0 1920x1200x24"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(layout);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  float left = 0, right = 1280;
+  for (const auto& p : j["panels"]) {
+    const Box b = box(p["rect"]);
+    if (b.x0 < 640)
+      left = std::max(left, b.x1);
+    else
+      right = std::min(right, b.x0);
+  }
+  const auto intrinsicsOf = [](const std::string& path) {
+    std::ifstream f(path);
+    return nlohmann::json::parse(f).at("intrinsics");
+  };
+  const nlohmann::json opening = intrinsicsOf(view("first.json")),
+                       sensor = intrinsicsOf(view("sensor.json"));
+  const double fx = opening.at("fx"), cx = opening.at("cx");
+  const double fx0 = sensor.at("fx"), cx0 = sensor.at("cx");
+  EXPECT_LT(fx, fx0) << "the opening view is zoomed out from the sensor's";
+  (void)cx0;
+  // Every point of the frame's cloud (camera frame: the sensor's eye at the origin) projects
+  // into the room between the panels.
+  const io::LoadedInput frame = io::loadInput(test::realFrameDir().string(), {});
+  double lo = 1e9, hi = -1e9;
+  for (const auto& p : frame.cloud.positions) {
+    const double u = fx * p.x() / p.z() + cx;
+    lo = std::min(lo, u);
+    hi = std::max(hi, u);
+  }
+  EXPECT_GE(lo, left - 1.0);
+  EXPECT_LE(hi, right + 1.0);
+  EXPECT_EQ(intrinsicsOf(view("reset.json")), opening) << "R must restore the opening view";
 }
 
 }  // namespace
