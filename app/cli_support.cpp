@@ -37,7 +37,7 @@ CLI::Validator numberCheck(const std::string& rule, bool (*ok)(double), bool int
           return "must be " + rule + ", not '" + text + "'";
         return "";
       },
-      rule);
+      "");  // the rule shows in the error; the help keeps its plain TYPE=DEFAULT
 }
 
 CLI::Validator nonNegativeInteger() {
@@ -70,7 +70,7 @@ CLI::Validator cameraName() {
         if (text == "kinect" || text == "realsense") return "";
         return "must be kinect or realsense (GraspNet-1Billion's cameras), not '" + text + "'";
       },
-      "kinect|realsense");
+      "");
 }
 
 void checkOutputPath(const std::string& output, const std::vector<std::string>& inputs,

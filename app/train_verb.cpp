@@ -311,8 +311,9 @@ void addTrainVerb(CLI::App& root) {
       ->capture_default_str()
       ->check(nonNegativeInteger());
   verb->add_option("--validate-every", o->validateEvery,
-                   "Every K epochs, the held-out losses and ranking errors of the new checkpoint "
-                   "on the test split (or --validate-scenes), into OUT/validation.csv/png")
+                   "Every K epochs (0: never), the held-out losses and ranking errors of that "
+                   "epoch's checkpoint on the test split (or --validate-scenes), into "
+                   "OUT/validation.csv/png")
       ->check(nonNegativeInteger());
   verb->add_option("--validate-scenes", o->validateScenes,
                    "Held-out scenes A:B for --validate-every (default: the test split)");
