@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "app/cli_support.h"
 #include "engine/core/error.h"
@@ -11,6 +12,15 @@
 #include "viewer/picture_renderer.h"
 
 namespace graspscope::app {
+namespace {
+
+std::string formatRangeText(const ValueRange& r) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4g:%.4g", double(r.min), double(r.max));
+  return text;
+}
+
+}  // namespace
 
 // What each cached part was computed from.
 struct PictureComposer::Keys {
@@ -258,6 +268,15 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
     return;
   }
   p.grasps = resolveGraspStyle(p.shownGrasps, p.flagged, gs);
+  if (gs.range) {  // a fixed range that leaves scores out says so (the bar shows arrow ends)
+    std::size_t outside = 0;
+    for (const Grasp& g : p.shownGrasps)
+      outside += g.score < gs.range->min || g.score > gs.range->max ? 1 : 0;
+    if (outside)
+      Log::warn(std::to_string(outside) + " of the " + std::to_string(p.shownGrasps.size()) +
+                " grasps drawn score outside --grasp-range " + formatRangeText(*gs.range) +
+                ": they take the end colours");
+  }
 }
 
 void PictureComposer::composeSelection(const PictureSettings& s, const ViewSpec& view) {

@@ -175,6 +175,12 @@ TEST(Trust, ImpossibleWidthsAndScoresAreReported) {
   EXPECT_TRUE(
       says(r, "2 of " + std::to_string(grasps.size()) + " grasps have a width outside (0, 0.2] m"))
       << r.output;
+  // A fixed legend range that leaves scores out says so.
+  const auto ranged =
+      runCli({"render", "builtin:tabletop", "--grasps", (dir / "g.npy").string(),
+              "--allow-far-grasps", "--grasp-range", "0:0.5", "-o", (dir / "p.png").string()});
+  ASSERT_EQ(ranged.exitCode, 0) << ranged.output;
+  EXPECT_TRUE(says(ranged, "score outside --grasp-range 0:0.5")) << ranged.output;
 }
 
 TEST(Trust, GroundTruthGraspnessComputedOnTheFlySaysItWasNotSaved) {
