@@ -112,8 +112,10 @@ ReplayAction parseAction(const json& a, const Reader& r, double& clock) {
     const Eigen::Vector2d from = r.pixel(v.value("from", json())),
                           to = r.pixel(v.value("to", json()));
     const MouseButton b = r.button(v);
-    const int steps = static_cast<int>(r.number(v, "steps", 8));
-    if (steps < 1 || steps > 1000) r.fail("drag steps must be in [1, 1000]");
+    // Checked as a double first: casting 5.9e115 to int is undefined (fuzz_replay).
+    const double stepsWanted = r.number(v, "steps", 8);
+    if (!(stepsWanted >= 1 && stepsWanted <= 1000)) r.fail("drag steps must be in [1, 1000]");
+    const int steps = static_cast<int>(stepsWanted);
     out.events.push_back(mouse(InputEvent::Kind::Move, from, b));
     out.events.push_back(mouse(InputEvent::Kind::Press, from, b));
     for (int i = 1; i <= steps; ++i)
@@ -152,8 +154,9 @@ ReplayAction parseAction(const json& a, const Reader& r, double& clock) {
       r.fail("tool must be \"inspect\", \"paint\" or {\"name\": ...}");
     out.paint = name == "paint";
     if (v.is_object()) {
-      out.radius = static_cast<float>(r.number(v, "radius", 0));
-      if (out.radius < 0 || out.radius > 500) r.fail("brush radius must be in [0, 500] pixels");
+      const double radius = r.number(v, "radius", 0);
+      if (!(radius >= 0 && radius <= 500)) r.fail("brush radius must be in [0, 500] pixels");
+      out.radius = static_cast<float>(radius);
       if (v.contains("label")) {
         const std::string l = r.text(v, "label");
         const std::vector<std::pair<std::string, PointLabel>> labels = {
@@ -184,8 +187,12 @@ ReplayAction parseAction(const json& a, const Reader& r, double& clock) {
   } else if (key == "choose_view" || key == "frame" || key == "wait") {
     if (!v.is_number_integer()) r.fail(key + " needs an integer");
     out.kind = key == "choose_view" ? K::ChooseView : key == "frame" ? K::Frame : K::Wait;
-    out.number = v.get<int>();
-    if (out.number < 0) r.fail(key + " must not be negative");
+    const long long n = v.is_number_unsigned() && v.get<unsigned long long>() > 1000000000ull
+                            ? 1000000001ll
+                            : v.get<long long>();
+    if (n < 0) r.fail(key + " must not be negative");
+    if (n > 1000000000ll) r.fail(key + " must be at most 1000000000");
+    out.number = static_cast<int>(n);
   } else if (key == "camera" || key == "save_view" || key == "screenshot" || key == "save_layout") {
     if (!v.is_string() || v.get<std::string>().empty()) r.fail(key + " needs a non-empty string");
     out.kind = key == "camera"       ? K::Camera

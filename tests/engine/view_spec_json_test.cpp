@@ -37,5 +37,22 @@ TEST(ViewSpecJson, BadSpecsAreRefusedWithTheirName) {
   }
 }
 
+TEST(ViewSpecJson, CountsMustBeWholeNumbersThatFit) {
+  // nlohmann would turn -1 into "all" grasps and 1e111 into undefined behaviour (fuzz_replay).
+  for (const char* bad : {R"({"top": -1})", R"({"top": 1e111})", R"({"top": 2.5})",
+                          R"({"per_object": -3})", R"({"grasp": 1e30})"}) {
+    SCOPED_TRACE(bad);
+    try {
+      (void)io::displayStateFromJson(bad, "set.json");
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("must be a whole number"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(io::displayStateFromJson(R"({"top": 20, "per_object": 3.0})", "set.json").top, 20u);
+  EXPECT_EQ(io::displayStateFromJson(R"({"per_object": 3.0})", "set.json").perObject, 3u);
+}
+
 }  // namespace
 }  // namespace graspscope
