@@ -146,11 +146,15 @@ void checkSidecarPath(const std::string& sidecar, const std::vector<std::string>
     throw Error(what + sidecar, "a sidecar path must end in .json (it is written as JSON)");
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(sidecar, ec);
+  const fs::path sidecarPath = ec || canonical.empty() ? fs::absolute(sidecar, ec) : canonical;
   for (const std::string& in : inputs) {
     if (in.empty() || fs::is_directory(in, ec)) continue;
+    std::error_code inEc;
+    fs::path other = fs::weakly_canonical(in, inEc);
+    if (inEc || other.empty()) other = fs::absolute(in, inEc);
     const bool same = fs::exists(sidecar, ec) && fs::exists(in, ec)
                           ? fs::equivalent(sidecar, in, ec)
-                          : fs::weakly_canonical(in, ec) == canonical;
+                          : !other.empty() && other == sidecarPath;
     if (same)
       throw Error(what + sidecar, "is also an input (" + in +
                                       "): annotations are never read from or saved over an input");

@@ -68,8 +68,18 @@ std::string rescueSidecarPath(const std::string& sidecar) {
   gmtime_r(&now, &tm);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
-  const std::string stem = fs::path(sidecar).stem().string();
-  return (dir / "graspscope" / "unsaved" / (stem + "-" + stamp + ".json")).string();
+  // A dataset sidecar is scene_XXXX/<camera>/graspscope_annotations/NNNN.json: name it by all
+  // of that, so rescues of two frames or cameras in one second do not meet.
+  std::string stem;
+  fs::path p = fs::path(sidecar).replace_extension();
+  for (int k = 0; k < 4 && !p.filename().empty(); ++k, p = p.parent_path())
+    stem = p.filename().string() + (stem.empty() ? "" : "_" + stem);
+  const fs::path base = dir / "graspscope" / "unsaved" / (stem + "-" + stamp);
+  fs::path out = base.string() + ".json";
+  std::error_code ec;
+  for (int k = 2; fs::exists(out, ec); ++k)
+    out = base.string() + "-" + std::to_string(k) + ".json";
+  return out.string();
 }
 
 }  // namespace
@@ -136,7 +146,10 @@ void ViewerController::paintAt(const Eigen::Vector2d& pixel) {
   // The stroke shows over whatever colouring is on (the field preview below only shows in the
   // annotation colouring).
   const auto& positions = session_->cloud().positions;
+  if (strokeMask_.size() != positions.size()) strokeMask_.assign(positions.size(), 0);
   for (std::size_t i : points) {
+    if (strokeMask_[i]) continue;  // each point once, however often the brush passes
+    strokeMask_[i] = 1;
     strokeOverlay_.positions.push_back(positions[i]);
     strokeOverlay_.values.push_back(static_cast<float>(model_.brushLabel));
   }
@@ -156,7 +169,10 @@ void ViewerController::paintAt(const Eigen::Vector2d& pixel) {
 
 void ViewerController::paintAlong(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
   const double step = std::max(1.0, 0.5 * static_cast<double>(model_.brushRadius));
-  const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm() / step)));
+  const double length = (to - from).norm();
+  if (!std::isfinite(length)) return;
+  // A move is at most a window across; more steps than that paint nothing new.
+  const int steps = static_cast<int>(std::clamp(std::ceil(length / step), 1.0, 4096.0));
   for (int k = 1; k <= steps; ++k)
     paintAt(from + (to - from) * (static_cast<double>(k) / steps));
 }
@@ -164,6 +180,7 @@ void ViewerController::paintAlong(const Eigen::Vector2d& from, const Eigen::Vect
 void ViewerController::endStroke() {
   if (!strokeOverlay_.positions.empty()) {
     strokeOverlay_ = {};
+    strokeMask_.clear();
     pending_.overlay = true;  // the picture's own overlay again
   }
   if (stroke_.empty()) return;

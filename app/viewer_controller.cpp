@@ -101,6 +101,11 @@ void ViewerController::fitOpeningViewBetweenPanels() {
   composed_.pointSize = -1;  // the automatic point size follows the new zoom
 }
 
+bool ViewerController::isAtOpeningView() const {
+  return openingFitted_ &&
+         openingCamera_.resize(camera_.width, camera_.height).toViewSpec() == view();
+}
+
 void ViewerController::update() {
   playReplay();
   fitOpeningViewBetweenPanels();
@@ -174,10 +179,12 @@ void ViewerController::draw(PictureRenderer& renderer) {
     renderer.renderer().invalidateField(kAnnotationField);
     annotationFieldStale_ = false;
   }
+  const bool overlayUploaded = pending_.overlay;
   uploadPicture(renderer, picture(), options_.gripper, &pending_);
   pending_ = {};
   const bool stroking = !strokeOverlay_.positions.empty();
-  if (stroking && strokeOverlayStale_) renderer.setOverlay(strokeOverlay_, {});
+  // Also after the picture's own overlay went up this frame: the stroke stays on top.
+  if (stroking && (strokeOverlayStale_ || overlayUploaded)) renderer.setOverlay(strokeOverlay_, {});
   strokeOverlayStale_ = false;
   renderer.renderer().setPointStride(pointStride_);
   const Picture& p = picture();
@@ -434,6 +441,8 @@ void ViewerController::key(ViewerKey k) {
       model_.requests.redo = true;
       break;
     case ViewerKey::ToggleBrush:
+      endStroke();  // a stroke in progress is committed, not left half-drawn
+      pressed_.reset();
       model_.tool = model_.tool == ClickTool::Paint ? ClickTool::Inspect : ClickTool::Paint;
       break;
     case ViewerKey::ClearSelection:

@@ -130,6 +130,8 @@ class ViewerController final : public ViewerClient {
   std::string openingCameraName_;  ///< kinect or realsense at opening
   /// Refits the untouched opening sensor view so the scene lies between the panels.
   void fitOpeningViewBetweenPanels();
+  /// The camera is still the (refitted) opening view: nobody moved it.
+  bool isAtOpeningView() const;
   PictureSettings composed_;  ///< the settings the current picture shows
   bool composedOnce_ = false;
   PictureChanges pending_{true, true, true};
@@ -158,6 +160,7 @@ class ViewerController final : public ViewerClient {
   std::vector<std::size_t> stroke_;  ///< points the brush touched since the press
   /// The stroke so far as overlay discs in the label's colour, drawn over every colouring.
   OverlayPoints strokeOverlay_;
+  std::vector<std::uint8_t> strokeMask_;  ///< points already in strokeOverlay_
   ResolvedOverlayStyle strokeStyle_;
   bool strokeOverlayStale_ = false;
   bool annotationFieldStale_ = false;

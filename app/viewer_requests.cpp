@@ -64,7 +64,13 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
   const int count = session_->frameCount();
   if (camera == session_->camera() && (frame < 0 || frame >= count))
     return fail("frame " + std::to_string(frame) + " is outside 0.." + std::to_string(count - 1));
-  flushAnnotationsOrRescue();
+  endStroke();  // a stroke belongs to the frame it was painted on
+  pressed_.reset();
+  const std::string rescuedBefore = rescuedTo_;
+  if (!flushAnnotationsOrRescue())
+    return fail("the annotations of this frame could not be saved anywhere: staying on it");
+  const std::string rescued = rescuedTo_ != rescuedBefore ? rescuedTo_ : "";
+  const bool atOpeningView = isAtOpeningView();
   try {
     session_->loadFrame(frame, camera);
   } catch (const Error& e) {
@@ -76,8 +82,12 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
   model_.hover.reset();
   model_.settings.landscapeAt.reset();
   model_.settings.inspectGrasp.reset();
-  if (sensorView()) {
-    sensorCamera();  // the other camera has other intrinsics
+  if (sensorView() || atOpeningView) {
+    sensorCamera();       // the other camera has other intrinsics
+    if (atOpeningView) {  // and is refitted between the panels like the opening view
+      openingFitted_ = false;
+      openingCameraName_ = session_->camera();
+    }
   }
   try {
     loadAnnotations();
@@ -89,6 +99,8 @@ void ViewerController::switchFrame(int frame, const std::string& camera) {
   // Grasps belong to a frame: say so when this frame shows none although --grasps was given.
   if (!session_->graspsNotice().empty()) model_.status += ": " + session_->graspsNotice();
   if (!session_->annotationWarning().empty()) model_.status += ": " + session_->annotationWarning();
+  if (!rescued.empty())
+    model_.status += "; the previous frame's annotations were saved to " + rescued;
 }
 
 void ViewerController::saveLayout(const std::string& path) {

@@ -142,14 +142,18 @@ void take(const json& section, const char* key, std::optional<T>& out, const std
   if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
     // nlohmann converts 1e111 or -1 to an unsigned count without a word (undefined behaviour
     // for the float, found by fuzz_replay): a count must be a whole number that fits.
-    const bool fits = (v.is_number_unsigned() &&
-                       v.get<unsigned long long>() <=
-                           static_cast<unsigned long long>(std::numeric_limits<T>::max())) ||
-                      (v.is_number_integer() && (std::is_signed_v<T> || v.get<long long>() >= 0)) ||
-                      (v.is_number_float() && std::isfinite(v.get<double>()) &&
-                       v.get<double>() == std::floor(v.get<double>()) &&
-                       v.get<double>() >= double(std::numeric_limits<T>::min()) &&
-                       v.get<double>() <= double(std::numeric_limits<T>::max()) / 2);
+    const bool fits =
+        (v.is_number_unsigned() &&
+         v.get<unsigned long long>() <=
+             static_cast<unsigned long long>(std::numeric_limits<T>::max())) ||
+        (v.is_number_integer() && !v.is_number_unsigned() &&
+         v.get<long long>() >= static_cast<long long>(std::numeric_limits<T>::min()) &&
+         static_cast<unsigned long long>(std::max(0ll, v.get<long long>())) <=
+             static_cast<unsigned long long>(std::numeric_limits<T>::max())) ||
+        (v.is_number_float() && std::isfinite(v.get<double>()) &&
+         v.get<double>() == std::floor(v.get<double>()) &&
+         v.get<double>() >= double(std::numeric_limits<T>::min()) &&
+         v.get<double>() <= double(std::numeric_limits<T>::max()) / 2);
     if (!fits)
       throw Error(source,
                   std::string("view state field '") + key + "' must be a whole number in range");

@@ -9,6 +9,7 @@
 
 #include "io/input.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/image_compare.h"
 #include "tests/support/shared_dataset.h"
 #include "tests/support/test_paths.h"
 
@@ -180,6 +181,35 @@ TEST(WindowLayout, TheOpeningSensorViewFramesTheSceneBetweenThePanels) {
   EXPECT_GE(lo, left - 1.0);
   EXPECT_LE(hi, right + 1.0);
   EXPECT_EQ(intrinsicsOf(view("reset.json")), opening) << "R must restore the opening view";
+}
+
+TEST(WindowLayout, PanelsShowOnFramesThatRedrawTheSceneAsOnCachedOnes) {
+  // A frame that redraws the scene (the first still one after a drag) and a frame at rest (the
+  // cached scene) must show the same panels: the cache copy must not take the panels' target.
+  const std::string root = test::sharedSyntheticDatasetCopy("window_panels_redraw");
+  const fs::path dir = fs::path(root).parent_path();
+  const std::string replay = (dir / "replay.json").string();
+  const std::string redraw = (dir / "redraw.png").string(), rest = (dir / "rest.png").string();
+  // After a drag the first still frame draws every point again (the drag drew a subset).
+  std::ofstream(replay)
+      << R"({"version": 1, "actions": [{"wait": 3},)"
+      << R"( {"drag": {"from": [600, 400], "to": [700, 380], "steps": 4}}, {"screenshot": ")"
+      << redraw << R"("}, {"wait": 3}, {"screenshot": ")" << rest << R"("}, {"quit": true}]})";
+  const auto r =
+      runCli({"view", root, "--width", "1280", "--height", "720", "--replay", replay, "--hidden"},
+             {"xvfb-run", "-a", "-s", "-screen 0 1920x1200x24"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const ImageRgba8 a = test::readPngRgba(redraw), b = test::readPngRgba(rest);
+  ASSERT_EQ(a.width, b.width);
+  // The left panel below its timing line ("N ms/frame" differs): identical in both pictures.
+  std::size_t differ = 0;
+  for (int y = 85; y < 200; ++y)
+    for (int x = 10; x < 300; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = 4 * (std::size_t(y) * std::size_t(a.width) + std::size_t(x)) + c;
+        differ += a.pixels[k] != b.pixels[k] ? 1 : 0;
+      }
+  EXPECT_LT(differ, 200u) << "the redrawn frame's panels differ from the cached frame's";
 }
 
 }  // namespace

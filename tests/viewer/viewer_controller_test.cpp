@@ -354,5 +354,31 @@ TEST_F(ViewerController, EditsThatCannotBeSavedAreRescuedBeforeTheWindowCloses) 
   EXPECT_GT(painted, 0u);
 }
 
+TEST_F(ViewerController, AStrokeEndsWithTheBrushOrTheFrameAndWildDragsStayBounded) {
+  app::ViewerController c(options(freshRoot("stroke_bounds")));
+  c.model().tool = ClickTool::Paint;
+  c.handle(mouse(InputEvent::Kind::Press, {300, 180}));
+  c.handle(mouse(InputEvent::Kind::Move, {1e300, 0}));  // a replay's absurd drag: no hang
+  c.handle(mouse(InputEvent::Kind::Move, {340, 190}));
+  c.handle(keyEvent(ViewerKey::ToggleBrush));  // mid-drag: the stroke is committed at once
+  c.update();
+  ASSERT_NE(c.annotations(), nullptr);
+  EXPECT_EQ(c.annotations()->undoDepth(), 1u);
+  const std::size_t painted = c.model().annotation.paintedPoints;
+  EXPECT_GT(painted, 0u);
+  // The release that follows paints nothing more, and a frame change mid-stroke commits the
+  // stroke on the frame it was painted on.
+  c.handle(mouse(InputEvent::Kind::Release, {340, 190}));
+  c.model().tool = ClickTool::Paint;
+  c.handle(mouse(InputEvent::Kind::Press, {320, 200}));
+  c.handle(keyEvent(ViewerKey::NextFrame));
+  c.update();
+  EXPECT_EQ(c.session().frame(), 1);
+  EXPECT_EQ(c.model().annotation.paintedPoints, 0u) << "frame 1 got frame 0's stroke";
+  c.handle(keyEvent(ViewerKey::PreviousFrame));
+  c.update();
+  EXPECT_GT(c.model().annotation.paintedPoints, painted);
+}
+
 }  // namespace
 }  // namespace graspscope

@@ -51,6 +51,8 @@ struct GripperDraw {
   Eigen::Vector3f flaggedColor{1.f, 0.84f, 0.f};
   /// 0, or how far the grippers that are not inspected fade towards dimColor (0–1).
   float dim = 0.f;
+  /// Pass the depth test at equal depth (GL_LEQUAL): a second draw over the same faces wins.
+  bool overSameDepth = false;
   Eigen::Vector3f dimColor = Eigen::Vector3f::Zero();
 
   Eigen::Vector3f eye = Eigen::Vector3f::Zero();  ///< for the headlight

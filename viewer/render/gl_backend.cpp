@@ -164,9 +164,11 @@ class GlBackend final : public Backend {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
+    if (d.overSameDepth) glDepthFunc(GL_LEQUAL);
     glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(d.templateVertexCount),
                           static_cast<GLsizei>(d.instanceCount));
     glDisable(GL_CULL_FACE);
+    glDepthFunc(GL_LESS);
     glBindVertexArray(0);
     ++counters_.gripperDraws;
     counters_.lastGripperDim = d.dim;
@@ -204,6 +206,8 @@ class GlBackend final : public Backend {
       cacheHeight_ = height_;
     }
     blit(window_ ? 0 : fbo_, cacheFbo_, width_, height_);
+    // The target again: the panels are drawn after this, and into whatever is bound.
+    glBindFramebuffer(GL_FRAMEBUFFER, window_ ? 0 : fbo_);
   }
 
   bool restoreCachedTarget(int width, int height) override {

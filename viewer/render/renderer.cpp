@@ -193,6 +193,7 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
       g.templateVertices = inspectedTemplate_;
       g.instances = inspectedInstance_;
       g.instanceCount = 1;
+      g.overSameDepth = true;  // its inner faces lie where the faded copy drew them
       backend_.drawGrippers(g, viewProjection(view));
     }
   }
