@@ -23,6 +23,9 @@ uniform vec3 u_dim_color;
 
 out vec3 v_world;
 flat out vec3 v_color;
+// 0 at the palm, 1 at the finger tips: a gripper seen end-on (along its approach) would be a
+// flat outline, so the fingers darken towards their tips and the eye reads which way it opens.
+out float v_along;
 
 const float kTableSize = 256.0;
 
@@ -30,6 +33,8 @@ void main() {
   vec3 local = a_base + i_params.x * a_per_width + i_params.y * a_per_depth;
   vec3 world = mat3(i_axis_x, i_axis_y, i_axis_z) * local + i_translation;
   v_world = world;
+  // Only the fingers' tip corners move with depth, so a_per_depth.x is 1 there and 0 elsewhere.
+  v_along = clamp(a_per_depth.x, 0.0, 1.0);
   gl_Position = u_view_proj * vec4(world, 1.0);
   float flags = floor(i_params.w + 0.5);
   bool inspected = flags >= 2.0;
@@ -40,7 +45,6 @@ void main() {
     id -= 256.0 * floor(id / 256.0);
     v_color = texelFetch(u_colormap, ivec2(int(id), 0), 0).rgb;
   } else {
-
     float span = u_range.y - u_range.x;
     float t = span > 0.0 ? clamp((i_params.z - u_range.x) / span, 0.0, 1.0) : 0.5;
     v_color = texture(u_colormap, vec2((t * (kTableSize - 1.0) + 0.5) / kTableSize, 0.5)).rgb;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "engine/color/colormap.h"
+#include "io/grasp_files.h"
 #include "tests/support/image_compare.h"
 #include "tests/viewer/viewer_fixture.h"
 #include "viewer/picture_renderer.h"
@@ -218,6 +219,58 @@ TEST_F(ViewerDraw, ASparseBundleInTheSensorViewGetsDiscsNotDust) {
   app::ViewerController bundle(o);
   bundle.update();
   EXPECT_GE(bundle.picture().points.style.pointSize, 3.f);
+}
+
+TEST_F(ViewerDraw, FingersDarkenTowardsTheirTipsSoAGripperShowsWhichWayItOpens) {
+  // One grasp seen along its height axis: the U lies in the picture. Its palm and the tip of a
+  // finger are faces with the same normal, so without the depth cue they read the same.
+  const std::string root = freshRoot("depth_cue");
+  app::ViewerOptions o = options(root);
+  Grasp g;
+  g.score = 0.5;
+  g.width = 0.08;
+  g.depth = 0.04;
+  {
+    app::ViewerController probe(o);
+    probe.update();
+    g.translation = probe.session()
+                        .cloud()
+                        .positions[test::bestObjectPoint(probe.session().cloud(), "label")]
+                        .cast<double>();
+    // Height axis along the line of sight, approach across the picture.
+    const Eigen::Vector3d sight = (g.translation - probe.view().eye).normalized();
+    const Eigen::Vector3d approach = probe.view().up.cross(sight).normalized();
+    g.rotation.col(0) = approach;
+    g.rotation.col(1) = sight.cross(approach);
+    g.rotation.col(2) = sight;
+  }
+  const std::string file = root + "/one_grasp.npy";
+  io::writeGraspGroup(file, {g});
+  o.session.grasps = file;
+  o.settings.color = "depth";
+  app::ViewerController c(o);
+  PictureRenderer r;
+  c.update();
+  c.draw(r);
+  ASSERT_EQ(c.picture().selection.indices.size(), 1u);
+  const ImageRgba8 image = r.readPixels();
+  const DrawingGripper& s = io::defaultGripperSpec().drawing;
+  // Points on the faces towards the camera (gripper z = -height/2 points at the eye).
+  const auto sample = [&](double x, double y) {
+    const Eigen::Vector3d local(x, y, -s.height / 2);
+    const Eigen::Vector2d p =
+        test::pixelOf(c.view(), (g.rotation * local + g.translation).cast<float>());
+    const std::size_t k = 4 * (std::size_t(std::lround(p.y())) * std::size_t(image.width) +
+                               std::size_t(std::lround(p.x())));
+    return Eigen::Vector3d(image.pixels[k], image.pixels[k + 1], image.pixels[k + 2]);
+  };
+  const Eigen::Vector3d palm = sample(-(s.depthBase + s.fingerWidth / 2), g.width / 4);
+  const Eigen::Vector3d tip = sample(g.depth - 0.003, g.width / 2 + s.fingerWidth / 2);
+  ASSERT_GT(palm.sum(), 0.0);
+  // The same hue, darker: the palm keeps the exact colour, the tips lose up to 45 %.
+  EXPECT_LT((palm / palm.sum() - tip / tip.sum()).norm(), 0.06)
+      << palm.transpose() << " / " << tip.transpose();
+  EXPECT_LT(tip.sum(), 0.75 * palm.sum()) << palm.transpose() << " / " << tip.transpose();
 }
 
 }  // namespace
