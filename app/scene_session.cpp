@@ -221,9 +221,15 @@ void SceneSession::checkGraspsFitTheCloud(const std::string& graspFile) const {
   centres.reserve(grasps_.size());
   for (const Grasp& g : grasps_)
     centres.push_back(g.translation.cast<float>());
-  const KdTree3 tree(input_.cloud.positions);
-  const CloudDistance d = summariseNearestDistances(centres, tree.points(), tree.nearest(centres),
-                                                    kGraspCentreTolerance);
+  CloudDistance d =
+      summariseDistances(distancesWithin(centres, input_.cloud.positions, kGraspCentreTolerance),
+                         kGraspCentreTolerance);
+  if (d.withinTolerance < kGraspCentreWarnFraction) {
+    // The median may lie beyond the radius: measure every centre to say how far off they are.
+    const KdTree3 tree(input_.cloud.positions);
+    d = summariseNearestDistances(centres, tree.points(), tree.nearest(centres),
+                                  kGraspCentreTolerance);
+  }
   char share[32];
   std::snprintf(share, sizeof share, "%.1f %%", 100.0 * d.withinTolerance);
   Log::debug(graspFile + ": " + share + " of the grasp centres within " +

@@ -22,6 +22,17 @@ CloudDistance summariseNearestDistances(const std::vector<Eigen::Vector3f>& quer
                                         const std::vector<Eigen::Vector3f>& cloud,
                                         const std::vector<int>& nearest, double tolerance);
 
+/// Summarises distances from query points to a cloud (+infinity: none measured, or beyond a
+/// radius), counting those closer than `tolerance`.
+CloudDistance summariseDistances(std::vector<double> distances, double tolerance);
+
+/// For each query, the distance to its nearest cloud point when one is closer than `radius`,
+/// else +infinity. One pass over the cloud through a hash of the queries' cells: a few thousand
+/// grasp centres cost one read of a 300k-point frame, where a k-d tree over the frame costs
+/// four times the rest of loading the grasps.
+std::vector<double> distancesWithin(const std::vector<Eigen::Vector3f>& queries,
+                                    const std::vector<Eigen::Vector3f>& cloud, double radius);
+
 /// Points sampled from a cloud coincide with its points up to float rounding; a bundle of
 /// another frame, camera or scene leaves most of its points millimetres to metres away. 1 mm is
 /// a fifth of GSNet's 5 mm voxel, and 1 % of strays lets a few points past a differing mask.
