@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
+#include "engine/core/parallel.h"
 #include "engine/graspness/workspace_mask.h"
 #include "io/graspness_files.h"
 #include "io/graspnet_layout.h"
@@ -75,8 +76,10 @@ io::PredictionBundle predictBundle(const std::string& modelPath,
                                    gsnet::GsnetOutput* raw) {
   if (cloud.empty()) throw Error(modelPath, "GSNet needs at least one input point");
   gsnet::GsnetOutput out;
+  gsnet::InferenceOptions o = options;
+  if (o.threads == 0) o.threads = threadLimit();  // --threads / threads= reach LibTorch too
   try {
-    gsnetPlugin().predict(modelPath, cloud, options, out);
+    gsnetPlugin().predict(modelPath, cloud, o, out);
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {

@@ -13,6 +13,7 @@
 #include "app/version.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "engine/core/parallel.h"
 
 namespace {
 
@@ -51,6 +52,10 @@ std::string unknownVerbMessage(const CLI::App& root, int argc, char** argv) {
   }
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
+    if (word == "--threads") {  // the one global option with a value
+      ++i;
+      continue;
+    }
     if (word.empty() || word[0] == '-') continue;
     std::vector<std::string> verbs;
     for (const CLI::App* sub : root.get_subcommands([](const CLI::App*) { return true; }))
@@ -88,8 +93,15 @@ int main(int argc, char** argv) {
   bool quiet = false, verbose = false;
   root.add_flag("-q,--quiet", quiet, "Only print errors and warnings");
   root.add_flag("-v,--verbose", verbose, "Print debug details");
+  unsigned threads = 0;
+  root.add_option("--threads", threads,
+                  "Threads every stage may use, LibTorch's included (default: the CPUs this "
+                  "process may run on, as taskset sets them); before or after the verb")
+      ->check(CLI::Range(1u, 1024u));
+  root.fallthrough();  // `graspscope eval ... --threads 2` reaches the root option
   root.parse_complete_callback([&] {
     Log::setLevel(quiet ? LogLevel::Quiet : verbose ? LogLevel::Debug : LogLevel::Info);
+    setThreadLimit(threads);
   });
   app::addRenderVerb(root);
   app::addInfoVerb(root);
@@ -104,6 +116,14 @@ int main(int argc, char** argv) {
   app::addTrainVerb(root);
   app::addMergeVerb(root);
 
+  // Verb help lists only the verb's flags; say that the global ones work there too.
+  for (CLI::App* sub : root.get_subcommands([](const CLI::App*) { return true; })) {
+    const std::string footer = sub->get_footer();
+    sub->footer((footer.empty() ? "" : footer + "\n") +
+                "Global options, before or after the verb: -q (errors and warnings only), -v "
+                "(debug details), --threads N (threads for every stage; default: the CPUs this "
+                "process may run on).\n");
+  }
   if (const std::string unknown = unknownVerbMessage(root, argc, argv); !unknown.empty()) {
     std::fprintf(stderr, "graspscope: error: %s\n", unknown.c_str());
     return 1;
@@ -116,7 +136,10 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return root.exit(e);  // --help, --help-all, --version
     std::string verb;
     for (int i = 1; i < argc && verb.empty(); ++i)
-      if (argv[i][0] != '-') verb = argv[i];
+      if (std::strcmp(argv[i], "--threads") == 0)
+        ++i;  // its value is no verb
+      else if (argv[i][0] != '-')
+        verb = argv[i];
     std::fprintf(stderr, "graspscope: error: %s\nRun 'graspscope%s%s --help' for the options.\n",
                  e.what(), verb.empty() ? "" : " ", verb.c_str());
     return 1;

@@ -13,6 +13,7 @@
 #include "app/train_curves.h"
 #include "app/verbs.h"
 #include "engine/core/error.h"
+#include "engine/core/parallel.h"
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
 #include "io/atomic_file.h"
@@ -75,7 +76,7 @@ void runEvaluate(const TrainOptions& o, io::GsnetTrainingData& data,
   gsnet::LossReport mean;
   double viewRank = 0;
   try {
-    gsnetPlugin().evaluate(model, source, data.size(), mean, viewRank);
+    gsnetPlugin().evaluate(model, source, data.size(), mean, viewRank, threadLimit());
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {
@@ -121,7 +122,8 @@ std::vector<double> validate(const TrainOptions& o, io::GsnetTrainingData& data,
   };
   gsnet::LossReport m;
   double viewRank = 0;
-  gsnetPlugin().evaluate((fs::path(o.out) / "model.pt").string(), source, data.size(), m, viewRank);
+  gsnetPlugin().evaluate((fs::path(o.out) / "model.pt").string(), source, data.size(), m, viewRank,
+                         threadLimit());
   return {double(epoch),        step,        m.total, m.objectness,
           m.graspness,          m.view,      m.score, m.width,
           m.objectnessAccuracy, m.rankError, viewRank};
@@ -243,6 +245,7 @@ void runTrain(const TrainOptions& o) {
             std::to_string(scenes.size()) + " scene(s), " + std::to_string(stepsPerEpoch) +
             " steps per epoch, width " + o.width);
   try {
+    q.threads = threadLimit();
     gsnetPlugin().train(q, source, cb);
   } catch (const Error&) {
     throw;

@@ -1,6 +1,7 @@
 # engine: algorithms and state on Eigen and std containers. No GL, ImGui, PCL or file formats.
 add_library(graspscope_engine STATIC
   core/log.cpp
+  core/parallel.cpp
   core/progress.cpp
   core/reference_sort.cpp
   core/shard.cpp

@@ -14,11 +14,14 @@ pybind11_add_module(_graspscope
 )
 target_include_directories(_graspscope PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_graspscope PRIVATE graspscope_cli)
+target_compile_definitions(_graspscope PRIVATE GRASPSCOPE_VERSION="${PROJECT_VERSION}")
 graspscope_warnings(_graspscope)
 set(GRASPSCOPE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/graspscope)
 set_target_properties(_graspscope PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GRASPSCOPE_PYTHON_DIR})
 # The pure-Python half is copied at configure time (and again whenever it changes).
-configure_file(graspscope/__init__.py ${GRASPSCOPE_PYTHON_DIR}/__init__.py COPYONLY)
+foreach(file __init__.py __init__.pyi py.typed)
+  configure_file(graspscope/${file} ${GRASPSCOPE_PYTHON_DIR}/${file} COPYONLY)
+endforeach()
 # detect() dlopens the GSNet plugin and cloud readers; build them with the module.
 foreach(plugin graspscope_gsnet_net graspscope_ply graspscope_pcd)
   if(TARGET ${plugin})

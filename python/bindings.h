@@ -24,6 +24,9 @@ struct Frame {
   /// these, so a dataset frame keeps its ground truth. Empty input.input: built from arrays.
   app::InputFlags flags;
   bool reloadable = false;  ///< false when arrays were attached, so only `input` holds it all
+  std::vector<std::string> arrayFields;  ///< fields given as arrays (pickled with the frame)
+  bool fromArrays = false;               ///< built by cloud(), not loaded from a path
+  bool graspness = false;                ///< load_frame(graspness=True)
 };
 
 /// An array that owns `values` (freed with the array, through a capsule): no copy is made.

@@ -54,6 +54,7 @@ std::shared_ptr<Frame> loadFrame(const std::string& path, int scene, int frame,
   const auto arrays = splitFields(fields, f->flags);
   io::InputOptions o = f->flags.options();
   o.groundTruthGraspness = graspness && io::GraspNetLayout::looksLikeDataset(path);
+  f->graspness = graspness;
   io::LoadedInput in;
   {
     py::gil_scoped_release release;
@@ -61,6 +62,8 @@ std::shared_ptr<Frame> loadFrame(const std::string& path, int scene, int frame,
   }
   attachArrayFields(in.cloud, arrays);
   f->reloadable = arrays.empty();
+  for (const auto& a : arrays)
+    f->arrayFields.push_back(a.first);
   f->input = std::make_shared<const io::LoadedInput>(std::move(in));
   return f;
 }
@@ -85,6 +88,9 @@ std::shared_ptr<Frame> cloudFrame(const py::handle& points, const py::object& co
   attachArrayFields(in.cloud, arrays);
   auto f = std::make_shared<Frame>();
   f->flags = flags;
+  f->fromArrays = true;
+  for (const auto& a : arrays)
+    f->arrayFields.push_back(a.first);
   f->input = std::make_shared<const io::LoadedInput>(std::move(in));
   return f;
 }
@@ -186,6 +192,25 @@ void bindFrames(py::module_& m) {
             return a;
           },
           "The INPUT and flags that load this frame again (None for arrays)")
+      .def_property_readonly(
+          "_state",
+          [](const Frame& f) {
+            // What pickling needs to build the frame again (see graspscope/__init__.py).
+            const app::InputFlags& i = f.flags;
+            py::dict files;
+            for (const std::string& field : i.fields) {
+              const auto eq = field.find('=');
+              files[py::str(field.substr(0, eq))] = field.substr(eq + 1);
+            }
+            return py::dict(py::arg("path") = i.input, py::arg("from_arrays") = f.fromArrays,
+                            py::arg("scene") = i.scene, py::arg("frame") = i.frame,
+                            py::arg("camera") = i.camera, py::arg("label") = i.label,
+                            py::arg("no_mask") = i.noMask, py::arg("drop_nan") = i.dropNan,
+                            py::arg("field_files") = files,
+                            py::arg("array_fields") = f.arrayFields,
+                            py::arg("graspness") = f.graspness);
+          },
+          "How the frame was made (for pickling)")
       .def("__len__", [](const Frame& f) { return f.input->cloud.size(); })
       .def("__repr__", [](const Frame& f) {
         return "<graspscope.Frame " + f.input->source + ": " +

@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/log.h"
+#include "engine/core/parallel.h"
 #include "python/bindings.h"
 
 namespace py = pybind11;
@@ -47,6 +48,12 @@ PYBIND11_MODULE(_graspscope, m) {
       },
       py::arg("level"),
       "quiet (warnings only, the default), info (what the CLI prints) or debug (stage timings).");
+
+  m.attr("__version__") = GRASPSCOPE_VERSION;
+  m.def(
+      "_set_thread_limit", [](unsigned n) { return setThreadLimit(n); }, py::arg("threads"),
+      "Caps graspscope's threads (0: the CPUs of the affinity mask); returns the previous cap.");
+  m.def("_available_cpus", &availableCpus, "The CPUs this process may run on.");
 
   python::bindFrames(m);
   python::bindRender(m);

@@ -47,6 +47,21 @@ void bindRender(py::module_& m) {
         py::arg("grasps") = py::none(),
         "render() with the flags of `graspscope render` already spelt out (see render).");
   m.def(
+      "_render_keywords",
+      [] {
+        app::RenderOptions o;
+        CLI::App verb{"render", "render"};
+        app::addRenderOptions(verb, o);
+        std::vector<std::string> names;
+        for (const CLI::Option* opt : verb.get_options())
+          for (std::string n : opt->get_lnames()) {
+            std::replace(n.begin(), n.end(), '-', '_');
+            names.push_back(n);
+          }
+        return names;
+      },
+      "render()'s keywords: the long flags of `graspscope render`, - as _.");
+  m.def(
       "_render_help",
       [] {
         app::RenderOptions o;

@@ -8,10 +8,34 @@
 
 namespace graspscope {
 
-/// Number of worker threads graspscope uses: the hardware threads (at least 1).
-inline unsigned workerCount() {
-  return std::max(1u, std::thread::hardware_concurrency());
-}
+/// The CPUs this process may run on (its affinity mask, as `taskset` sets it; at least 1).
+unsigned availableCpus();
+
+/// Threads graspscope uses from now on: n > 0 caps them (`--threads`, `threads=`), 0 goes
+/// back to availableCpus(). Returns the previous setting, so a caller can restore it.
+unsigned setThreadLimit(unsigned n);
+
+/// The limit set by setThreadLimit (0: none).
+unsigned threadLimit();
+
+/// Number of worker threads graspscope uses: the thread limit if one is set, else the CPUs
+/// of the affinity mask (a job under `taskset -c 0` gets one thread, not the machine's count).
+unsigned workerCount();
+
+/// Sets a thread limit for one call and puts the previous one back (Python's `threads=`).
+class ThreadLimitScope {
+ public:
+  explicit ThreadLimitScope(unsigned n) : previous_(n ? setThreadLimit(n) : kKeep) {}
+  ~ThreadLimitScope() {
+    if (previous_ != kKeep) setThreadLimit(previous_);
+  }
+  ThreadLimitScope(const ThreadLimitScope&) = delete;
+  ThreadLimitScope& operator=(const ThreadLimitScope&) = delete;
+
+ private:
+  static constexpr unsigned kKeep = ~0u;
+  unsigned previous_;
+};
 
 /// Calls body(begin, end) on contiguous chunks of [0, n) from up to workerCount() threads.
 /// Chunks are fixed by n and the thread count, so results written per index are

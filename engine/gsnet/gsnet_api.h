@@ -41,6 +41,10 @@ struct InferenceOptions {
   /// The cloud already is the network's input (e.g. a reference's sampled points): feed every
   /// point in its order, no sampling (`points` and `seed` are ignored).
   bool asSampled = false;
+  /// LibTorch's threads for this call (0: GRASPSCOPE_TORCH_THREADS, else 2). The caller's own
+  /// thread counts (torch's, OpenBLAS's) are put back afterwards; in a child forked after the
+  /// plugin ran, one thread is used (GNU OpenMP's pool does not survive fork()).
+  unsigned threads = 0;
 };
 
 /// One object of a training sample, in the form training_labels.h consumes.
@@ -83,6 +87,7 @@ struct TrainRequest {
   /// When not resuming: start from this weight file's weights (either format, same widths)
   /// with a fresh optimiser, instead of a random initialisation. Empty: random.
   std::string initWeights;
+  unsigned threads = 0;  ///< LibTorch's threads (0: as InferenceOptions::threads says)
 };
 
 struct TrainCallbacks {
@@ -106,7 +111,7 @@ struct ModelInfo {
 /// The plugin's entry points. Errors are thrown as std::runtime_error whose what() names the
 /// file and the problem (graspscope::Error's type does not cross the dlopen boundary).
 struct GsnetPluginApi {
-  int abiVersion = 4;
+  int abiVersion = 5;
   void (*predict)(const std::string& modelPath, const std::vector<Eigen::Vector3f>& cloud,
                   const InferenceOptions& options, GsnetOutput& out);
   void (*train)(const TrainRequest& request, const SampleSource& samples,
@@ -114,7 +119,7 @@ struct GsnetPluginApi {
   /// Losses of a model on samples without training (held-out evaluation), plus the paper's
   /// view ranking error in viewRankError.
   void (*evaluate)(const std::string& modelPath, const SampleSource& samples, std::size_t count,
-                   LossReport& mean, double& viewRankError);
+                   LossReport& mean, double& viewRankError, unsigned threads);
   ModelInfo (*describe)(const std::string& modelPath);
 };
 

@@ -1,18 +1,18 @@
 """graspscope: see what grasp labels and models say about a scene (GraspNet-1Billion, GSNet).
 
 The functions of the graspscope CLI over numpy arrays, in-process. They run the CLI's own C++
-code (same composer, renderer, checks and error messages) and release the GIL while they work.
+code (same composer, renderer, checks and numbers) and release the GIL while they work.
 
 Inputs
     load_frame(path, ...)      a frame folder, dataset frame, .ply/.pcd/.npy cloud -> Frame
     cloud(points, ...)         a Frame from (N, 3) arrays (colours, fields)
     Frame                      .points .colors .fields .intrinsics .image_size .pixel_index
 Pictures
-    render(input, output=None, **flags) -> (H, W, 3) uint8; every `graspscope render` flag
+    render(input, output=None, **keywords) -> (H, W, 3) uint8; every `graspscope render` flag
     read_png(path), write_png(path, image)
 Grasps (GraspNet GraspGroup rows: (N, 17) [score, width, height, depth, R (9), t (3), obj])
-    nms(grasps)                graspnetAPI's NMS
-    collide(input, grasps)     model-free collision check with the per-part report
+    nms(grasps, translation=, rotation_deg=)   graspnetAPI's NMS
+    collide(input, grasps)                     model-free collision check, per-part report
     labels_to_grasps(dataset, scene, frame, camera)
 Ground truth and evaluation
     graspness(dataset, scene, frame, camera)      point graspness, (N, 1) float64
@@ -21,29 +21,204 @@ GSNet
     detect(input, model='default')                end_points dict (LibTorch plugin loaded on
                                                   first use)
 
-Errors are graspscope.Error (a RuntimeError) with the message the CLI prints after
-"graspscope: error: ". set_log_level('info') shows what the CLI would print.
+Units: metres for lengths and positions, degrees for angles (rotation_deg), scores as in
+graspnetAPI. Paths may be str or pathlib.Path. Errors are graspscope.Error (a RuntimeError)
+with the message the CLI prints after "graspscope: error: ", naming keywords where the CLI
+names flags. set_log_level('info') shows what the CLI would print.
+
+Threads: every heavy function takes threads= (default None: the CPUs this process may run on,
+as `taskset` or a container sets them; LibTorch included). GRASPSCOPE_TORCH_THREADS sets
+LibTorch's threads when threads= is not given. detect() puts torch's and OpenBLAS's own
+thread counts back when it returns, and runs on one thread in a child forked after it ran
+(multiprocessing with fork, DataLoader workers): GNU OpenMP's pool does not survive fork().
 """
 
+import copyreg as _copyreg
+import difflib as _difflib
+import json as _json
 import os as _os
+import re as _re
 import tempfile as _tempfile
 
 import numpy as _np
 
-from ._graspscope import (Error, Frame, cloud, collide, detect, graspness,  # noqa: F401
-                          labels_to_grasps, load_frame, nms, read_png, set_log_level,
-                          write_png)
-from . import _graspscope
+from . import _graspscope as _c
+from ._graspscope import Error, Frame
 
 Error.__module__ = __name__  # tracebacks say graspscope.Error
 
+__version__ = _c.__version__
+
 __all__ = ["Error", "Frame", "load_frame", "cloud", "render", "read_png", "write_png", "nms",
            "collide", "labels_to_grasps", "graspness", "evaluate", "detect", "set_log_level",
-           "render_flags"]
+           "render_flags", "__version__"]
+
+_FLAG = _re.compile(r"--([a-z][a-z0-9]*(?:-[a-z0-9]+)*)")
+
+
+def _keyword_message(message, keywords):
+    """The CLI's message with each flag that is one of `keywords` written as `name=`."""
+    def name(m):
+        k = m.group(1).replace("-", "_")
+        return k + "=" if k in keywords else m.group(0)
+    return _FLAG.sub(name, message)
+
+
+class _Call:
+    """One call into the C++ core: thread cap for its duration, messages in keywords."""
+
+    def __init__(self, threads, keywords):
+        if threads is not None and (not isinstance(threads, int) or isinstance(threads, bool)
+                                    or threads < 1):
+            raise Error("threads= must be a whole number >= 1 (or None: every CPU this process "
+                        "may use), not %r" % (threads,))
+        self.threads, self.keywords, self.previous = threads, keywords, None
+
+    def __enter__(self):
+        if self.threads is not None:
+            self.previous = _c._set_thread_limit(self.threads)
+        return self
+
+    def __exit__(self, kind, error, trace):
+        if self.threads is not None:
+            _c._set_thread_limit(self.previous)
+        if isinstance(error, Error):
+            text = _keyword_message(str(error), self.keywords)
+            if text != str(error):
+                raise Error(text).with_traceback(trace) from None
+        return False
+
+
+def _path(value, keyword):
+    """A str or os.PathLike as a str; anything else is refused naming the keyword."""
+    if isinstance(value, (str, _os.PathLike)):
+        return _os.fspath(value)
+    raise Error("%s= must be a path (str or pathlib.Path), not %s" % (keyword,
+                                                                    type(value).__name__))
+
+
+def _optional_path(value, keyword):
+    return "" if value is None else _path(value, keyword)
+
+
+def _as_input(value):
+    """A path-like input as str; Frames and arrays as they are."""
+    return _os.fspath(value) if isinstance(value, _os.PathLike) else value
+
+
+def _unit_uint8(array, what):
+    """uint8 as is; floats in [0, 1] (Open3D's colours, matplotlib images) scaled to 0..255;
+    other numbers refused, never wrapped or truncated to black."""
+    a = _np.asarray(array)
+    if a.dtype == _np.uint8:
+        return a
+    if a.dtype.kind == "f":
+        if a.size and not _np.all(_np.isfinite(a)):
+            raise Error("%s: float values must be finite" % what)
+        if a.size and (a.min() < 0 or a.max() > 1):
+            raise Error("%s: float values must lie in [0, 1] (found %g to %g); pass uint8 for "
+                        "0..255" % (what, float(a.min()), float(a.max())))
+        return _np.rint(a * 255.0).astype(_np.uint8)
+    if a.dtype.kind in "iub":
+        if a.size and (a.min() < 0 or a.max() > 255):
+            raise Error("%s: integer values must lie in 0..255 (found %d to %d)"
+                        % (what, int(a.min()), int(a.max())))
+        return a.astype(_np.uint8)
+    raise Error("%s must be numbers (uint8, or floats in [0, 1]), not %s" % (what, a.dtype))
+
+
+def _field_dict(fields):
+    return {str(k): (_os.fspath(v) if isinstance(v, _os.PathLike) else v)
+            for k, v in dict(fields or {}).items()}
+
+
+def set_log_level(level):
+    """'quiet' (warnings only, the default), 'info' (what the CLI prints) or 'debug' (stage
+    timings)."""
+    _c.set_log_level(level)
+
+
+def load_frame(path, *, scene=0, frame=0, camera="kinect", label=None, no_mask=False,
+               drop_nan=False, fields=None, graspness=False):
+    """Loads an INPUT as `graspscope render` does and returns a Frame.
+
+    path       a frame folder (color.png, depth.png, meta.mat[, workspace_mask.png]), a dataset
+               root in the GraspNet layout (scene, frame, camera pick the frame), a .ply/.pcd/
+               .npy cloud or 'builtin:tabletop'.
+    label      a label image for a frame folder; no_mask: ignore workspace_mask.png.
+    drop_nan   drop NaN/inf points of a cloud file instead of refusing the file.
+    fields     {name: FILE.npy or (N,) array} extra per-point fields.
+    graspness  a dataset frame's GraspNet-masked cloud with its ground-truth field 'graspness'.
+    Positions are metres in the camera frame for RGB-D frames.
+    """
+    with _Call(None, {"scene", "frame", "camera", "label", "no_mask", "drop_nan", "field"}):
+        return _c.load_frame(_path(path, "path"), scene, frame, camera,
+                             _optional_path(label, "label"), no_mask, drop_nan,
+                             _field_dict(fields), graspness)
+
+
+def cloud(points, colors=None, *, fields=None, drop_nan=False, name="points"):
+    """A Frame from arrays, checked like a .npy cloud file.
+
+    points  (N, 3) float32/float64, metres.
+    colors  (N, 3) uint8, or floats in [0, 1] (np.asarray(pcd.colors) from Open3D).
+    fields  {name: (N,) array}; the field 'height' (metres above the fitted table plane) is
+            added. drop_nan drops NaN/inf points instead of refusing them.
+    """
+    if colors is not None:
+        colors = _unit_uint8(colors, name + ": colors")
+    return _c.cloud(points, colors, _field_dict(fields), drop_nan, name)
+
+
+def _frame_state(frame):
+    """Pickling: how to build the frame again (a DataLoader worker can return a Frame)."""
+    s = frame._state
+    arrays = {k: _np.array(frame.fields[k]) for k in s["array_fields"]}
+    if s["from_arrays"]:
+        colors = None if frame.colors is None else _np.array(frame.colors)
+        return _rebuild_cloud, (_np.array(frame.points), colors, arrays, s["path"])
+    fields = dict(s["field_files"], **arrays)
+    kwargs = dict(scene=s["scene"], frame=s["frame"], camera=s["camera"],
+                  label=s["label"] or None, no_mask=s["no_mask"], drop_nan=s["drop_nan"],
+                  fields=fields, graspness=s["graspness"])
+    return _rebuild_frame, (s["path"], kwargs)
+
+
+def _rebuild_cloud(points, colors, fields, name):
+    return cloud(points, colors, fields=fields, name=name)
+
+
+def _rebuild_frame(path, kwargs):
+    return load_frame(path, **kwargs)
+
+
+_copyreg.pickle(Frame, _frame_state)
+
+
+def read_png(path):
+    """Decodes a PNG to an (H, W, C) uint8 (or uint16) array, as stored."""
+    return _c.read_png(_path(path, "path"))
+
+
+def write_png(path, image):
+    """Writes an (H, W, 3|4) image as an RGB PNG, atomically (libpng level 1, as render).
+    image: uint8, or floats in [0, 1] (scaled to 0..255); other ranges are refused."""
+    return _c.write_png(_path(path, "path"), _unit_uint8(image, _os.fspath(path)))
+
+
+def render_flags():
+    """The flags of `graspscope render`: render()'s keywords are these, '-' written '_'."""
+    return _c._render_help()
+
+
+def _render_keywords():
+    return set(_c._render_keywords())
 
 
 def _flag_value(name, value):
     """One keyword's value as the CLI spells it."""
+    if isinstance(value, _os.PathLike):
+        return _os.fspath(value)
     if isinstance(value, (tuple, list, _np.ndarray)):
         sep = ":" if name in ("range", "grasp_range") else ","
         return sep.join(repr(float(v)) if name in ("range", "grasp_range") else str(v)
@@ -51,17 +226,16 @@ def _flag_value(name, value):
     return str(value)
 
 
-def render_flags():
-    """The flags of `graspscope render`: render()'s keywords are these, '-' written '_'."""
-    return _graspscope._render_help()
+_PATH_KEYWORDS = {"verdicts", "landscape_json", "landscape_closeup", "gripper", "model",
+                  "label", "save_view", "annotations"}
 
 
 def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=None,
-           legend=True, **flags):
+           legend=True, threads=None, **keywords):
     """Renders an input like `graspscope render` and returns the picture.
 
     input   a path (frame folder, dataset root with scene=/frame=/camera=, cloud file,
-            'builtin:tabletop', a bundle .npz), a Frame, or an (N, 3) points array.
+            'builtin:tabletop', a bundle .npz), a Frame, or an (N, 3) points array (metres).
     output  also write this PNG (the CLI's exact bytes); None: only return the array.
     grasps  (N, 17) GraspGroup array or a .npy path / dump folder; drawn as the top 50 after
             grasp NMS by default (nms=False: without it; with verdicts= NMS is off unless
@@ -71,28 +245,43 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
             GSNet's end_points names as numpy arrays, e.g. dumped from graspness_implementation).
     fields  {name: FILE.npy or (N,) array} extra per-point fields (arrays need an array input
             or a Frame, which then is drawn as loaded).
-    legend  False: no colour legend (--no-legend).
-    **flags every other flag of `graspscope render` (see render_flags()): color='graspness',
-            colormap='turbo', range=(0, 1), width=, height=, azimuth=, elevation=, zoom=,
-            point_size=, background=(255, 255, 255) or 'white', hide_background=True, model=,
-            scene=, frame=, camera=, verdicts=, landscape=, ... True adds a bare flag.
+    legend  False: no colour legend.
+    threads see the module's help.
+    **keywords every other flag of `graspscope render` (see render_flags()): color='graspness',
+            colormap='turbo', range=(0, 1), width=, height= (pixels), azimuth=, elevation=
+            (degrees), zoom=, point_size= (pixels), background=(255, 255, 255) or 'white',
+            hide_background=True, model=, scene=, frame=, camera=, verdicts= (a path),
+            landscape=, ... True adds a bare flag.
 
     Returns an (H, W, 3) uint8 view of the picture (no copy; np.ascontiguousarray for libraries
     that need packed rows). Its pixels are those of the CLI's PNG for the same flags.
-    Raises graspscope.Error with the CLI's message (unknown keywords included).
+    Raises graspscope.Error naming the keyword (unknown keywords included).
     """
-    with _tempfile.TemporaryDirectory(prefix="graspscope_render_") as tmp:
-        frame, args = _input_args(input, flags, fields)
+    known = _render_keywords()
+    for k in keywords:
+        if k not in known:
+            close = _difflib.get_close_matches(k, sorted(known), n=1)
+            raise Error("render: no keyword '%s'%s (render_flags() lists them)"
+                        % (k, " (did you mean %s=?)" % close[0] if close else ""))
+    for k in _PATH_KEYWORDS & set(keywords):
+        if keywords[k] is not None and not isinstance(keywords[k], (str, _os.PathLike)):
+            raise Error("render: %s= takes a path, not %s%s" % (
+                k, type(keywords[k]).__name__,
+                " (write the array with numpy.save, as `graspscope eval` writes verdicts)"
+                if isinstance(keywords[k], _np.ndarray) else ""))
+    names = known | {"grasps", "view", "bundle", "fields", "field", "legend", "no_legend",
+                     "output", "no_nms"}
+    with _Call(threads, names), _tempfile.TemporaryDirectory(prefix="graspscope_render_") as tmp:
+        frame, args = _input_args(_as_input(input), keywords, fields)
         if output is not None:
-            args += ["-o", _os.fspath(output)]
+            args += ["-o", _path(output, "output")]
         if view is not None:
             if isinstance(view, dict):
-                import json
                 path = _os.path.join(tmp, "view.json")
                 with open(path, "w") as f:
-                    json.dump(view, f)
+                    _json.dump(view, f)
                 view = path
-            args += ["--view", _os.fspath(view)]
+            args += ["--view", _path(view, "view")]
         if bundle is not None:
             args += ["--bundle", _bundle_path(bundle, tmp)]
         if not legend:
@@ -103,7 +292,7 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
                 args += ["--grasps", _os.fspath(grasps)]
             else:
                 memory_grasps = grasps
-        for name, value in flags.items():
+        for name, value in keywords.items():
             if value is False and name == "nms":  # NMS is on by default, as in the CLI
                 args.append("--no-nms")
                 continue
@@ -111,21 +300,21 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
                 continue
             flag = "--" + name.replace("_", "-")
             args += [flag] if value is True else [flag, _flag_value(name, value)]
-        image, _size = _graspscope._render(args, frame, memory_grasps)
+        image, _size = _c._render(args, frame, memory_grasps)
         return image
 
 
-def _input_args(input, flags, fields):
+def _input_args(input, keywords, fields):
     """(the Frame to hand over in memory or None, the INPUT and its input flags)."""
-    fields = dict(fields or {})
-    arrays = {k: v for k, v in fields.items() if not isinstance(v, (str, _os.PathLike))}
-    files = [a for k, v in fields.items() if k not in arrays
-             for a in ("--field", k + "=" + _os.fspath(v))]
-    if isinstance(input, (str, _os.PathLike)) and not arrays:
-        return None, [_os.fspath(input)] + files
-    if isinstance(input, (str, _os.PathLike)):
-        keep = {k: flags.pop(k) for k in ("scene", "frame", "camera", "label") if k in flags}
-        input = load_frame(_os.fspath(input), fields=arrays, **keep)
+    fields = _field_dict(fields)
+    arrays = {k: v for k, v in fields.items() if not isinstance(v, str)}
+    files = [a for k, v in fields.items() if k not in arrays for a in ("--field", k + "=" + v)]
+    if isinstance(input, str) and not arrays:
+        return None, [input] + files
+    if isinstance(input, str):
+        keep = {k: keywords.pop(k) for k in ("scene", "frame", "camera", "label")
+                if k in keywords}
+        input = load_frame(input, fields=arrays, **keep)
     elif not isinstance(input, Frame):
         input = cloud(input, fields=arrays)
     elif arrays:
@@ -144,41 +333,110 @@ _BUNDLE_KEYS = ("point_clouds", "objectness_score", "graspness_score", "xyz_gras
 def _bundle_path(bundle, tmp):
     if isinstance(bundle, (str, _os.PathLike)):
         return _os.fspath(bundle)
+    if not isinstance(bundle, dict):
+        raise Error("render: bundle= takes a bundle .npz path or a dict of end_points arrays, "
+                    "not %s" % type(bundle).__name__)
     path = _os.path.join(tmp, "bundle.npz")
-    _np.savez(path, **{k: _np.asarray(v) for k, v in bundle.items() if k in _BUNDLE_KEYS})
+    # Empty seed arrays (no graspable point) are left out, as `detect -o` leaves them.
+    _np.savez(path, **{k: _np.asarray(v) for k, v in bundle.items()
+                       if k in _BUNDLE_KEYS and _np.asarray(v).size})
     return path
 
 
-def _selection(value):
+def nms(grasps, *, translation=0.03, rotation_deg=30.0, threads=None):
+    """Grasp NMS with graspnetAPI's semantics (`graspscope nms`).
+
+    grasps        (N, 17) float32/float64 (gg.grasp_group_array).
+    translation   metres; rotation_deg: DEGREES (graspnetAPI's GraspGroup.nms takes radians:
+                  nms(g, rotation_deg=np.degrees(r))). Keyword-only, so a radian value cannot
+                  slip in by position. A grasp is dropped when a better one is closer than
+                  both.
+    Returns the kept rows, (M, 17) float64, score descending: the rows `graspscope nms` writes.
+    """
+    with _Call(threads, {"translation", "rotation_deg"}):
+        return _c.nms(grasps, translation, rotation_deg)
+
+
+def collide(input, grasps, *, voxel=0.01, approach=0.05, threshold=0.01, empty_threshold=0.01,
+            gripper=None, scene=0, frame=0, camera="kinect", threads=None):
+    """The model-free collision check of graspnet-baseline (`graspscope collide`).
+
+    input      a Frame, an (N, 3) points array (metres) or an INPUT path (scene/frame/camera
+               for a dataset root); grasps (N, 17).
+    voxel, approach, threshold, empty_threshold: metres, as the CLI's flags.
+    gripper    a gripper JSON (assets/grippers/graspnet.json's layout); None: the default.
+    Returns {'collides': bool (N,), 'empty': bool (N,), 'iou': (N,), 'inner_points': (N,),
+    'part_points': {part: (N,)}, 'worst_part': [str], 'parameters'}: the mask and the per-part
+    report of `collide -o MASK.npy --report R.json`.
+    """
+    with _Call(threads, {"voxel", "approach", "threshold", "empty_threshold", "gripper",
+                         "scene", "frame", "camera"}):
+        return _c.collide(_as_input(input), grasps, voxel, approach, threshold,
+                          empty_threshold, _optional_path(gripper, "gripper"), scene, frame,
+                          camera)
+
+
+def labels_to_grasps(dataset, scene=0, frame=0, camera="kinect", *, friction=0.4,
+                     threads=None):
+    """Ground-truth grasps of a dataset frame as graspnetAPI's loadGrasp gives them
+    (`graspscope labels-to-grasps`): 0 < mu <= friction, no scene collision, score 1.1 - mu.
+    Returns (N, 17) float64 (metres, camera frame)."""
+    with _Call(threads, {"scene", "frame", "camera", "friction"}):
+        return _c.labels_to_grasps(_path(dataset, "dataset"), scene, frame, camera, friction)
+
+
+def graspness(dataset, scene=0, frame=0, camera="kinect", *, friction=0.8, measure="feasible",
+              object_level=False, threads=None):
+    """Ground-truth point graspness of one dataset frame (`graspscope graspness`): (N, 1)
+    float64, one value per point of GraspNet's masked cloud (the points of
+    load_frame(dataset, scene=, frame=, camera=, graspness=True)), min-max normalised. The
+    values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is written."""
+    with _Call(threads, {"scene", "frame", "camera", "friction", "measure", "object_level"}):
+        return _c.graspness(_path(dataset, "dataset"), scene, frame, camera, friction, measure,
+                            object_level)
+
+
+def _selection(value, keyword):
     if value is None:
         return ""
+    if isinstance(value, bool):
+        raise Error("evaluate: %s= takes ids, not %r" % (keyword, value))
     if isinstance(value, int):
         return str(value)
     if isinstance(value, (tuple, list, range)):
         values = list(value)
+        if not values:
+            raise Error("evaluate: %s= is empty" % keyword)
         return "%d:%d" % (min(values), max(values) + 1)
     return str(value)
 
 
 def evaluate(dataset, dump, *, camera="kinect", scenes=None, frames=None, scene=None, top=50,
-             max_width=0.1, missing_as_empty=False, output=None, verdicts=True):
+             max_width=0.1, missing_as_empty=False, output=None, verdicts=True, threads=None):
     """GraspNet-1Billion AP of predictions (`graspscope eval`), with a verdict per grasp.
 
     dump     a dump folder (DUMP/scene_XXXX/<camera>/NNNN.npy), or a dict of GraspGroup arrays
              {frame: grasps} (with scene=) or {(scene, frame): grasps}.
     scenes   one id, (first, last) ids, 'A:B' (B excluded) or None (all; for a dict, its own).
     frames   the same for frames (None: all; for a dict, the span of its frames).
-    top, max_width, missing_as_empty: as the CLI's --top, --max-width, --missing-as-empty.
+    top, max_width (metres), missing_as_empty: as the CLI's --top, --max-width,
+             --missing-as-empty.
     output   also write the CLI's files: NAME.json, NAME_accuracy.npy and (verdicts=True)
              NAME_verdicts/.
 
     Returns the results JSON the CLI writes, as a dict (AP values in %: 'overall', 'splits',
-    'scenes' with per-frame tables), plus 'accuracy' (graspnetAPI's res array, (scenes, frames,
-    K, 6)) and 'verdicts' {(scene, frame): (N, len(verdict_columns)) float64, one row per dump
-    row}.
+    'scenes' with per-frame tables; 'dump' is None for a dict dump), plus 'accuracy'
+    (graspnetAPI's res array, (scenes, frames, K, 6)) and 'verdicts'
+    {(scene, frame): (N, len(verdict_columns)) float64, one row per dump row}.
     """
-    with _tempfile.TemporaryDirectory(prefix="graspscope_eval_") as tmp:
-        if isinstance(dump, dict):
+    names = {"camera", "scenes", "frames", "scene", "top", "max_width", "missing_as_empty",
+             "output", "verdicts", "dump"}
+    in_memory = isinstance(dump, dict)
+    with _Call(threads, names), _tempfile.TemporaryDirectory(prefix="graspscope_eval_") as tmp:
+        if in_memory:
+            if not dump:
+                raise Error("evaluate: the dump dict is empty (give {frame: grasps} with scene=, "
+                            "or {(scene, frame): grasps})")
             keys = [(scene, k) if not isinstance(k, tuple) else k for k in dump]
             if any(s is None for s, _ in keys):
                 raise Error("evaluate: a {frame: grasps} dump needs scene=")
@@ -191,16 +449,40 @@ def evaluate(dataset, dump, *, camera="kinect", scenes=None, frames=None, scene=
             if frames is None:
                 frames = sorted({f for _, f in keys})
             dump = tmp
-        import json
-        text, accuracy, verdict_rows, columns = _graspscope._evaluate(
-            _os.fspath(dataset), _os.fspath(dump), camera, _selection(scenes),
-            _selection(frames), top, max_width, missing_as_empty,
-            "" if output is None else _os.fspath(output), not verdicts)
-        results = json.loads(text)
+        text, accuracy, verdict_rows, _columns = _c._evaluate(
+            _path(dataset, "dataset"), _path(dump, "dump"), camera, _selection(scenes, "scenes"),
+            _selection(frames, "frames"), top, max_width, missing_as_empty,
+            _optional_path(output, "output"), not verdicts)
+        results = _json.loads(text)
+        if in_memory and "dump" in results:
+            results["dump"] = None  # the arrays were written to a folder that is gone now
         results["accuracy"] = accuracy
         results["verdicts"] = verdict_rows
         return results
 
 
-for _f in (render, evaluate, render_flags):
+def detect(input, model="default", *, points=15000, seed=0, collision=False, as_sampled=False,
+           uniform_seeds=False, scene=0, frame=0, camera="kinect", threads=None):
+    """GSNet on an input (`graspscope detect`, LibTorch on the CPU).
+
+    input    an INPUT path (a dataset frame gives the network GraspNet's masked cloud, as in
+             training), a Frame or an (N, 3) array (metres, camera frame).
+    model    weights from graspscope train, a graspness_implementation checkpoint (.tar) or
+             'default' (the shipped small model).
+    points   sampled from the cloud (1024..200000); seed: of that sampling.
+    Returns GSNet's end_points as numpy arrays under their names (point_clouds (1,N,3),
+    objectness_score (1,2,N), graspness_score (1,N), xyz_graspable (1,M,3), view_score
+    (1,M,300), grasp_top_view_inds (1,M), grasp_score_pred and grasp_width_pred (1,M,12,4)),
+    'grasps' (K, 17) float64 (pred_decode; collided ones dropped with collision=True) and
+    'info'. With no graspable point M = 0 and K = 0: the arrays are empty, not missing.
+    np.savez(path, **d) without 'info' gives a bundle render(bundle=path) reads.
+    """
+    with _Call(threads, {"model", "points", "seed", "collision", "as_sampled", "uniform_seeds",
+                         "scene", "frame", "camera"}):
+        return _c.detect(_as_input(input), _path(model, "model"), points, seed, collision,
+                         as_sampled, uniform_seeds, scene, frame, camera)
+
+
+for _f in (set_log_level, load_frame, cloud, read_png, write_png, render_flags, render, nms,
+           collide, labels_to_grasps, graspness, evaluate, detect):
     _f.__module__ = __name__

@@ -124,7 +124,7 @@ TEST(GsnetTrain, CheckpointsAtomicAndResumeRepeatsUninterruptedRun) {
   // Held-out evaluation of the result.
   LossReport mean;
   double viewRank = -1;
-  api().evaluate((a / "model.pt").string(), source, 2, mean, viewRank);
+  api().evaluate((a / "model.pt").string(), source, 2, mean, viewRank, 0);
   EXPECT_TRUE(std::isfinite(mean.total));
   EXPECT_GT(mean.total, 0.0);
   EXPECT_GE(viewRank, 0.0);

@@ -5,6 +5,7 @@ CTest runs them with PYTHONPATH=build/python, GRASPSCOPE_CLI and GRASPSCOPE_TEST
 """
 import os
 import pathlib
+import re
 import subprocess
 
 import numpy as np
@@ -33,6 +34,12 @@ def cli_error(*args):
     assert r.returncode == 1, r.stderr
     line = [l for l in r.stderr.splitlines() if l.startswith("graspscope: error: ")][-1]
     return line[len("graspscope: error: "):]
+
+
+def keyword_error(*args):
+    """The CLI's message as Python gives it: each --flag-name written as the keyword flag_name=."""
+    return re.sub(r"--([a-z][a-z0-9]*(?:-[a-z0-9]+)*)",
+                  lambda m: m.group(1).replace("-", "_") + "=", cli_error(*args))
 
 
 @pytest.fixture(scope="session")

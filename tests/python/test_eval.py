@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import graspscope
-from conftest import cli_error, run_cli
+from conftest import cli_error, keyword_error, run_cli
 
 
 def test_graspness_matches_the_written_file(dataset):
@@ -23,7 +23,7 @@ def test_graspness_bad_parameters(tmp_path, dataset):
                       ({"camera": "zed"}, ["--camera", "zed"])]:
         with pytest.raises(graspscope.Error) as e:
             graspscope.graspness(dataset, **kw)
-        assert str(e.value) == cli_error("graspness", dataset, *flags)
+        assert str(e.value) == keyword_error("graspness", dataset, *flags)
 
 
 def test_evaluate_matches_the_cli(tmp_path, dataset):
@@ -58,7 +58,7 @@ def test_evaluate_writes_the_clis_files(tmp_path, dataset):
 def test_evaluate_bad_inputs(tmp_path, dataset):
     with pytest.raises(graspscope.Error) as e:
         graspscope.evaluate(dataset, str(tmp_path / "none"), top=0)
-    assert str(e.value) == cli_error("eval", dataset, "--dump", tmp_path / "none", "--top", "0",
+    assert str(e.value) == keyword_error("eval", dataset, "--dump", tmp_path / "none", "--top", "0",
                                      "-o", tmp_path / "r.json")
     with pytest.raises(graspscope.Error, match="needs scene="):
         graspscope.evaluate(dataset, {0: np.zeros((0, 17))})

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import graspscope
-from conftest import cli_error
+from conftest import cli_error, keyword_error
 
 
 def test_real_frame_views(real_frame):
@@ -47,7 +47,7 @@ def test_missing_path_message_is_the_clis(tmp_path):
     missing = str(tmp_path / "nothing.npy")
     with pytest.raises(graspscope.Error) as e:
         graspscope.load_frame(missing)
-    assert str(e.value) == cli_error("render", missing, "-o", tmp_path / "x.png")
+    assert str(e.value) == keyword_error("render", missing, "-o", tmp_path / "x.png")
     assert isinstance(e.value, RuntimeError)
 
 

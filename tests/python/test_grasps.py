@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import graspscope
-from conftest import cli_error, random_grasps, run_cli
+from conftest import cli_error, keyword_error, random_grasps, run_cli
 
 
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])
@@ -74,7 +74,7 @@ def test_collide_accepts_frames_and_arrays(dataset, gt_grasps):
     for r in (by_frame, by_array):
         np.testing.assert_array_equal(r["collides"], by_path["collides"])
         np.testing.assert_array_equal(r["iou"], by_path["iou"])
-    with pytest.raises(graspscope.Error, match="--voxel must be > 0"):
+    with pytest.raises(graspscope.Error, match="voxel= must be > 0"):
         graspscope.collide(f, gt_grasps[:5], voxel=0)
 
 
@@ -86,7 +86,7 @@ def test_labels_to_grasps_matches_the_cli(tmp_path, dataset):
     np.testing.assert_array_equal(g, np.load(tmp_path / "gt.npy"))
     with pytest.raises(graspscope.Error) as e:
         graspscope.labels_to_grasps(dataset, friction=2)
-    assert str(e.value) == cli_error("labels-to-grasps", dataset, "--friction", "2", "-o",
+    assert str(e.value) == keyword_error("labels-to-grasps", dataset, "--friction", "2", "-o",
                                      tmp_path / "x.npy")
     with pytest.raises(graspscope.Error, match="is not a dataset root"):
         graspscope.labels_to_grasps(str(tmp_path))

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import graspscope
-from conftest import cli_error, run_cli
+from conftest import cli_error, keyword_error, run_cli
 
 
 def same_picture(tmp_path, cli_args, py_input, **kw):
@@ -78,8 +78,8 @@ def test_bad_flags_raise_the_clis_messages(tmp_path, real_frame):
     for kw, flags in cases:
         with pytest.raises(graspscope.Error) as e:
             graspscope.render(real_frame, **kw)
-        assert str(e.value) == cli_error("render", real_frame, "-o", out, *flags), kw
-    with pytest.raises(graspscope.Error, match="not expected|--no-such-flag"):
+        assert str(e.value) == keyword_error("render", real_frame, "-o", out, *flags), kw
+    with pytest.raises(graspscope.Error, match="no keyword .no_such_flag."):
         graspscope.render(real_frame, no_such_flag=1)
     with pytest.raises(graspscope.Error, match="a GraspGroup is"):
         graspscope.render(real_frame, grasps=np.zeros((3, 5)))

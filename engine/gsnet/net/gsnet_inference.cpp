@@ -3,9 +3,11 @@
 
 #include <dlfcn.h>
 #include <malloc.h>
+#include <pthread.h>
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -13,6 +15,7 @@
 #include <stdexcept>
 
 #include "engine/core/error.h"
+#include "engine/core/parallel.h"
 #include "engine/gsnet/approach_views.h"
 #include "engine/gsnet/cylinder_query.h"
 #include "engine/gsnet/grasp_decode.h"
@@ -31,17 +34,50 @@ double msSince(Clock::time_point& t) {
   return ms;
 }
 
+std::atomic<bool> forkedChild{false};
+
+// dlsym, so that the library does not depend on OpenBLAS being the BLAS.
+void setBlasThreads(int n) {
+  using SetThreads = void (*)(int);
+  if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set(n);
+}
+
+int blasThreads() {
+  using GetThreads = int (*)();
+  auto* get = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  return get ? get() : 0;
+}
+
 }  // namespace
+
+unsigned gsnetThreads(unsigned threads) {
+  if (forkedChild.load()) return 1;
+  if (threads > 0) return threads;
+  if (const char* n = std::getenv("GRASPSCOPE_TORCH_THREADS"))
+    return static_cast<unsigned>(std::max(1, std::atoi(n)));
+  return availableCpus();
+}
+
+TorchThreadScope::TorchThreadScope(unsigned threads)
+    : torch_(at::get_num_threads()), blas_(blasThreads()) {
+  initGsnetRuntime();  // after the caller's counts are saved: its first call sets them
+  at::set_num_threads(static_cast<int>(gsnetThreads(threads)));
+  setBlasThreads(1);
+}
+
+TorchThreadScope::~TorchThreadScope() {
+  at::set_num_threads(std::max(1, torch_));
+  if (blas_ > 0) setBlasThreads(blas_);
+}
 
 void initGsnetRuntime() {
   static std::once_flag once;
   std::call_once(once, [] {
-    const char* n = std::getenv("GRASPSCOPE_TORCH_THREADS");
-    at::set_num_threads(n != nullptr ? std::max(1, std::atoi(n)) : 2);
-    using SetThreads = void (*)(int);
-    // dlsym, so that the library does not depend on OpenBLAS being the BLAS.
-    if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
-      set(1);
+    // A child of fork() keeps this flag set: its entry points run on one thread.
+    pthread_atfork(nullptr, nullptr, [] { forkedChild.store(true); });
+    at::set_num_threads(static_cast<int>(gsnetThreads(0)));
+    setBlasThreads(1);
     const char* tunables = std::getenv("GLIBC_TUNABLES");  // the app sets malloc.hugetlb
     if (!std::getenv("MALLOC_MMAP_THRESHOLD_") &&
         !(tunables && std::strstr(tunables, "mmap_threshold"))) {

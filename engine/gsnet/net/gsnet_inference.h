@@ -62,7 +62,7 @@ void forwardGsnet(GsnetNet& net, std::span<const Eigen::Vector3f> points, bool u
                   GsnetEndPoints& out);
 
 /// Process settings for GSNet on the CPU, applied once (later calls do nothing):
-/// - torch intra-op threads from GRASPSCOPE_TORCH_THREADS (default 2, the VM's cores);
+/// - torch intra-op threads from gsnetThreads(0) (benchmarks; entry points scope their own);
 /// - OpenBLAS pinned to one thread when the library exports the setter: its own pthread pool
 ///   fights torch's OpenMP workers (a paper-width forward went from ~1.1 s to ~7 s), and the
 ///   sparse convolution splits its GEMMs between torch's threads itself;
@@ -73,6 +73,25 @@ void forwardGsnet(GsnetNet& net, std::span<const Eigen::Vector3f> points, bool u
 ///   tunable.
 /// The plugin calls it before every entry point; benchmarks call it themselves.
 void initGsnetRuntime();
+
+/// Threads for one entry point: `threads` if > 0, else GRASPSCOPE_TORCH_THREADS, else the CPUs
+/// of the process's affinity mask; 1 in a child forked after the plugin ran (GNU OpenMP's
+/// worker pool does not survive fork(): its next parallel region waits forever).
+unsigned gsnetThreads(unsigned threads);
+
+/// Sets torch's intra-op threads (and pins OpenBLAS to one) for one entry point and puts the
+/// caller's counts back when it ends: a Python process that also uses PyTorch keeps its own.
+/// It runs initGsnetRuntime() first.
+class TorchThreadScope {
+ public:
+  explicit TorchThreadScope(unsigned threads);
+  ~TorchThreadScope();
+  TorchThreadScope(const TorchThreadScope&) = delete;
+  TorchThreadScope& operator=(const TorchThreadScope&) = delete;
+
+ private:
+  int torch_ = 0, blas_ = 0;
+};
 
 /// A contiguous CPU float copy of `t` (any shape), flattened row-major.
 std::vector<float> toFloatVector(const torch::Tensor& t);

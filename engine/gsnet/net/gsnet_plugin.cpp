@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 // c10::Error is no std::runtime_error and its what() carries a backtrace: the API promises
 // runtime_error with a short message.
 template <class F>
-auto guarded(F&& f) -> decltype(f()) {
-  initGsnetRuntime();
+auto guarded(F&& f, unsigned threads = 0) -> decltype(f()) {
+  const TorchThreadScope scope(threads);  // initGsnetRuntime, and the caller's counts kept
   try {
     return f();
   } catch (const std::runtime_error&) {
@@ -83,20 +83,22 @@ void predictEntry(const std::string& modelPath, const std::vector<Eigen::Vector3
   guarded([&] {
     std::lock_guard lock(cacheMutex);
     predictGsnet(cachedModel(modelPath), cloud, options, out);
-  });
+  }, options.threads);
 }
 
 void trainEntry(const TrainRequest& request, const SampleSource& samples,
                 const TrainCallbacks& callbacks) {
-  guarded([&] { trainGsnet(request, samples, callbacks); });
+  guarded([&] { trainGsnet(request, samples, callbacks); }, request.threads);
 }
 
 void evaluateEntry(const std::string& modelPath, const SampleSource& samples, std::size_t count,
-                   LossReport& mean, double& viewRankError) {
-  guarded([&] {
-    std::lock_guard lock(cacheMutex);
-    evaluateGsnet(cachedModel(modelPath), samples, count, mean, viewRankError);
-  });
+                   LossReport& mean, double& viewRankError, unsigned threads) {
+  guarded(
+      [&] {
+        std::lock_guard lock(cacheMutex);
+        evaluateGsnet(cachedModel(modelPath), samples, count, mean, viewRankError);
+      },
+      threads);
 }
 
 ModelInfo describeEntry(const std::string& modelPath) {
@@ -119,7 +121,7 @@ ModelInfo describeEntry(const std::string& modelPath) {
 extern "C" __attribute__((visibility("default"))) const graspscope::gsnet::GsnetPluginApi*
 graspscopeGsnetPlugin() {
   using namespace graspscope::gsnet;
-  static const GsnetPluginApi api{.abiVersion = 4,
+  static const GsnetPluginApi api{.abiVersion = GsnetPluginApi{}.abiVersion,
                                   .predict = &predictEntry,
                                   .train = &trainEntry,
                                   .evaluate = &evaluateEntry,
