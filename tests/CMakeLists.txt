@@ -43,6 +43,7 @@ add_executable(graspscope_engine_tests
   engine/shard_manifest_test.cpp
   engine/fuzz_regressions_test.cpp
   engine/cloud_distance_test.cpp
+  engine/parallel_test.cpp
 )
 
 target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render
