@@ -48,12 +48,59 @@ void refuseNonRegularTarget(const std::string& path) {
     throw Error(path, "links to something that is not a regular file: refusing to write it");
 }
 
-void writeFileAtomic(const std::string& path, std::string_view bytes) {
+std::string temporaryFileFor(const std::string& path) {
   const fs::path target(path);
   std::error_code ec;
-  refuseNonRegularTarget(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+void discardTemporary(const std::string& temporary) noexcept {
+  ::unlink(temporary.c_str());
+}
+
+namespace {
+
+// Commits `temporary` whose bytes are already on disk (fsynced by the caller).
+void renameSynced(const std::string& temporary, const std::string& path) {
+  try {
+    refuseNonRegularTarget(path);
+  } catch (...) {
+    discardTemporary(temporary);
+    throw;
+  }
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    discardTemporary(temporary);
+    throw Error(path, "cannot replace: " + why);
+  }
+  // Make the rename itself durable.
+  const fs::path target(path);
+  const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+}  // namespace
+
+void commitFile(const std::string& temporary, const std::string& path) {
+  const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    discardTemporary(temporary);
+    throw Error(path, "write failed: " + why);
+  }
+  ::close(fd);
+  renameSynced(temporary, path);
+}
+
+void writeFileAtomic(const std::string& path, std::string_view bytes) {
+  refuseNonRegularTarget(path);
+  const std::string tmp = temporaryFileFor(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(path, std::string("cannot write: ") + std::strerror(errno));
   std::size_t done = 0;
@@ -63,28 +110,17 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
       if (errno == EINTR) continue;
       const std::string why = std::strerror(errno);
       ::close(fd);
-      ::unlink(tmp.c_str());
+      discardTemporary(tmp);
       throw Error(path, "write failed: " + why);
     }
     done += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
+    discardTemporary(tmp);
     throw Error(path, "write failed: " + why);
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw Error(path, "cannot replace: " + why);
-  }
-  // Make the rename itself durable.
-  const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  renameSynced(tmp, path);
 }
 
 }  // namespace graspscope::io

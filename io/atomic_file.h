@@ -22,6 +22,19 @@ inline void writeFileAtomic(const std::string& path, const std::vector<std::uint
                   std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
+/// The temporary file a writer fills before commitFile(): beside `path` (one file system, so
+/// the rename is atomic), named for this process; `path`'s missing parent folders are created.
+std::string temporaryFileFor(const std::string& path);
+
+/// Makes a complete temporary file `path`, so that a crash or kill at any moment leaves the old
+/// file or the new one: fsync of the file, a check that `path` is no folder or device, rename,
+/// fsync of the folder. The temporary file is removed on any failure. Every writer ends here
+/// (writeFileAtomic, npz, npy streams, MAT files).
+void commitFile(const std::string& temporary, const std::string& path);
+
+/// Removes the temporary file of a write that failed (nothing if it is gone).
+void discardTemporary(const std::string& temporary) noexcept;
+
 /// Reads a whole file; throws graspscope::Error ("no such file", "is a folder", ...).
 std::vector<std::uint8_t> readFileBytes(const std::string& path);
 

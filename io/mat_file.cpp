@@ -285,10 +285,7 @@ MatArray MatFile::get(const std::string& name) const {
 }
 
 void writeMat(const std::string& path, const std::vector<MatVariable>& variables) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  std::error_code ec;
-  const std::filesystem::path p(path);
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
+  const std::string tmp = temporaryFileFor(path);
   // A fixed header text: matio's default carries the creation time, which would make the same
   // dataset differ byte for byte between runs.
   mat_t* mat =
@@ -345,21 +342,12 @@ void writeMat(const std::string& path, const std::vector<MatVariable>& variables
     if (var) Mat_VarFree(var);
     if (!ok) {
       Mat_Close(mat);
-      std::remove(tmp.c_str());
+      discardTemporary(tmp);
       throw Error(path, "cannot write variable '" + v.name + "'");
     }
   }
   Mat_Close(mat);
-  try {
-    refuseNonRegularTarget(path);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path, "cannot replace file");
-  }
+  commitFile(tmp, path);
 }
 
 }  // namespace graspscope::io

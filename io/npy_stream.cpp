@@ -58,10 +58,7 @@ void NpyFileWriter::finish() {
 
 void writeNpzFromFiles(const std::string& path,
                        const std::vector<std::pair<std::string, std::string>>& members, int level) {
-  const std::filesystem::path p(path);
-  std::error_code ec;
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = temporaryFileFor(path);
   int err = 0;
   zip_t* archive = zip_open(tmp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
   if (!archive) throw Error(path, "cannot create archive");
@@ -72,7 +69,7 @@ void writeNpzFromFiles(const std::string& path,
     if (index < 0) {
       if (src) zip_source_free(src);
       zip_discard(archive);
-      std::remove(tmp.c_str());
+      discardTemporary(tmp);
       throw Error(path, "cannot add member '" + name + "' from " + file);
     }
     zip_set_file_compression(archive, static_cast<zip_uint64_t>(index),
@@ -83,19 +80,10 @@ void writeNpzFromFiles(const std::string& path,
   if (zip_close(archive) != 0) {
     const std::string why = zip_strerror(archive);
     zip_discard(archive);
-    std::remove(tmp.c_str());
+    discardTemporary(tmp);
     throw Error(path, "cannot write archive: " + why);
   }
-  try {
-    refuseNonRegularTarget(path);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path, "cannot replace file");
-  }
+  commitFile(tmp, path);
 }
 
 struct NpzMemberStream::Impl {

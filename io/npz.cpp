@@ -86,10 +86,7 @@ NpyArray NpzReader::read(const std::string& name) const {
 }
 
 void writeNpz(const std::string& path, const std::vector<NpzMember>& members, bool compress) {
-  const std::filesystem::path p(path);
-  std::error_code ec;
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = temporaryFileFor(path);
   int err = 0;
   zip_t* archive = zip_open(tmp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
   if (!archive) throw Error(path, "cannot create archive");
@@ -104,7 +101,7 @@ void writeNpz(const std::string& path, const std::vector<NpzMember>& members, bo
     if (index < 0) {
       if (src) zip_source_free(src);
       zip_discard(archive);
-      std::remove(tmp.c_str());
+      discardTemporary(tmp);
       throw Error(path, "cannot add member '" + m.name + "'");
     }
     zip_set_file_compression(archive, static_cast<zip_uint64_t>(index),
@@ -113,19 +110,10 @@ void writeNpz(const std::string& path, const std::vector<NpzMember>& members, bo
   }
   if (zip_close(archive) != 0) {
     zip_discard(archive);
-    std::remove(tmp.c_str());
+    discardTemporary(tmp);
     throw Error(path, "cannot write archive");
   }
-  try {
-    refuseNonRegularTarget(path);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path, "cannot replace file");
-  }
+  commitFile(tmp, path);
 }
 
 }  // namespace graspscope::io

@@ -44,6 +44,7 @@ add_executable(graspscope_engine_tests
   engine/fuzz_regressions_test.cpp
   engine/cloud_distance_test.cpp
   engine/parallel_test.cpp
+  engine/atomic_commit_test.cpp
 )
 
 target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render

@@ -1,6 +1,7 @@
 // graspscope: engine/gsnet/net/training_checkpoint.cpp — train's checkpoint files and resume.
 #include "engine/gsnet/net/training_checkpoint.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -59,7 +60,21 @@ void writeAtomically(const fs::path& path,
       path.parent_path() / ("." + path.filename().string() + "." + std::to_string(::getpid()));
   try {
     archive.save_to(tmp.string());
+    // As io::commitFile does (the plugin stays below io/): the bytes, then the rename, on disk
+    // before a checkpoint counts as written, so a power cut leaves the old one or the new one.
+    const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::fsync(fd) != 0) {
+      if (fd >= 0) ::close(fd);
+      throw std::runtime_error("fsync failed");
+    }
+    ::close(fd);
     fs::rename(tmp, path);
+    if (const int dir = ::open(path.parent_path().empty() ? "." : path.parent_path().c_str(),
+                               O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        dir >= 0) {
+      ::fsync(dir);
+      ::close(dir);
+    }
   } catch (const std::exception& e) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
