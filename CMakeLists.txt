@@ -41,6 +41,7 @@ include(cmake/dependencies.cmake)
 include(cmake/embed_files.cmake)
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
+include(cmake/install.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(io)
@@ -54,6 +55,10 @@ if(GRASPSCOPE_BUILD_PYTHON)
   endif()
   add_subdirectory(python)
 endif()
+
+graspscope_install_plugins()
+# Last: CPack reads every install rule above.
+include(CPack)
 
 if(GRASPSCOPE_BUILD_TESTS)
   enable_testing()

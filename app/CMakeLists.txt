@@ -49,8 +49,7 @@ add_dependencies(graspscope graspscope_version_source)
 target_include_directories(graspscope PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspscope PRIVATE graspscope_cli)
 graspscope_warnings(graspscope)
-# The shipped model (assets/models/) is found through the source tree.
-target_compile_definitions(graspscope_cli PRIVATE GRASPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(TARGETS graspscope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 # detect, train and --model dlopen the GSNet plugin; build it with the CLI when it exists.
 if(TARGET graspscope_gsnet_net)
   add_dependencies(graspscope graspscope_gsnet_net)

@@ -9,9 +9,14 @@
 #include "engine/graspness/workspace_mask.h"
 #include "io/graspness_files.h"
 #include "io/graspnet_layout.h"
+#include "io/install_layout.h"
 #include "io/plugin_loader.h"
 
 namespace graspscope::app {
+namespace {
+// Beside the binary in share/graspscope/: the build tree and every install copy it there.
+constexpr const char* kDefaultModel = "models/gsnet_small.pt";
+}  // namespace
 namespace fs = std::filesystem;
 
 const gsnet::GsnetPluginApi& gsnetPlugin() {
@@ -43,17 +48,21 @@ gsnet::ModelInfo describeModel(const std::string& modelPath) {
 }
 
 std::string defaultModelPath() {
-  return (fs::path(GRASPSCOPE_SOURCE_DIR) / "assets" / "models" / "gsnet_small.pt").string();
+  return io::findDataFile(kDefaultModel);
 }
 
 std::string resolveModelPath(const std::string& path) {
-  const std::string p = path.empty() || path == "default" ? defaultModelPath() : path;
-  if (!fs::is_regular_file(p))
-    throw Error(p, path.empty() || path == "default"
-                       ? "the shipped GSNet model is missing (assets/models); train one with "
-                         "graspscope train or pass --model"
-                       : "no such model file");
-  return p;
+  if (path.empty() || path == "default") {
+    std::string tried;
+    const std::string p = io::findDataFile(kDefaultModel, &tried);
+    if (p.empty())
+      throw Error("the shipped GSNet model (share/graspscope/" + std::string(kDefaultModel) +
+                  ") is missing; looked in " + tried +
+                  ". Set GRASPSCOPE_DATA_DIR, train one with graspscope train or pass --model");
+    return p;
+  }
+  if (!fs::is_regular_file(path)) throw Error(path, "no such model file");
+  return path;
 }
 
 std::vector<Eigen::Vector3f> networkInput(const io::LoadedInput& input, const InputFlags& flags) {

@@ -4,3 +4,10 @@ list(SORT GRASPSCOPE_GRIPPER_FILES)
 graspscope_embed_files(TARGET graspscope_assets NAMESPACE assets
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/graspscope_assets.h
   SOURCES ${GRASPSCOPE_GRIPPER_FILES})
+
+# The shipped GSNet model, where the binaries look for it (io/install_layout.h): build/share/
+# graspscope/ in the build tree, P/share/graspscope/ once installed.
+configure_file(models/gsnet_small.pt ${CMAKE_BINARY_DIR}/share/graspscope/models/gsnet_small.pt
+               COPYONLY)
+install(FILES models/gsnet_small.pt DESTINATION ${CMAKE_INSTALL_DATADIR}/graspscope/models
+        COMPONENT runtime)

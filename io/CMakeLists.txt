@@ -12,6 +12,7 @@ add_library(graspscope_io STATIC
   view_spec_json.cpp
   model_names.cpp
   plugin_loader.cpp
+  install_layout.cpp
   npz.cpp
   npy_stream.cpp
   grasp_label_files.cpp
@@ -38,8 +39,6 @@ target_link_libraries(graspscope_io
   PUBLIC graspscope_engine graspscope_synth graspscope_graspness graspscope_annotation graspscope_interaction graspscope_eval
          graspscope_gsnet
   PRIVATE PNG::PNG PkgConfig::MATIO PkgConfig::LIBZIP nlohmann_json::nlohmann_json graspscope_assets ${CMAKE_DL_LIBS})
-target_compile_definitions(graspscope_io PRIVATE
-  GRASPSCOPE_BUILD_PLUGIN_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 graspscope_warnings(graspscope_io)
 
 # Reader plugins: Open3D (PLY) and PCL (PCD) types stay inside these modules, which load only

@@ -8,8 +8,8 @@ namespace graspscope::io {
 /// Looks up `symbol` in the graspscope plugin library `library` (e.g. "libgraspscope_ply.so"),
 /// loading it on first use. Heavy readers (Open3D for PLY, PCL for PCD) live in plugins so
 /// that a render that reads neither format does not pay ~140 ms of dynamic linking for them.
-/// Searched in $GRASPSCOPE_PLUGIN_DIR, then <executable dir>/../lib, then ../lib and ../../lib
-/// of the shared object holding this code (the Python module), then the build tree.
+/// Searched in pluginSearchPath() (install_layout.h): relative to the binary, never a path of
+/// the build machine.
 /// Throws graspscope::Error with the places tried and dlerror().
 void* pluginSymbol(const std::string& library, const char* symbol);
 

@@ -28,3 +28,7 @@ foreach(plugin graspscope_gsnet_net graspscope_ply graspscope_pcd)
     add_dependencies(_graspscope ${plugin})
   endif()
 endforeach()
+install(TARGETS _graspscope LIBRARY DESTINATION ${GRASPSCOPE_PYTHON_INSTALL_DIR}/graspscope
+        COMPONENT runtime)
+install(FILES graspscope/__init__.py graspscope/__init__.pyi graspscope/py.typed
+        DESTINATION ${GRASPSCOPE_PYTHON_INSTALL_DIR}/graspscope COMPONENT runtime)

@@ -163,6 +163,16 @@ add_test(NAME SlurmLocalCluster
 set_tests_properties(SlurmLocalCluster PROPERTIES LABELS cluster TIMEOUT 1800 SKIP_RETURN_CODE 77
                      RUN_SERIAL TRUE)
 
+# An install that needs no build tree: cmake --install into a prefix that is then moved, and
+# pip install into a venv (tests/install/install_test.sh).
+if(GRASPSCOPE_BUILD_PYTHON)
+  add_test(NAME InstallWithoutTheBuildTree
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/install pip)
+  # RUN_SERIAL: pip runs `cmake --build` on this tree (up to date, so it compiles nothing).
+  set_tests_properties(InstallWithoutTheBuildTree PROPERTIES LABELS app TIMEOUT 900 RUN_SERIAL TRUE)
+endif()
+
 # python tier: the Python module's pytest suites (tests/python/test_*.py), one CTest test per
 # file, each comparing the module with build/bin/graspscope on the same inputs.
 if(GRASPSCOPE_BUILD_PYTHON)
