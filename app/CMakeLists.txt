@@ -1,37 +1,43 @@
-# app: the one thin CLI, build/bin/graspscope, and the composition root where io, engine and
-# viewer meet (scene sessions, picture composition, the window's controller).
+# app: the CLI (build/bin/graspscope) and the composition root where io, engine and viewer meet.
+# Three rooms (docs/ARCHITECTURE.md): session/ composes typed requests for every caller, with no
+# CLI11; controller/ drives the window; cli/ holds the verbs and their flags, the only code that
+# includes CLI11. One static library for now: the include rule is checked by
+# scripts/check_includes.py.
 add_library(graspscope_cli STATIC
-  cli_support.cpp
-  render_verb.cpp
-  render_request.cpp
-  info_verb.cpp
-  huge_pages.cpp
-  grasp_flags.cpp
-  grasp_verbs.cpp
-  grasp_requests.cpp
-  synth_verb.cpp
-  sdf_verb.cpp
-  graspness_verb.cpp
-  landscape_picture.cpp
-  scene_session.cpp
-  session_annotations.cpp
-  picture_composer.cpp
-  picture_flags.cpp
-  view_verb.cpp
-  eval_verb.cpp
-  framed_picture.cpp
-  report_verb.cpp
-  report_page.cpp
-  merge_verb.cpp
-  gsnet_plugin.cpp
-  detect_verb.cpp
-  detect_request.cpp
-  train_curves.cpp
-  train_verb.cpp
-  viewer_controller.cpp
-  viewer_requests.cpp
-  viewer_inspection.cpp
-  viewer_annotations.cpp
+  session/detect_request.cpp
+  session/eval_flags.cpp
+  session/framed_picture.cpp
+  session/grasp_flags.cpp
+  session/grasp_requests.cpp
+  session/gsnet_plugin.cpp
+  session/landscape_picture.cpp
+  session/picture_composer.cpp
+  session/picture_flags.cpp
+  session/render_request.cpp
+  session/report_page.cpp
+  session/request_parsing.cpp
+  session/scene_session.cpp
+  session/session_annotations.cpp
+  session/train_curves.cpp
+  controller/viewer_annotations.cpp
+  controller/viewer_controller.cpp
+  controller/viewer_inspection.cpp
+  controller/viewer_requests.cpp
+  cli/cli_support.cpp
+  cli/detect_verb.cpp
+  cli/eval_verb.cpp
+  cli/grasp_verbs.cpp
+  cli/graspness_verb.cpp
+  cli/huge_pages.cpp
+  cli/info_verb.cpp
+  cli/merge_verb.cpp
+  cli/picture_flags_cli.cpp
+  cli/render_verb.cpp
+  cli/report_verb.cpp
+  cli/sdf_verb.cpp
+  cli/synth_verb.cpp
+  cli/train_verb.cpp
+  cli/view_verb.cpp
 )
 target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_io_annotation graspscope_viewer CLI11::CLI11
                       nlohmann_json::nlohmann_json)
@@ -44,7 +50,7 @@ add_custom_target(graspscope_version_source
           -DOUT=${GRASPSCOPE_VERSION_SOURCE} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${GRASPSCOPE_VERSION_SOURCE}
   COMMENT "graspscope version and commit")
-add_executable(graspscope main.cpp ${GRASPSCOPE_VERSION_SOURCE})
+add_executable(graspscope cli/main.cpp ${GRASPSCOPE_VERSION_SOURCE})
 add_dependencies(graspscope graspscope_version_source)
 target_include_directories(graspscope PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspscope PRIVATE graspscope_cli)

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/huge_pages.h"
+#include "app/cli/huge_pages.h"
 #include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/random.h"

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "app/huge_pages.h"
+#include "app/cli/huge_pages.h"
 #include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"

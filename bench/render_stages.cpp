@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "app/huge_pages.h"
+#include "app/cli/huge_pages.h"
 #include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/frame/rgbd_frame.h"

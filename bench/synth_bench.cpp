@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/huge_pages.h"
+#include "app/cli/huge_pages.h"
 #include "bench/bench_args.h"
 #include "engine/core/parallel.h"
 #include "engine/geometry/mesh_sampling.h"

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <random>
 
-#include "app/huge_pages.h"
-#include "app/viewer_controller.h"
+#include "app/cli/huge_pages.h"
+#include "app/controller/viewer_controller.h"
 #include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"

@@ -174,7 +174,8 @@ void validatePlyFile(const std::string& path) {
       break;
     }
     if (after == bytes.size())
-      throw Error(path, "PLY file is truncated: nothing follows end_header, not even its line feed");
+      throw Error(path,
+                  "PLY file is truncated: nothing follows end_header, not even its line feed");
   }
   if (head.rfind("ply", 0) != 0 || endHeader == std::string::npos)
     throw Error(path, "is not a PLY file");
@@ -231,7 +232,8 @@ void validatePlyFile(const std::string& path) {
       }
     }
     if (w[0] == "property" && !elementSizes.empty())
-      elementSizes.back().second += format == "ascii" ? 2 : plyTypeSize(w[1] == "list" ? w[2] : w[1]);
+      elementSizes.back().second +=
+          format == "ascii" ? 2 : plyTypeSize(w[1] == "list" ? w[2] : w[1]);
     if (w[0] == "property" && w.size() >= 3 && current == "vertex") {
       const bool list = w[1] == "list";
       vertexHasList |= list;

@@ -203,13 +203,13 @@ EvalRun readEvalResults(const std::string& path) {
 
 const std::vector<std::string>& verdictColumns() {
   static const std::vector<std::string> c = {
-      "stage",           "outcome",       "score",         "rank",     "object", "model_id",
-      "object_distance", "width_clipped", "left",          "right",    "bottom", "inner",
-      "table",           "own_object",    "other_objects", "contacts", "angle1", "angle2",
-      "fc_0.2",          "fc_0.4",        "fc_0.6",        "fc_0.8",   "fc_1.0", "fc_1.2",
-      "contact_model",   "contact1_x",    "contact1_y",    "contact1_z", "normal1_x",
-      "normal1_y",       "normal1_z",     "contact2_x",    "contact2_y", "contact2_z",
-      "normal2_x",       "normal2_y",     "normal2_z"};
+      "stage",           "outcome",       "score",         "rank",       "object",    "model_id",
+      "object_distance", "width_clipped", "left",          "right",      "bottom",    "inner",
+      "table",           "own_object",    "other_objects", "contacts",   "angle1",    "angle2",
+      "fc_0.2",          "fc_0.4",        "fc_0.6",        "fc_0.8",     "fc_1.0",    "fc_1.2",
+      "contact_model",   "contact1_x",    "contact1_y",    "contact1_z", "normal1_x", "normal1_y",
+      "normal1_z",       "contact2_x",    "contact2_y",    "contact2_z", "normal2_x", "normal2_y",
+      "normal2_z"};
   return c;
 }
 

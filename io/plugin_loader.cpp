@@ -15,7 +15,6 @@
 namespace graspscope::io {
 namespace fs = std::filesystem;
 
-
 void* pluginSymbol(const std::string& library, const char* symbol) {
   static std::mutex mutex;
   static std::map<std::string, void*> handles;
@@ -35,7 +34,8 @@ void* pluginSymbol(const std::string& library, const char* symbol) {
     }
   }
   if (!handle)
-    throw Error("cannot load plugin " + library + ":" + tried + " rebuild with scripts/setup.sh, or set GRASPSCOPE_PLUGIN_DIR");
+    throw Error("cannot load plugin " + library + ":" + tried +
+                " rebuild with scripts/setup.sh, or set GRASPSCOPE_PLUGIN_DIR");
   void* fn = ::dlsym(handle, symbol);
   if (!fn) throw Error("plugin " + library + " has no " + symbol + " (stale build?)");
   return fn;

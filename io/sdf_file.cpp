@@ -39,8 +39,8 @@ class Scanner {
   double number(const char* what) {
     skipSpace();
     if (pos_ >= text_.size())
-      throw Error(path_, std::string("ends before ") + what + " (line " +
-                             std::to_string(line_) + "): the file is truncated");
+      throw Error(path_, std::string("ends before ") + what + " (line " + std::to_string(line_) +
+                             "): the file is truncated");
     const char* b = text_.data() + pos_;
     char* e = nullptr;
     const double v = std::strtod(b, &e);
@@ -115,8 +115,8 @@ SdfGrid readSdf(const std::string& path) {
     if (in.atEnd())
       throw Error(path, "holds " + std::to_string(i) + " values, but its header " +
                             std::to_string(g.dims.x()) + " " + std::to_string(g.dims.y()) + " " +
-                            std::to_string(g.dims.z()) + " needs " +
-                            std::to_string(g.size()) + ": the file is truncated");
+                            std::to_string(g.dims.z()) + " needs " + std::to_string(g.size()) +
+                            ": the file is truncated");
     g.values.push_back(in.number("a distance value"));
   }
   if (!in.atEnd())

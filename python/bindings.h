@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli_support.h"
+#include "app/session/request_parsing.h"
 #include "engine/grasp/grasp.h"
 #include "io/input.h"
 

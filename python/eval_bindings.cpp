@@ -3,8 +3,8 @@
 #include <map>
 #include <mutex>
 
-#include "app/eval_flags.h"
-#include "app/grasp_requests.h"
+#include "app/session/eval_flags.h"
+#include "app/session/grasp_requests.h"
 #include "engine/core/error.h"
 #include "io/eval_results.h"
 #include "python/bindings.h"

@@ -1,7 +1,7 @@
 // graspscope: python/frame_bindings.cpp — graspscope.Frame, load_frame(), cloud(), PNG files.
 #include <cstring>
 
-#include "app/cli_support.h"
+#include "app/session/request_parsing.h"
 #include "engine/core/error.h"
 #include "engine/graspness/graspness.h"
 #include "io/graspnet_layout.h"
@@ -206,8 +206,7 @@ void bindFrames(py::module_& m) {
                             py::arg("scene") = i.scene, py::arg("frame") = i.frame,
                             py::arg("camera") = i.camera, py::arg("label") = i.label,
                             py::arg("no_mask") = i.noMask, py::arg("drop_nan") = i.dropNan,
-                            py::arg("field_files") = files,
-                            py::arg("array_fields") = f.arrayFields,
+                            py::arg("field_files") = files, py::arg("array_fields") = f.arrayFields,
                             py::arg("graspness") = f.graspness);
           },
           "How the frame was made (for pickling)")

@@ -1,5 +1,5 @@
 // graspscope: python/grasp_bindings.cpp — nms(), collide(), labels_to_grasps().
-#include "app/grasp_requests.h"
+#include "app/session/grasp_requests.h"
 #include "engine/core/error.h"
 #include "io/grasp_files.h"
 #include "python/bindings.h"

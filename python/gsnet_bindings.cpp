@@ -1,7 +1,7 @@
 // graspscope: python/gsnet_bindings.cpp — detect(): `graspscope detect` in-process. The GSNet
 // plugin (LibTorch) is dlopened on the first call only, so `import graspscope` stays cheap.
-#include "app/detect_request.h"
-#include "app/gsnet_plugin.h"
+#include "app/session/detect_request.h"
+#include "app/session/gsnet_plugin.h"
 #include "engine/core/error.h"
 #include "python/bindings.h"
 
@@ -43,8 +43,10 @@ py::dict detect(const py::handle& input, const std::string& model, std::size_t p
   // No graspable point: the seed arrays are empty, not missing, so callers can index and
   // concatenate them as for any frame (shapes as GSNet's end_points with M = 0).
   const std::vector<std::pair<const char*, std::vector<py::ssize_t>>> seedKeys{
-      {"xyz_graspable", {1, 0, 3}},        {"view_score", {1, 0, 300}},
-      {"grasp_top_view_inds", {1, 0}},     {"grasp_score_pred", {1, 0, 12, 4}},
+      {"xyz_graspable", {1, 0, 3}},
+      {"view_score", {1, 0, 300}},
+      {"grasp_top_view_inds", {1, 0}},
+      {"grasp_score_pred", {1, 0, 12, 4}},
       {"grasp_width_pred", {1, 0, 12, 4}}};
   for (const auto& [key, shape] : seedKeys)
     if (!d.contains(key)) d[key] = py::array_t<float>(shape);

@@ -4,7 +4,7 @@
 // means on the command line and fails with the same message.
 #include <algorithm>
 
-#include "app/render_request.h"
+#include "app/cli/render_flags.h"
 #include "engine/core/error.h"
 #include "python/bindings.h"
 
@@ -21,7 +21,7 @@ py::array imageArray(ImageRgba8&& image) {
 }
 
 py::tuple render(std::vector<std::string> args, const py::object& frame, const py::object& grasps) {
-  app::RenderOptions o;
+  app::RenderRequest o;
   CLI::App verb{"graspscope render", "render"};
   verb.add_option("-o,--output", o.output, "Output PNG");
   app::addRenderOptions(verb, o);
@@ -33,7 +33,7 @@ py::tuple render(std::vector<std::string> args, const py::object& frame, const p
     py::gil_scoped_release release;
     std::reverse(args.begin(), args.end());  // CLI11 takes its arguments last first
     verb.parse(args);
-    result = app::renderRequest(o, verb, memory);
+    result = app::renderRequest(o, app::givenFlags(verb), memory);
   }
   const ViewSpec view = result.view;
   return py::make_tuple(imageArray(std::move(result.image)),
@@ -49,7 +49,7 @@ void bindRender(py::module_& m) {
   m.def(
       "_render_keywords",
       [] {
-        app::RenderOptions o;
+        app::RenderRequest o;
         CLI::App verb{"render", "render"};
         app::addRenderOptions(verb, o);
         std::vector<std::string> names;
@@ -64,7 +64,7 @@ void bindRender(py::module_& m) {
   m.def(
       "_render_help",
       [] {
-        app::RenderOptions o;
+        app::RenderRequest o;
         CLI::App verb{"graspscope render: the flags render()'s keyword arguments become", "render"};
         verb.add_option("-o,--output", o.output, "Output PNG");
         app::addRenderOptions(verb, o);

@@ -21,6 +21,8 @@ PACKAGES=(
   # The hardening phase (scripts/test_hardening.sh, scripts/fuzz.sh): clang with its ASan, UBSan
   # and libFuzzer runtimes, and llvm-symbolizer (llvm-14) so reports name files and lines.
   clang-14 libclang-rt-14-dev llvm-14
+  # CI's format check (scripts/check_format.sh); packaging: .deb (dpkg-dev), pip into a venv.
+  clang-format-14 dpkg-dev python3-pip python3-venv python3-setuptools python3-wheel
 )
 
 missing=()

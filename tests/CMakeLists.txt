@@ -163,6 +163,18 @@ add_test(NAME SlurmLocalCluster
 set_tests_properties(SlurmLocalCluster PROPERTIES LABELS cluster TIMEOUT 1800 SKIP_RETURN_CODE 77
                      RUN_SERIAL TRUE)
 
+# The include rules of docs/ARCHITECTURE.md (scripts/check_includes.py) hold for the source tree,
+# and the checker fails on a tree that breaks them.
+add_test(NAME IncludeRules COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_includes.py
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME IncludeRulesCatchAnUpwardInclude
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_includes.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/include_rules/fixture)
+set_tests_properties(IncludeRulesCatchAnUpwardInclude PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(IncludeRules IncludeRulesCatchAnUpwardInclude PROPERTIES LABELS engine)
+add_test(NAME FormatCheck COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(FormatCheck PROPERTIES LABELS engine SKIP_RETURN_CODE 77)
+
 # An install that needs no build tree: cmake --install into a prefix that is then moved, and
 # pip install into a venv (tests/install/install_test.sh).
 if(GRASPSCOPE_BUILD_PYTHON)

@@ -15,7 +15,6 @@ graspscope_warnings(graspscope_render)
 # viewer/ui: Dear ImGui only (the legend painter of every picture, the window's panels).
 add_library(graspscope_ui STATIC
   ui/overlay_painter.cpp
-  ui/imgui_frontend.cpp
   ui/ui_helpers.cpp
   ui/viewer_panels.cpp
   ui/grasp_panel.cpp
@@ -23,14 +22,18 @@ add_library(graspscope_ui STATIC
   ui/inspector_panel.cpp
   ui/landscape_widget.cpp
 )
+# ImGui's OpenGL3 backend draws the panels; the font atlas's sampling is set through
+# viewer/render (its one GL helper the panels use), so ui links render.
 target_link_libraries(graspscope_ui PUBLIC graspscope_engine graspscope_annotation graspscope_interaction graspscope_eval
-                      PRIVATE PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+                      PRIVATE graspscope_render PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 graspscope_warnings(graspscope_ui)
 
 # viewer: puts render and ui together: headless pictures and the desktop window.
 add_library(graspscope_viewer STATIC
   picture_renderer.cpp
+  window/imgui_frontend.cpp
   window/viewer_window.cpp
 )
-target_link_libraries(graspscope_viewer PUBLIC graspscope_render graspscope_ui graspscope_engine PRIVATE glfw)
+target_link_libraries(graspscope_viewer PUBLIC graspscope_render graspscope_ui graspscope_engine
+                      PRIVATE PkgConfig::IMGUI glfw)
 graspscope_warnings(graspscope_viewer)

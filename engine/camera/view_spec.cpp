@@ -29,8 +29,8 @@ ViewSpec sensorView(const PinholeIntrinsics& intrinsics) {
   return v;
 }
 
-ViewSpec orbitView(const OrientedBox& box, const CloudFrame& frame, const OrbitParams& orbit, int width,
-                   int height) {
+ViewSpec orbitView(const OrientedBox& box, const CloudFrame& frame, const OrbitParams& orbit,
+                   int width, int height) {
   ViewSpec v;
   v.width = width;
   v.height = height;
@@ -40,7 +40,8 @@ ViewSpec orbitView(const OrientedBox& box, const CloudFrame& frame, const OrbitP
   const Eigen::Vector3d side = up.cross(front);
   const double az = orbit.azimuthDeg * M_PI / 180.0, el = orbit.elevationDeg * M_PI / 180.0;
   const Eigen::Vector3d dir =
-      (std::cos(el) * (std::cos(az) * front + std::sin(az) * side) + std::sin(el) * up).normalized();
+      (std::cos(el) * (std::cos(az) * front + std::sin(az) * side) + std::sin(el) * up)
+          .normalized();
   Eigen::Vector3d center = box.center.cast<double>();
   v.up = up;
   const double radius = std::max(static_cast<double>(box.radius()), 1e-3);
@@ -85,7 +86,8 @@ ViewSpec orbitView(const OrientedBox& box, const CloudFrame& frame, const OrbitP
     const PinholeIntrinsics k = effectiveIntrinsics(v);
     const Eigen::Vector2d offset = 0.5 * (pLo + pHi) - Eigen::Vector2d(k.cx, k.cy);
     const Eigen::Matrix4d m = worldToCamera(v);
-    const Eigen::Vector3d camX = m.block<1, 3>(0, 0).transpose(), camY = m.block<1, 3>(1, 0).transpose();
+    const Eigen::Vector3d camX = m.block<1, 3>(0, 0).transpose(),
+                          camY = m.block<1, 3>(1, 0).transpose();
     center += camX * (offset.x() * distance / k.fx) + camY * (offset.y() * distance / k.fy);
   }
   placeAt(orbit.distanceScale * distance);

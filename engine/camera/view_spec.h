@@ -40,8 +40,8 @@ ViewSpec sensorView(const PinholeIntrinsics& intrinsics);
 /// A perspective view looking at `box` from the direction `orbit` gives around `frame`'s up
 /// axis, at the distance where every corner of the box just fits the image (4 % margins),
 /// times orbit.distanceScale.
-ViewSpec orbitView(const OrientedBox& box, const CloudFrame& frame, const OrbitParams& orbit, int width,
-                   int height);
+ViewSpec orbitView(const OrientedBox& box, const CloudFrame& frame, const OrbitParams& orbit,
+                   int width, int height);
 
 /// The intrinsics a view projects with (its own, or derived from fovYDeg and the image size).
 PinholeIntrinsics effectiveIntrinsics(const ViewSpec& view);

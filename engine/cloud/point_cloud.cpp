@@ -77,7 +77,8 @@ OrientedBox PointCloud::frameAlignedBounds(float lo, float hi) const {
   box.axes.col(2) = up;
   PointCloud local;
   local.positions.reserve(positions.size());
-  for (const auto& p : positions) local.positions.push_back(box.axes.transpose() * p);
+  for (const auto& p : positions)
+    local.positions.push_back(box.axes.transpose() * p);
   const Aabb b = local.robustBounds(lo, hi);
   box.center = box.axes * b.center();
   box.halfExtent = 0.5f * b.extent();

@@ -174,10 +174,12 @@ void sort(T* first, T* last, Less less) {
 namespace np {
 
 constexpr std::ptrdiff_t kSmallQuicksort = 15;  // SMALL_QUICKSORT
-constexpr int kStack = 128;  // PYA_QS_STACK
+constexpr int kStack = 128;                     // PYA_QS_STACK
 
 // DOUBLE_LT: NaN sorts after every number.
-inline bool less(double a, double b) { return a < b || (b != b && a == a); }
+inline bool less(double a, double b) {
+  return a < b || (b != b && a == a);
+}
 
 void aheapsort(const double* v, std::int64_t* tosort, std::ptrdiff_t n) {
   std::int64_t* a = tosort - 1;  // 1-based heap indexing

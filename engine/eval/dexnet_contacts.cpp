@@ -177,8 +177,8 @@ std::optional<Eigen::Vector3d> zeroCrossing(const Eigen::Vector3d& x1, double y1
                                             const Eigen::Vector3d& x2, double y2,
                                             const Eigen::Vector3d& x3, double y3) {
   const Eigen::Vector3d d12 = x2 - x1;
-  const Eigen::Vector3d v = d12 / std::sqrt((d12.x() * d12.x() + d12.y() * d12.y()) +
-                                            d12.z() * d12.z());
+  const Eigen::Vector3d v =
+      d12 / std::sqrt((d12.x() * d12.x() + d12.y() * d12.y()) + d12.z() * d12.z());
   int k = 0;
   while (k < 2 && v[k] == 0)
     ++k;  // NaN != 0 stops here too
@@ -243,8 +243,8 @@ DexnetContact findContact(const DexnetSdf& sdf, const std::vector<Eigen::Vector3
 double coneAngle(const Eigen::Vector3f& inward, const Eigen::Vector3d& diff) {
   const Eigen::Vector3d n = inward.cast<double>();
   const double dot = (n.x() * diff.x() + n.y() * diff.y()) + n.z() * diff.z();
-  const float nn = std::sqrt((inward.x() * inward.x() + inward.y() * inward.y()) +
-                             inward.z() * inward.z());
+  const float nn =
+      std::sqrt((inward.x() * inward.x() + inward.y() * inward.y()) + inward.z() * inward.z());
   const double proj = std::abs(dot) / static_cast<double>(nn);
   const double len = std::sqrt((diff.x() * diff.x() + diff.y() * diff.y()) + diff.z() * diff.z());
   return std::acos(proj / len);  // NaN above 1, as numpy's arccos

@@ -77,4 +77,3 @@ bool dexnetForceClosure(const DexnetClosing& closing, double mu);
 double dexnetGraspScore(const DexnetClosing& closing, std::array<int, 6>* tested = nullptr);
 
 }  // namespace graspscope
-

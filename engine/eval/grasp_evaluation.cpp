@@ -224,8 +224,8 @@ void scoreOnSdf(const Grasp& g, const Eigen::Matrix4d& pose, const EvalModel& mo
   v.contactModel = ContactModel::DexnetSdf;
   const Eigen::Matrix3d Rp = p32.block<3, 3>(0, 0);
   const Eigen::Vector3d tp = p32.block<3, 1>(0, 3);
-  v.contacts = (c.jaws[0].found && c.jaws[0].normal ? 1 : 0) +
-               (c.jaws[1].found && c.jaws[1].normal ? 1 : 0);
+  v.contacts =
+      (c.jaws[0].found && c.jaws[0].normal ? 1 : 0) + (c.jaws[1].found && c.jaws[1].normal ? 1 : 0);
   if (c.jaws[0].found) v.contact1 = Rp * c.jaws[0].point + tp;
   if (c.jaws[1].found) v.contact2 = Rp * c.jaws[1].point + tp;
   if (c.jaws[0].normal) v.normal1 = Rp * c.jaws[0].surfaceNormal.cast<double>();

@@ -131,12 +131,11 @@ std::vector<std::string> describeVerdict(const GraspEvalVerdict& v) {
     if (std::isnan(p.x())) {
       lines.push_back(format("  jaw %.0f: no contact", j + 1));
     } else if (std::isnan(n.x())) {
-      lines.push_back(format("  jaw %.0f at (%.1f, %.1f, %.1f) mm, no normal", j + 1,
-                             p.x() * 1000, p.y() * 1000, p.z() * 1000));
+      lines.push_back(format("  jaw %.0f at (%.1f, %.1f, %.1f) mm, no normal", j + 1, p.x() * 1000,
+                             p.y() * 1000, p.z() * 1000));
     } else {
       lines.push_back(format("  jaw %.0f at (%.1f, %.1f, %.1f) mm, normal (%.2f, %.2f, %.2f)",
-                             j + 1, p.x() * 1000, p.y() * 1000, p.z() * 1000, n.x(), n.y(),
-                             n.z()));
+                             j + 1, p.x() * 1000, p.y() * 1000, p.z() * 1000, n.x(), n.y(), n.z()));
     }
   }
   std::string fc = "force closure:";

@@ -22,7 +22,9 @@ namespace {
 // Values are rounded to 0.1 µm, so that their shortest exact text has at most 7 decimals
 // (about 10 bytes a line instead of 21) and a file round-trips exactly. 0.1 µm is 50× below the
 // 1 % jitter of even a 0.5 mm cell, so no contact or normal notices it.
-double quantise(double v) { return std::round(v * 1e7) / 1e7; }
+double quantise(double v) {
+  return std::round(v * 1e7) / 1e7;
+}
 
 using Triangle = std::array<Eigen::Vector3d, 3>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -301,8 +303,7 @@ SdfGrid buildSdf(const Mesh& mesh, const SdfBuildOptions& o) {
         const double d = distance(p, hint);
         if (i == 0) rowStart = hint;
         const std::size_t cell = g.index(i, j, k);
-        g.values[cell] =
-            quantise(g.values[cell] * d + o.perturbation * res * cellJitter(cell));
+        g.values[cell] = quantise(g.values[cell] * d + o.perturbation * res * cellJitter(cell));
       }
     }
     if (o.progress) o.progress->advance();

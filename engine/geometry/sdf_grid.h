@@ -20,8 +20,8 @@ struct SdfGrid {
   std::size_t index(int i, int j, int k) const {
     return static_cast<std::size_t>(i) +
            static_cast<std::size_t>(dims.x()) *
-               (static_cast<std::size_t>(j) + static_cast<std::size_t>(dims.y()) *
-                                                  static_cast<std::size_t>(k));
+               (static_cast<std::size_t>(j) +
+                static_cast<std::size_t>(dims.y()) * static_cast<std::size_t>(k));
   }
   double at(int i, int j, int k) const { return values[index(i, j, k)]; }
   std::size_t size() const {

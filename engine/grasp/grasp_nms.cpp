@@ -77,7 +77,8 @@ class FastPairTest {
     double trace = 0.0;
     for (int i = 0; i < 3; ++i) {
       double row = 0.0;
-      for (int k = 0; k < 3; ++k) row += a.rotation(i, k) * b.rotation(i, k);
+      for (int k = 0; k < 3; ++k)
+        row += a.rotation(i, k) * b.rotation(i, k);
       trace += row;
     }
     trace = std::clamp(trace, -1.0, 3.0);
@@ -143,7 +144,8 @@ std::vector<std::size_t> graspNms(const GraspGroup& grasps, const NmsThresholds&
     const Grasp& g = grasps[order[r]];
     for (std::uint32_t c : neighbours[cellOfRank[r]]) {
       const auto& m = members[c];
-      for (auto it = std::upper_bound(m.begin(), m.end(), static_cast<std::uint32_t>(r)); it != m.end(); ++it)
+      for (auto it = std::upper_bound(m.begin(), m.end(), static_cast<std::uint32_t>(r));
+           it != m.end(); ++it)
         if (!removed[*it] && test(g, grasps[order[*it]])) removed[*it] = true;
     }
   }

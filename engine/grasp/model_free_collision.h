@@ -23,7 +23,6 @@ struct CollisionOptions {
   double collisionThreshold = 0.01;  ///< collide when scene voxels / gripper volume exceeds this
   double emptyThreshold = 0.01;      ///< empty when inner voxels / inner volume is below this
   friend bool operator==(const CollisionOptions&, const CollisionOptions&) = default;
-
 };
 
 /// What the detector found for one grasp.

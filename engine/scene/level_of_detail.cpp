@@ -19,8 +19,8 @@ std::size_t nextPointBudget(std::size_t budget, std::size_t points, double frame
   if (ratio > 1.0 / 1.05 && ratio < 1.25) return clampBudget(double(budget));
   // A frame has a fixed part (panels, clear) besides the points: scaling the budget by the
   // whole ratio would overshoot, so each step moves it part of the way.
-  const double factor = std::clamp(ratio < 1 ? 0.5 + 0.5 * ratio : 1.0 + 0.25 * (ratio - 1.0),
-                                   0.5, 1.25);
+  const double factor =
+      std::clamp(ratio < 1 ? 0.5 + 0.5 * ratio : 1.0 + 0.25 * (ratio - 1.0), 0.5, 1.25);
   return clampBudget(double(budget) * factor);
 }
 

@@ -9,8 +9,8 @@ namespace graspscope {
 
 /// The limits of the moving-camera point budget.
 struct PointBudgetLimits {
-  std::size_t min = 4000;   ///< never fewer (a sparse cloud stops reading as a scene)
-  std::size_t max = 60000;  ///< never more (the configured budget)
+  std::size_t min = 4000;           ///< never fewer (a sparse cloud stops reading as a scene)
+  std::size_t max = 60000;          ///< never more (the configured budget)
   double targetMs = 1000.0 / 60.0;  ///< the frame time aimed at
 };
 

@@ -26,8 +26,7 @@ const std::string& twoCameraDataset() {
   static const std::string root = [] {
     // ctest runs every test in its own process, in parallel: one folder per process, or one
     // test's fresh copy deletes the frames another is reading.
-    const fs::path dir =
-        test::freshOutputDir("bundle_frame_dataset_" + std::to_string(::getpid()));
+    const fs::path dir = test::freshOutputDir("bundle_frame_dataset_" + std::to_string(::getpid()));
     io::SynthOptions o;
     o.out = (dir / "ds").string();
     o.frames = 2;

@@ -123,7 +123,8 @@ TEST(CliStrictness, PcdHeadersWithImpossibleCountsAreRefusedBeforeReading) {
     return (dir / name).string();
   };
   expectUserError(runCli({"info", write("huge.pcd", "99999999999")}), "COUNT 99999999999, outside");
-  expectUserError(runCli({"info", write("digits.pcd", "9999999999999999999999")}), "bad SIZE/TYPE/COUNT");
+  expectUserError(runCli({"info", write("digits.pcd", "9999999999999999999999")}),
+                  "bad SIZE/TYPE/COUNT");
   expectUserError(runCli({"info", write("big.pcd", "9999999")}), "COUNT 9999999");
   expectUserError(runCli({"info", write("short.pcd", "4")}), "ASCII data is truncated");
 }

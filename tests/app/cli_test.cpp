@@ -109,8 +109,10 @@ TEST(Cli, BadCloudsAndOptionsAreRefusedClearly) {
   const std::vector<Case> cases = {
       {{"render", (dir / "missing.ply").string(), "-o", out}, "missing.ply: no such file"},
       {{"render", (dir / "nan.npy").string(), "-o", out}, "nan.npy: 1 of 2 points have NaN"},
-      {{"render", "builtin:tabletop", "--color", "curvature", "-o", out}, "has no field 'curvature'"},
-      {{"render", "builtin:tabletop", "--color", "objectness", "-o", out}, "needs a prediction bundle"},
+      {{"render", "builtin:tabletop", "--color", "curvature", "-o", out},
+       "has no field 'curvature'"},
+      {{"render", "builtin:tabletop", "--color", "objectness", "-o", out},
+       "needs a prediction bundle"},
 
       {{"render", "builtin:tabletop", "--colormap", "jet", "-o", out}, "unknown colormap 'jet'"},
       {{"render", "builtin:tabletop", "--range", "1:0", "-o", out}, "--range expects MIN:MAX"},

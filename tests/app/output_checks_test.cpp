@@ -14,8 +14,8 @@
 namespace graspscope {
 namespace {
 namespace fs = std::filesystem;
-using test::runCli;
 using test::expectUserError;
+using test::runCli;
 using test::says;
 
 TEST(OutputChecks, ReportAndEvalRefuseOutputsTheyCannotWrite) {

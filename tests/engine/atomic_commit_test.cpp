@@ -51,8 +51,9 @@ TEST(AtomicCommit, EveryWriterCommitsWholeFilesAndLeavesNoTemporary) {
     w.append(values, sizeof values);
     w.finish();
   }
-  checkWriter(dir, "b.npz",
-              [&](const std::string& p) { io::writeNpzFromFiles(p, {{"x", member}}); });
+  checkWriter(dir, "b.npz", [&](const std::string& p) {
+    io::writeNpzFromFiles(p, {{"x", member}});
+  });
   checkWriter(dir, "c.mat", [](const std::string& p) {
     io::MatArray a;
     a.dims = {2, 1};

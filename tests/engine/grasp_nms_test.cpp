@@ -96,8 +96,10 @@ TEST(GraspNms, FastPathEqualsTheDefinitionOnRandomSets) {
   }
   // Other thresholds, including a rotation threshold of half a turn and tiny ones.
   const GraspGroup small = randomGrasps(3000, 5, 0.2);
-  for (NmsThresholds t : {NmsThresholds{0.1, M_PI}, NmsThresholds{0.01, 0.01}, NmsThresholds{0.05, 1.0}})
-    EXPECT_EQ(graspNms(small, t), graspNmsReference(small, t)) << t.translation << " " << t.rotation;
+  for (NmsThresholds t :
+       {NmsThresholds{0.1, M_PI}, NmsThresholds{0.01, 0.01}, NmsThresholds{0.05, 1.0}})
+    EXPECT_EQ(graspNms(small, t), graspNmsReference(small, t))
+        << t.translation << " " << t.rotation;
   // Negative coordinates and cells straddling zero.
 
   GraspGroup g = randomGrasps(3000, 9, 0.2);

@@ -28,7 +28,7 @@ TEST(PointBudget, SettlesAtTheTargetFrameTime) {
 TEST(PointBudget, StaysInsideItsLimitsAndKeepsItWithoutAMeasurement) {
   const PointBudgetLimits limits{4000, 60000, 16.0};
   const std::size_t n = 513688;
-  EXPECT_EQ(nextPointBudget(60000, n, 0.0, limits), 60000u);   // no frame time yet
+  EXPECT_EQ(nextPointBudget(60000, n, 0.0, limits), 60000u);  // no frame time yet
   EXPECT_EQ(nextPointBudget(60000, n, -1.0, limits), 60000u);
   EXPECT_EQ(nextPointBudget(60000, n, 16.0, limits), 60000u);  // on target: unchanged
   EXPECT_EQ(nextPointBudget(60000, n, 32.0, limits), 45000u);  // twice too slow: 3/4

@@ -20,7 +20,9 @@ namespace graspscope {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path parityDir() { return test::fixturesDir() / "eval_parity"; }
+fs::path parityDir() {
+  return test::fixturesDir() / "eval_parity";
+}
 
 struct Expected {
   std::vector<double> accuracy, nmsGrasps, mu, contactsCam, normalsCam, cones;
@@ -61,7 +63,8 @@ TEST_P(EvalParity, SameSurvivorsOrderVerdictsAndApAsGraspnetApi) {
   double worstPoint = 0, worstNormal = 0, worstCone = 0;
   for (int frame = 0; frame < 2; ++frame) {
     SCOPED_TRACE(name + " frame " + std::to_string(frame));
-    const std::string dumpFile = io::dumpPath((parityDir() / "dumps" / name).string(), 0, "kinect", frame);
+    const std::string dumpFile =
+        io::dumpPath((parityDir() / "dumps" / name).string(), 0, "kinect", frame);
     const GraspGroup dump = io::readDump(dumpFile);
     const Expected want = readExpected(name, frame);
     const FrameEvaluation e = evaluateFrame(dump, sceneModels().frame(frame));
@@ -101,7 +104,8 @@ TEST_P(EvalParity, SameSurvivorsOrderVerdictsAndApAsGraspnetApi) {
       const Eigen::Vector3d* ours[2][2] = {{&v.contact1, &v.normal1}, {&v.contact2, &v.normal2}};
       for (int j = 0; j < 2; ++j) {
         const std::size_t o = (k * 2 + static_cast<std::size_t>(j)) * 3;
-        const Eigen::Vector3d p(want.contactsCam[o], want.contactsCam[o + 1], want.contactsCam[o + 2]);
+        const Eigen::Vector3d p(want.contactsCam[o], want.contactsCam[o + 1],
+                                want.contactsCam[o + 2]);
         const Eigen::Vector3d n(want.normalsCam[o], want.normalsCam[o + 1], want.normalsCam[o + 2]);
         if (std::isnan(p.x())) {
           EXPECT_TRUE(std::isnan(ours[j][0]->x())) << "rank " << k << " jaw " << j;

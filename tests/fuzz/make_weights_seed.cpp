@@ -3,7 +3,8 @@
 // (format, config, epoch) around an almost empty "model" archive. A real small network is
 // megabytes; describeGsnetFile reads only these records, so a few KB reach all of its code.
 // Built in build-fuzz-gcc (it needs LibTorch); run once by hand when the format changes:
-//   cmake --build build-fuzz-gcc --target make_weights_seed && build-fuzz-gcc/bin/make_weights_seed tests/fuzz/corpus/weights/graspscope_header.pt
+//   cmake --build build-fuzz-gcc --target make_weights_seed && build-fuzz-gcc/bin/make_weights_seed
+//   tests/fuzz/corpus/weights/graspscope_header.pt
 #include <torch/torch.h>
 
 #include <cmath>
@@ -25,8 +26,8 @@ int main(int argc, char** argv) {
   cfg.insert(cfg.end(), {c.backbone.outChannels, c.numView, c.cropDim, c.numAngle, c.numDepth,
                          static_cast<std::int64_t>(std::llround(c.cylinderRadius * 1e6))});
   torch::serialize::OutputArchive archive, model;
-  archive.write("gsnet_format", torch::tensor({std::int64_t{0x4753'4e45'5431}, std::int64_t{1}},
-                                              torch::kLong));
+  archive.write("gsnet_format",
+                torch::tensor({std::int64_t{0x4753'4e45'5431}, std::int64_t{1}}, torch::kLong));
   archive.write("gsnet_config", torch::tensor(cfg, torch::kLong));
   archive.write("gsnet_epoch", torch::tensor({std::int64_t{7}}, torch::kLong));
   model.write("w", torch::ones({2, 2}));

@@ -260,8 +260,7 @@ TEST(GsnetCheckpoint, UnpicklerReadsPythonOpcodes) {
   EXPECT_TRUE(v->find("d")->boolean);
   EXPECT_EQ(v->find("e")->integer, std::int64_t{1} << 40);
   const std::string cut = p.substr(0, 30);
-  EXPECT_THROW(unpickle(std::vector<char>(cut.begin(), cut.end()), "test"),
-               TorchSaveError);
+  EXPECT_THROW(unpickle(std::vector<char>(cut.begin(), cut.end()), "test"), TorchSaveError);
 }
 
 }  // namespace

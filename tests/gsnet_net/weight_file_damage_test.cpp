@@ -6,8 +6,8 @@
 // fuzz_weights run, an archive without a version record (LibTorch's reader leaked its zip state)
 // and a member renamed in the directory (LibTorch's TorchScript importer crashed): graspscope's
 // own files are now read by engine/gsnet/torch_zip and the unpickler, never by TorchScript.
-#include <gtest/gtest.h>
 #include <caffe2/serialize/inline_container.h>
+#include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include <cstdint>
@@ -36,14 +36,20 @@ std::string unpickleError(const std::string& pickle) {
 
 TEST(WeightFileDamage, ContainerThatHoldsItselfIsRefused) {
   // EMPTY_LIST, BINPUT 0, BINGET 0, APPEND: l = []; l.append(l).
-  std::string e = unpickleError(std::string("\x80\x02]q\x00h\x00" "a.", 9));
+  std::string e =
+      unpickleError(std::string("\x80\x02]q\x00h\x00"
+                                "a.",
+                                9));
   EXPECT_NE(e.find("list that holds itself"), std::string::npos) << e;
   EXPECT_NE(e.find("cycle.pkl"), std::string::npos) << e;
   // EMPTY_DICT, BINPUT 0, BININT1 1, BINGET 0, SETITEM: d = {}; d[1] = d.
   e = unpickleError(std::string("\x80\x02}q\x00K\x01h\x00s.", 11));
   EXPECT_NE(e.find("dict that holds itself"), std::string::npos) << e;
   // Sharing without a cycle stays legal: [x, x] with x = [].
-  const std::string shared("\x80\x02](]q\x00h\x00" "e.", 11);
+  const std::string shared(
+      "\x80\x02](]q\x00h\x00"
+      "e.",
+      11);
   const PyRef v = unpickle(std::vector<char>(shared.begin(), shared.end()), "shared");
   ASSERT_EQ(v->items.size(), 2u);
   EXPECT_EQ(v->items[0], v->items[1]);
@@ -83,14 +89,15 @@ TEST(WeightFileDamage, EpochRecordThatIsNotOneIntegerIsRefused) {
   std::vector<std::int64_t> cfg{c.backbone.inChannels, c.backbone.initDim};
   for (int p : c.backbone.planes)
     cfg.push_back(p);
-  cfg.insert(cfg.end(), {c.backbone.outChannels, c.numView, c.cropDim, c.numAngle, c.numDepth,
-                         50'000});
+  cfg.insert(cfg.end(),
+             {c.backbone.outChannels, c.numView, c.cropDim, c.numAngle, c.numDepth, 50'000});
   const auto dir = test::freshOutputDir("weight_file_damage");
-  for (const torch::Tensor& epoch : {torch::zeros({0}, torch::kLong), torch::ones({2}, torch::kLong),
-                                     torch::ones({1}, torch::kFloat)}) {
+  for (const torch::Tensor& epoch :
+       {torch::zeros({0}, torch::kLong), torch::ones({2}, torch::kLong),
+        torch::ones({1}, torch::kFloat)}) {
     torch::serialize::OutputArchive archive, model;
-    archive.write("gsnet_format", torch::tensor({std::int64_t{0x4753'4e45'5431}, std::int64_t{1}},
-                                                torch::kLong));
+    archive.write("gsnet_format",
+                  torch::tensor({std::int64_t{0x4753'4e45'5431}, std::int64_t{1}}, torch::kLong));
     archive.write("gsnet_config", torch::tensor(cfg, torch::kLong));
     archive.write("gsnet_epoch", epoch);
     archive.write("model", model);
@@ -107,7 +114,8 @@ TEST(WeightFileDamage, EpochRecordThatIsNotOneIntegerIsRefused) {
 }
 
 TEST(WeightFileDamage, FuzzedWeightFilesAreRefusedNamingTheFile) {
-  const std::filesystem::path dir = std::filesystem::path(GRASPSCOPE_SOURCE_DIR) / "tests/fuzz/regressions";
+  const std::filesystem::path dir =
+      std::filesystem::path(GRASPSCOPE_SOURCE_DIR) / "tests/fuzz/regressions";
   for (const char* name : {"weights_no_version_record.tar", "weights_member_renamed.pt"}) {
     const std::string path = (dir / name).string();
     for (int reader = 0; reader < 2; ++reader) {

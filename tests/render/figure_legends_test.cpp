@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <regex>
 
-#include "app/picture_composer.h"
+#include "app/session/picture_composer.h"
 #include "io/grasp_files.h"
 #include "io/graspnet_layout.h"
 #include "tests/support/test_paths.h"

@@ -120,7 +120,7 @@ TEST(BuildSdf, PerturbationIsBoundedDeterministicAndCanBeTurnedOff) {
     mean += d;
   }
   EXPECT_LE(largest, 0.01 + 1e-7 / a.resolution);  // the jitter, plus the 0.1 µm rounding
-  EXPECT_GT(largest, 0.009);  // it is there, uniform over [−1, 1] cells·1 %
+  EXPECT_GT(largest, 0.009);                       // it is there, uniform over [−1, 1] cells·1 %
   EXPECT_LT(std::fabs(mean / a.values.size()), 0.001);
 }
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "app/viewer_controller.h"
+#include "app/controller/viewer_controller.h"
 
 namespace graspscope::test {
 

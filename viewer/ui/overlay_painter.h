@@ -47,7 +47,7 @@ class OverlayPainter {
   ImGuiContext* context_ = nullptr;
   int fontScale_ = 0;
   unsigned nearestAtlas_ = 0;  ///< the font texture set to nearest sampling
-  float barWidth_ = 0;  ///< Colour bar length of this frame's legends (pixels).
+  float barWidth_ = 0;         ///< Colour bar length of this frame's legends (pixels).
 };
 
 }  // namespace graspscope::ui

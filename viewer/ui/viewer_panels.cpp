@@ -32,8 +32,9 @@ PanelRect legendArea(const ImGuiViewport* vp, float leftBottom, float column) {
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
   const float sx = scale.x > 0 ? scale.x : 1.f, sy = scale.y > 0 ? scale.y : 1.f;
   const float x0 = vp->WorkPos.x, y0 = vp->WorkPos.y, w = vp->WorkSize.x, h = vp->WorkSize.y;
-  PanelRect r{x0 + kMargin, leftBottom + kMargin, column,
-              y0 + h - kMargin - leftBottom - kMargin, "legends", false};
+  PanelRect r{x0 + kMargin, leftBottom + kMargin,
+              column,       y0 + h - kMargin - leftBottom - kMargin,
+              "legends",    false};
   if (r.height < kLegendRoom - kMargin) {
     r.x = x0 + column + 2 * kMargin;
     r.width = std::max(100.f, w - 2 * column - 4 * kMargin);

@@ -11,8 +11,8 @@
 #include "viewer/picture_renderer.h"
 #include "viewer/render/backend.h"
 #include "viewer/render/glfw_context.h"
-#include "viewer/ui/imgui_frontend.h"
 #include "viewer/ui/viewer_panels.h"
+#include "viewer/window/imgui_frontend.h"
 
 namespace graspscope {
 namespace {

@@ -80,10 +80,12 @@ GsnetNet& cachedModel(const std::string& path) {
 
 void predictEntry(const std::string& modelPath, const std::vector<Eigen::Vector3f>& cloud,
                   const InferenceOptions& options, GsnetOutput& out) {
-  guarded([&] {
-    std::lock_guard lock(cacheMutex);
-    predictGsnet(cachedModel(modelPath), cloud, options, out);
-  }, options.threads);
+  guarded(
+      [&] {
+        std::lock_guard lock(cacheMutex);
+        predictGsnet(cachedModel(modelPath), cloud, options, out);
+      },
+      options.threads);
 }
 
 void trainEntry(const TrainRequest& request, const SampleSource& samples,

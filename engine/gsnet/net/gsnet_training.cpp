@@ -22,7 +22,6 @@ namespace graspscope::gsnet {
 namespace fs = std::filesystem;
 namespace {
 
-
 // splitmix64: decorrelates (seed, epoch) pairs that differ in one bit.
 std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t epoch) {
   std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + epoch + 0x632BE59BD9B4E019ull;

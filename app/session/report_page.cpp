@@ -1,0 +1,157 @@
+// graspscope: app/session/report_page.cpp
+#include "app/session/report_page.h"
+
+#include <map>
+#include <set>
+
+#include <cstdio>
+
+#include "engine/color/colormap.h"
+#include "engine/eval/verdict_category.h"
+
+namespace graspscope::app {
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string percent(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", 100 * v);
+  return b;
+}
+
+std::string apCells(double ap, double ap08, double ap04) {
+  return "<td>" + percent(ap) + "</td><td>" + percent(ap08) + "</td><td>" + percent(ap04) + "</td>";
+}
+
+std::string hexColour(const Eigen::Vector3f& c) {
+  const Rgb8 q = toRgb8(c);
+  char b[16];
+  std::snprintf(b, sizeof b, "#%02x%02x%02x", q.r, q.g, q.b);
+  return b;
+}
+
+const char* kStyle =
+    "body{font-family:sans-serif;margin:24px;background:#fafafa;color:#222}"
+    "table{border-collapse:collapse;margin:8px 0 20px}td,th{border:1px solid #ccc;padding:4px "
+    "8px;text-align:right}th{background:#eee}td.l,th.l{text-align:left}"
+    ".frame{display:inline-block;vertical-align:top;margin:0 16px 20px 0;background:#fff;"
+    "border:1px solid #ddd;padding:8px}.frame img{display:block;max-width:640px}"
+    ".sw{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;vertical-align:middle}";
+
+}  // namespace
+
+std::string reportFrameName(int scene, const std::string& camera, int frame) {
+  char name[96];
+  std::snprintf(name, sizeof name, "frames/scene_%04d_%s_%04d.png", scene, camera.c_str(), frame);
+  return name;
+}
+
+namespace {
+
+std::string pointCaption(const ReportPictures& p) {
+  if (p.color == "rgb") return "the camera's colours (RGB)";
+  if (p.color == "label") return "object labels (one colour per object)";
+  if (p.color == "graspness") return "ground-truth graspness (" + p.colormap + ", 0 to 1)";
+  if (p.color == "depth") return "depth (" + p.colormap + ", m)";
+  if (p.color == "height") return "height above the table (" + p.colormap + ", m)";
+  return p.color + " (" + p.colormap + ")";
+}
+
+/// "dex-net SDF" or "dex-net SDF (12 models), Embree rays (2 models)": how the run found the
+/// contacts, from the scenes' own records.
+std::string contactCaption(const io::EvalRun& run) {
+  std::map<std::string, std::set<int>> models;
+  for (const auto& s : run.scenes)
+    for (const auto& [id, name] : s.contactModels)
+      models[name].insert(id);
+  if (models.empty()) return "no scene had objects to contact";
+  std::string text;
+  for (const auto& [name, ids] : models)
+    text += (text.empty() ? "" : ", ") + name +
+            (models.size() > 1 ? " (" + std::to_string(ids.size()) + " models)" : "");
+  return text;
+}
+
+}  // namespace
+
+std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,
+                       const std::string& resultsFile, const ReportPictures& pictures) {
+  std::string h =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>graspscope "
+      "report</title><style>";
+  h += kStyle;
+  h += "</style></head><body>\n<h1>GraspNet evaluation</h1>\n<p>dataset <code>" +
+       escape(run.dataset) + "</code>, dump <code>" + escape(run.dump) + "</code>, camera " +
+       escape(run.camera) + ", top-" + std::to_string(run.topK) +
+       ". AP is the mean precision@k (k = 1..top) over friction 0.2&ndash;1.2 (GraspNet-1Billion "
+       "semantics; contacts: " +
+       escape(contactCaption(run)) + "). The same numbers: <a href=\"" + escape(resultsFile) +
+       "\">" + escape(resultsFile) + "</a>.</p>\n";
+  h += "<table><tr><th class=l></th><th>AP</th><th>AP0.8</th><th>AP0.4</th><th>scenes</th></tr>\n";
+  h += "<tr><td class=l><b>all</b></td>" + apCells(run.ap, run.ap08, run.ap04) + "<td>" +
+       std::to_string(run.scenes.size()) + "</td></tr>\n";
+  for (const auto& s : run.splits)
+    h += "<tr><td class=l>" + escape(s.name) + "</td>" + apCells(s.ap, s.ap08, s.ap04) + "<td>" +
+         std::to_string(s.scenes.size()) + "</td></tr>\n";
+  h += "</table>\n<table><tr><th class=l>scene</th><th>AP</th><th>AP0.8</th><th>AP0.4</th>"
+       "<th>frames</th></tr>\n";
+  for (const auto& s : run.scenes)
+    h += "<tr><td class=l>" + std::to_string(s.scene) + "</td>" + apCells(s.ap, s.ap08, s.ap04) +
+         "<td>" + std::to_string(s.frames.size()) + "</td></tr>\n";
+  h += "</table>\n<p>Grasp colours:";
+  const Colormap& palette = colormap(ColormapId::Verdict);
+  for (int c = 1; c < kVerdictCategoryCount; ++c) {
+    if (c == static_cast<int>(VerdictCategory::RemovedByNms)) break;  // not drawn: evaluated only
+    h += "<span class=sw style=\"background:" + hexColour(palette.category(c)) + "\"></span>" +
+         escape(verdictCategoryName(static_cast<VerdictCategory>(c)));
+  }
+  h += ". Grippers: the dump's grasps that the verdict filter <code>" + escape(pictures.show) +
+       "</code> selects. Points: " + escape(pointCaption(pictures)) + ".</p>\n<h2>Frames</h2>\n";
+  for (const ReportFrame& f : frames) {
+    const io::FrameScore& s = f.score;
+    char title[96];
+    std::snprintf(title, sizeof title, "scene %d, frame %d", f.scene, s.frame);
+    h += "<div class=frame><b>" + std::string(title) + "</b>";
+    if (!f.image.empty()) h += "<img src=\"" + escape(f.image) + "\" alt=\"" + title + "\">";
+    h += "<table><tr><th>AP</th><th>AP0.8</th><th>AP0.4</th><th>input</th><th>NMS</th>"
+         "<th>cap</th><th>evaluated</th></tr><tr>" +
+         apCells(s.ap, s.ap08, s.ap04) + "<td>" + std::to_string(s.input) + "</td><td>" +
+         std::to_string(s.afterNms) + "</td><td>" + std::to_string(s.afterCap) + "</td><td>" +
+         std::to_string(s.evaluated) + "</td></tr></table>";
+    h += "<table><tr>";
+    for (int k = 0; k < 5; ++k)
+      h += "<th>" + std::string(evalOutcomeName(static_cast<EvalOutcome>(k))) + "</th>";
+    h += "</tr><tr>";
+    for (int k = 0; k < 5; ++k)
+      h += "<td>" + std::to_string(s.outcomes[static_cast<std::size_t>(k)]) + "</td>";
+    h += "</tr></table>";
+    if (!s.warning.empty()) h += "<p><b>warning:</b> " + escape(s.warning) + "</p>";
+    h += "</div>\n";
+  }
+  h += "</body></html>\n";
+  return h;
+}
+
+}  // namespace graspscope::app

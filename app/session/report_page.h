@@ -1,0 +1,35 @@
+// graspscope: app/session/report_page.h — the summary page of `graspscope report`: AP tables and
+// one picture per frame, as a self-contained index.html (relative image links, inline CSS).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/eval_results.h"
+
+namespace graspscope::app {
+
+/// One frame of the report: its score and the picture beside the page.
+struct ReportFrame {
+  int scene = 0;
+  io::FrameScore score;
+  std::string image;  ///< relative to the page
+};
+
+/// "frames/scene_XXXX_<camera>_NNNN.png": where a frame's picture goes, relative to the page.
+std::string reportFrameName(int scene, const std::string& camera, int frame);
+
+/// What the pictures show, as the run drew them: the captions say this, never a fixed text.
+struct ReportPictures {
+  std::string color = "graspness";  ///< the colouring drawn (after any fallback to rgb)
+  std::string colormap = "viridis";
+  std::string show = "evaluated";  ///< the verdict filter of the grippers
+};
+
+/// The page: overall and split APs, per-scene APs, then per frame the picture, AP, AP0.8,
+/// AP0.4, the stage counts and how the evaluated grasps ended, and the verdict colours. The
+/// contact models named are those of `run`'s scenes.
+std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,
+                       const std::string& resultsFile, const ReportPictures& pictures);
+
+}  // namespace graspscope::app
