@@ -14,6 +14,16 @@
 namespace graspscope::io {
 namespace fs = std::filesystem;
 
+namespace {
+
+// A frame's dump in messages: its file, or "dump[(S, F)]" for a dump held in memory.
+std::string dumpName(const EvalRequest& q, int scene, int frame) {
+  if (q.memoryDump) return "dump[(" + std::to_string(scene) + ", " + std::to_string(frame) + ")]";
+  return dumpPath(q.dump, scene, q.camera, frame);
+}
+
+}  // namespace
+
 std::string verdictPath(const std::string& verdictDir, int scene, const std::string& camera,
                         int frame) {
   char rel[64];
@@ -43,7 +53,7 @@ std::vector<EvalItem> evalFrames(const EvalRequest& q) {
 EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
   const GraspNetLayout layout(q.dataset);
   const std::vector<EvalItem> all = evalFrames(q);
-  if (!fs::is_directory(q.dump))
+  if (!q.memoryDump && !fs::is_directory(q.dump))
     throw Error(q.dump, "is not a folder of predictions (scene_XXXX/<camera>/NNNN.npy)");
   std::vector<int> scenes;
   for (const EvalItem& item : all)
@@ -64,15 +74,16 @@ EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
   if (!q.missingAsEmpty) {
     std::vector<std::string> missing;
     for (const EvalItem& item : mine) {
-      const std::string path = dumpPath(q.dump, item.first, q.camera, item.second);
-      if (!fs::exists(path)) missing.push_back(path);
+      const std::string path = dumpName(q, item.first, item.second);
+      if (q.memoryDump ? !q.memoryDump->count(item) : !fs::exists(path)) missing.push_back(path);
     }
     if (!missing.empty())
-      throw Error(q.dump, "lacks " + std::to_string(missing.size()) + " of the " +
-                              std::to_string(mine.size()) +
-                              " frames to evaluate (first: " + missing.front() +
-                              "); finish the dump, or score the missing frames as zero with "
-                              "--missing-as-empty");
+      throw Error(q.memoryDump ? "the dump" : q.dump,
+                  "lacks " + std::to_string(missing.size()) + " of the " +
+                      std::to_string(mine.size()) +
+                      " frames to evaluate (first: " + missing.front() +
+                      "); finish the dump, or score the missing frames as zero with "
+                      "--missing-as-empty");
   }
   const std::size_t total = mine.size();
   EvalRun run;
@@ -93,13 +104,16 @@ EvalRun evaluateDump(const EvalRequest& q, const FrameCallback& onFrame) {
           for (std::size_t k = begin; k < end; ++k) {
             const int frame = job.first + static_cast<int>(k);
             try {
-              const std::string path = dumpPath(q.dump, job.scene, q.camera, frame);
+              const std::string path = dumpName(q, job.scene, frame);
               GraspGroup dump;
               std::string warning;
-              if (!fs::exists(path) && q.missingAsEmpty) {
+              const auto held = q.memoryDump ? q.memoryDump->find({job.scene, frame})
+                                             : decltype(q.memoryDump->end()){};
+              const bool present = q.memoryDump ? held != q.memoryDump->end() : fs::exists(path);
+              if (!present && q.missingAsEmpty) {
                 warning = path + " is missing: scored zero";
               } else {
-                dump = readDump(path);
+                dump = q.memoryDump ? held->second : readDump(path);
                 if (dump.empty()) warning = path + " holds no grasps: scored zero";
               }
               const FrameEvaluation e = evaluateFrame(dump, models.frame(frame), q.options);

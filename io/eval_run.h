@@ -3,6 +3,8 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,9 @@ struct EvalRequest {
       false;               ///< score a missing dump file zero (with a warning) instead of failing
   std::string verdictDir;  ///< write verdicts/scene_XXXX/<camera>/NNNN.npy here (empty: none)
   ShardSpec shard;         ///< evaluate only this shard's block of evalFrames() (default: all)
+  /// The dump held in memory (Python's {(scene, frame): grasps}), used instead of `dump`'s
+  /// files; a frame it lacks is a missing frame.
+  std::shared_ptr<const std::map<std::pair<int, int>, GraspGroup>> memoryDump;
 };
 
 /// A frame of an evaluation: (scene, frame).

@@ -85,6 +85,12 @@ NpyArray NpzReader::read(const std::string& name) const {
   return parseNpy(bytes.data(), bytes.size(), source);
 }
 
+NpyArray MemoryArrays::read(const std::string& name) const {
+  const auto it = arrays_.find(name);
+  if (it == arrays_.end()) throw Error(name_ + "[" + name + "]", "no such array");
+  return it->second;
+}
+
 void writeNpz(const std::string& path, const std::vector<NpzMember>& members, bool compress) {
   const std::string tmp = temporaryFileFor(path);
   int err = 0;

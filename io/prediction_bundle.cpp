@@ -16,7 +16,7 @@ struct Sample {
   std::vector<float> values;
 };
 
-Sample sampleOf(const NpzReader& z, const std::string& key, std::size_t rankWithoutBatch,
+Sample sampleOf(const ArraySource& z, const std::string& key, std::size_t rankWithoutBatch,
                 int batch) {
   const NpyArray a = z.read(key);
   const std::string src = z.path() + "[" + key + "]";
@@ -66,7 +66,11 @@ std::vector<Eigen::Vector3f> toPoints(const std::vector<float>& v) {
 }  // namespace
 
 PredictionBundle readPredictionBundle(const std::string& path, int batch) {
-  const NpzReader z(path);
+  return readPredictionBundle(NpzReader(path), batch);
+}
+
+PredictionBundle readPredictionBundle(const ArraySource& z, int batch) {
+  const std::string& path = z.path();
   PredictionBundle b;
   b.source = path;
   const auto src = [&](const char* key) { return path + "[" + key + "]"; };

@@ -10,6 +10,8 @@
 
 namespace graspscope::io {
 
+class ArraySource;
+
 /// A prediction bundle. Every array is optional; present ones must agree in size. Shapes are
 /// GSNet's, with the batch dimension optional: point_clouds (B,N,3), objectness_score
 /// (B,2,N) logits, graspness_score (B,N), xyz_graspable (B,M,3), view_score (B,M,300),
@@ -45,6 +47,8 @@ struct PredictionBundle {
 /// Reads a bundle; `batch` picks the sample when arrays carry a batch dimension. Throws
 /// graspscope::Error naming "file[key]" for shapes that disagree or cannot be GSNet's.
 PredictionBundle readPredictionBundle(const std::string& path, int batch = 0);
+/// The same from arrays held in memory (Python's end_points dict), with the same checks.
+PredictionBundle readPredictionBundle(const ArraySource& arrays, int batch = 0);
 
 /// One end_points array as writePredictionBundle stores it: float32 (`f32`) or, for the
 /// grasps, float64 (`f64`); the other vector is empty.

@@ -27,7 +27,8 @@ py::array_t<double> graspness(const std::string& root, int scene, int frame,
 
 py::tuple evaluate(const std::string& dataset, const std::string& dump, const std::string& camera,
                    const std::string& scenes, const std::string& frames, int top, double maxWidth,
-                   bool missingAsEmpty, const std::string& output, bool noVerdicts) {
+                   bool missingAsEmpty, const std::string& output, bool noVerdicts,
+                   const py::object& memory) {
   app::EvalFlags flags;
   flags.dataset = dataset;
   flags.dump = dump;
@@ -37,6 +38,16 @@ py::tuple evaluate(const std::string& dataset, const std::string& dump, const st
   flags.top = top;
   flags.maxWidth = maxWidth;
   flags.missingAsEmpty = missingAsEmpty;
+  if (!memory.is_none()) {
+    // {(scene, frame): grasps} checked like dump files, evaluated without writing any.
+    auto held = std::make_shared<std::map<std::pair<int, int>, GraspGroup>>();
+    for (const auto& [key, value] : memory.cast<py::dict>()) {
+      const auto sf = key.cast<std::pair<int, int>>();
+      (*held)[sf] = graspsFromArray(
+          value, "dump[(" + std::to_string(sf.first) + ", " + std::to_string(sf.second) + ")]");
+    }
+    flags.memoryDump = std::move(held);
+  }
   std::map<std::pair<int, int>, std::vector<double>> verdicts;
   std::mutex mutex;
   io::EvalRun run;
@@ -77,6 +88,7 @@ values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is wri
   m.def("_evaluate", &evaluate, py::arg("dataset"), py::arg("dump"), py::arg("camera"),
         py::arg("scenes"), py::arg("frames"), py::arg("top"), py::arg("max_width"),
         py::arg("missing_as_empty"), py::arg("output"), py::arg("no_verdicts"),
+        py::arg("memory") = py::none(),
         "evaluate() on a dump folder: (results JSON text, accuracy, {(scene, frame): verdicts}, "
         "verdict columns).");
 }

@@ -6,6 +6,8 @@
 
 #include "app/cli/render_flags.h"
 #include "engine/core/error.h"
+#include "io/npz.h"
+#include "io/view_spec_json.h"
 #include "python/bindings.h"
 
 namespace graspscope::python {
@@ -20,7 +22,36 @@ py::array imageArray(ImageRgba8&& image) {
                                    owner->pixels.data(), free);
 }
 
-py::tuple render(std::vector<std::string> args, const py::object& frame, const py::object& grasps) {
+/// A C-contiguous, native-order numpy array as an NpyArray (the __init__.py side normalises).
+io::NpyArray npyFrom(const py::array& a, const std::string& source) {
+  io::NpyArray out;
+  const char kind = a.dtype().kind();
+  const auto size = a.dtype().itemsize();
+  using io::DType;
+  if (kind == 'f' && size == 4)
+    out.dtype = DType::Float32;
+  else if (kind == 'f' && size == 8)
+    out.dtype = DType::Float64;
+  else if (kind == 'i' && size == 4)
+    out.dtype = DType::Int32;
+  else if (kind == 'i' && size == 8)
+    out.dtype = DType::Int64;
+  else if (kind == 'b')
+    out.dtype = DType::Bool;
+  else if (kind == 'u' && size == 1)
+    out.dtype = DType::UInt8;
+  else
+    throw Error(source, "is " + py::str(a.dtype()).cast<std::string>() +
+                            "; expected float32/64, int32/64, bool or uint8");
+  for (py::ssize_t i = 0; i < a.ndim(); ++i)
+    out.shape.push_back(static_cast<std::size_t>(a.shape(i)));
+  const auto* p = static_cast<const std::uint8_t*>(a.data());
+  out.bytes.assign(p, p + a.nbytes());
+  return out;
+}
+
+py::tuple render(std::vector<std::string> args, const py::object& frame, const py::object& grasps,
+                 const py::object& bundle, const py::object& viewJson) {
   app::RenderRequest o;
   CLI::App verb{"graspscope render", "render"};
   verb.add_option("-o,--output", o.output, "Output PNG");
@@ -28,6 +59,19 @@ py::tuple render(std::vector<std::string> args, const py::object& frame, const p
   app::RenderMemory memory;
   if (!frame.is_none()) memory.input = frame.cast<std::shared_ptr<Frame>>()->input;
   if (!grasps.is_none()) memory.grasps = graspsFromArray(grasps, "grasps");
+  if (!viewJson.is_none())
+    memory.view = io::viewStateFromJson(viewJson.cast<std::string>(), "view");
+  if (!bundle.is_none()) {
+    // GSNet's end_points as arrays: read with the checks a bundle file gets, no file written.
+    std::map<std::string, io::NpyArray> arrays;
+    for (const auto& [key, value] : bundle.cast<py::dict>()) {
+      const std::string name = py::str(key);
+      arrays[name] =
+          npyFrom(py::array::ensure(value, py::array::c_style), "bundle['" + name + "']");
+    }
+    memory.bundle = std::make_shared<const io::PredictionBundle>(
+        io::readPredictionBundle(io::MemoryArrays("bundle", std::move(arrays))));
+  }
   app::RenderResult result;
   {
     py::gil_scoped_release release;
@@ -44,7 +88,8 @@ py::tuple render(std::vector<std::string> args, const py::object& frame, const p
 
 void bindRender(py::module_& m) {
   m.def("_render", &render, py::arg("args"), py::arg("frame") = py::none(),
-        py::arg("grasps") = py::none(),
+        py::arg("grasps") = py::none(), py::arg("bundle") = py::none(),
+        py::arg("view_json") = py::none(),
         "render() with the flags of `graspscope render` already spelt out (see render).");
   m.def(
       "_render_keywords",

@@ -14,16 +14,6 @@
 #include "io/graspnet_layout.h"
 
 namespace graspscope::app {
-namespace {
-
-bool parseFloat(const std::string& s, float& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  out = std::strtof(s.c_str(), &end);
-  return end == s.c_str() + s.size();
-}
-
-}  // namespace
 
 CLI::Validator numberCheck(const std::string& rule, bool (*ok)(double), bool integer) {
   return CLI::Validator(

@@ -70,6 +70,7 @@ io::EvalRequest EvalFlags::request() const {
   if (!(maxWidth > 0)) throw Error("--max-width must be positive");
   q.options.maxWidth = maxWidth;
   q.missingAsEmpty = missingAsEmpty;
+  q.memoryDump = memoryDump;
   if (const auto s = shardSpec()) q.shard = *s;
   return q;
 }

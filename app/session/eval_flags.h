@@ -2,6 +2,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,8 @@ struct EvalFlags {
   int top = 50;
   double maxWidth = 0.1;
   bool missingAsEmpty = false;
+  /// Grasps held in memory instead of `dump`'s files (Python's {(scene, frame): grasps}).
+  std::shared_ptr<const std::map<std::pair<int, int>, GraspGroup>> memoryDump;
 
   void add(CLI::App& verb);
   /// Checks the flags against the dataset; throws graspscope::Error.

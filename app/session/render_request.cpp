@@ -96,12 +96,15 @@ RenderResult renderRequest(const RenderRequest& o, const GivenFlags& given,
   if (!platform) throw Error("--gl-platform must be auto, device or surfaceless");
   std::optional<ViewState> state;
   const bool fit = o.view == "fit";
-  if (!o.view.empty() && o.view != "sensor" && o.view != "orbit" && !fit)
+  if (memory.view)
+    state = memory.view;
+  else if (!o.view.empty() && o.view != "sensor" && o.view != "orbit" && !fit)
     state = io::readViewState(o.view);
   PictureSettings settings = o.picture.settings(given, state);
   settings.landscapeRadius = o.landscape.radius;
   SessionOptions so = o.picture.session(o.input, given, state, settings);
-  if (state) so.otherInputs.push_back(o.view);
+  if (state && !memory.view) so.otherInputs.push_back(o.view);
+  so.preloadedBundle = memory.bundle;
   so.preloadedInput = memory.input;
   so.preloadedGrasps = memory.grasps;
   std::optional<SceneSession> session;

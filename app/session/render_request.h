@@ -31,8 +31,10 @@ struct RenderRequest {
 
 /// What a caller holds in memory instead of files (the Python module's numpy arrays).
 struct RenderMemory {
-  std::shared_ptr<const io::LoadedInput> input;  ///< replaces loading INPUT
-  std::optional<GraspGroup> grasps;              ///< replaces --grasps FILE
+  std::shared_ptr<const io::LoadedInput> input;        ///< replaces loading INPUT
+  std::optional<GraspGroup> grasps;                    ///< replaces --grasps FILE
+  std::optional<ViewState> view;                       ///< replaces --view FILE.json
+  std::shared_ptr<const io::PredictionBundle> bundle;  ///< replaces --bundle B.npz
 };
 
 /// The picture drawn and the camera that drew it.

@@ -76,8 +76,13 @@ void SceneSession::load() {
   const bool preloaded = options_.preloadedInput != nullptr;
   dataset_ = !preloaded && io::GraspNetLayout::looksLikeDataset(path);
   const bool bundleInput = !preloaded && fs::path(path).extension() == ".npz";
-  const std::string bundlePath = bundleInput ? path : options_.bundle;
-  if (!bundlePath.empty()) bundle_ = io::readPredictionBundle(bundlePath, options_.bundleBatch);
+  const std::string bundlePath = bundleInput                ? path
+                                 : options_.preloadedBundle ? options_.preloadedBundle->source
+                                                            : options_.bundle;
+  if (options_.preloadedBundle && !bundleInput)
+    bundle_ = *options_.preloadedBundle;
+  else if (!bundlePath.empty())
+    bundle_ = io::readPredictionBundle(bundlePath, options_.bundleBatch);
   if (bundleInput) {
     input_ = {};
     input_.source = path;

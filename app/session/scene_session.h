@@ -44,6 +44,8 @@ struct SessionOptions {
   std::shared_ptr<const io::LoadedInput> preloadedInput;
   /// Grasps held in memory (a numpy GraspGroup), used instead of reading `grasps`.
   std::optional<GraspGroup> preloadedGrasps;
+  /// Replaces reading --bundle (Python's end_points dict, read by io::readPredictionBundle).
+  std::shared_ptr<const io::PredictionBundle> preloadedBundle;
   /// Draw grasps whose centres lie away from the cloud (another scene's file?) with a warning
   /// instead of refusing them (--allow-far-grasps).
   bool allowFarGrasps = false;

@@ -38,7 +38,6 @@ import difflib as _difflib
 import json as _json
 import os as _os
 import re as _re
-import tempfile as _tempfile
 
 import numpy as _np
 
@@ -271,19 +270,20 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
                 if isinstance(keywords[k], _np.ndarray) else ""))
     names = known | {"grasps", "view", "bundle", "fields", "field", "legend", "no_legend",
                      "output", "no_nms"}
-    with _Call(threads, names), _tempfile.TemporaryDirectory(prefix="graspscope_render_") as tmp:
+    with _Call(threads, names):
         frame, args = _input_args(_as_input(input), keywords, fields)
         if output is not None:
             args += ["-o", _path(output, "output")]
-        if view is not None:
-            if isinstance(view, dict):
-                path = _os.path.join(tmp, "view.json")
-                with open(path, "w") as f:
-                    _json.dump(view, f)
-                view = path
+        view_json = None
+        if isinstance(view, dict):
+            view_json = _json.dumps(view)  # parsed in C++ as a view file would be: no file
+        elif view is not None:
             args += ["--view", _path(view, "view")]
-        if bundle is not None:
-            args += ["--bundle", _bundle_path(bundle, tmp)]
+        memory_bundle = None
+        if isinstance(bundle, dict):
+            memory_bundle = _bundle_arrays(bundle)
+        elif bundle is not None:
+            args += ["--bundle", _path(bundle, "bundle")]
         if not legend:
             args.append("--no-legend")
         memory_grasps = None
@@ -300,7 +300,7 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
                 continue
             flag = "--" + name.replace("_", "-")
             args += [flag] if value is True else [flag, _flag_value(name, value)]
-        image, _size = _c._render(args, frame, memory_grasps)
+        image, _size = _c._render(args, frame, memory_grasps, memory_bundle, view_json)
         return image
 
 
@@ -330,17 +330,19 @@ _BUNDLE_KEYS = ("point_clouds", "objectness_score", "graspness_score", "xyz_gras
                 "grasps")
 
 
-def _bundle_path(bundle, tmp):
-    if isinstance(bundle, (str, _os.PathLike)):
-        return _os.fspath(bundle)
-    if not isinstance(bundle, dict):
-        raise Error("render: bundle= takes a bundle .npz path or a dict of end_points arrays, "
-                    "not %s" % type(bundle).__name__)
-    path = _os.path.join(tmp, "bundle.npz")
-    # Empty seed arrays (no graspable point) are left out, as `detect -o` leaves them.
-    _np.savez(path, **{k: _np.asarray(v) for k, v in bundle.items()
-                       if k in _BUNDLE_KEYS and _np.asarray(v).size})
-    return path
+def _bundle_arrays(bundle):
+    """GSNet's end_points dict as C-contiguous native-order arrays under their names (other
+    keys such as 'info' are ignored; empty seed arrays are left out, as `detect -o` does)."""
+    out = {}
+    for k, v in bundle.items():
+        if k not in _BUNDLE_KEYS:
+            continue
+        a = _np.ascontiguousarray(_np.asarray(v))
+        if a.dtype.byteorder == ">":
+            a = a.astype(a.dtype.newbyteorder("<"))
+        if a.size:
+            out[k] = a
+    return out
 
 
 def nms(grasps, *, translation=0.03, rotation_deg=30.0, threads=None):
@@ -432,7 +434,8 @@ def evaluate(dataset, dump, *, camera="kinect", scenes=None, frames=None, scene=
     names = {"camera", "scenes", "frames", "scene", "top", "max_width", "missing_as_empty",
              "output", "verdicts", "dump"}
     in_memory = isinstance(dump, dict)
-    with _Call(threads, names), _tempfile.TemporaryDirectory(prefix="graspscope_eval_") as tmp:
+    with _Call(threads, names):
+        memory = None
         if in_memory:
             if not dump:
                 raise Error("evaluate: the dump dict is empty (give {frame: grasps} with scene=, "
@@ -440,22 +443,18 @@ def evaluate(dataset, dump, *, camera="kinect", scenes=None, frames=None, scene=
             keys = [(scene, k) if not isinstance(k, tuple) else k for k in dump]
             if any(s is None for s, _ in keys):
                 raise Error("evaluate: a {frame: grasps} dump needs scene=")
-            for (s, f), grasps in zip(keys, dump.values()):
-                d = _os.path.join(tmp, "scene_%04d" % s, camera)
-                _os.makedirs(d, exist_ok=True)
-                _np.save(_os.path.join(d, "%04d.npy" % f), _np.asarray(grasps))
+            memory = {(int(s), int(f)): g for (s, f), g in zip(keys, dump.values())}
             if scenes is None:
                 scenes = sorted({s for s, _ in keys})
             if frames is None:
                 frames = sorted({f for _, f in keys})
-            dump = tmp
         text, accuracy, verdict_rows, _columns = _c._evaluate(
-            _path(dataset, "dataset"), _path(dump, "dump"), camera, _selection(scenes, "scenes"),
-            _selection(frames, "frames"), top, max_width, missing_as_empty,
-            _optional_path(output, "output"), not verdicts)
+            _path(dataset, "dataset"), "" if in_memory else _path(dump, "dump"), camera,
+            _selection(scenes, "scenes"), _selection(frames, "frames"), top, max_width,
+            missing_as_empty, _optional_path(output, "output"), not verdicts, memory)
         results = _json.loads(text)
         if in_memory and "dump" in results:
-            results["dump"] = None  # the arrays were written to a folder that is gone now
+            results["dump"] = None  # evaluated from the arrays: no folder holds them
         results["accuracy"] = accuracy
         results["verdicts"] = verdict_rows
         return results

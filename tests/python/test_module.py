@@ -125,3 +125,42 @@ def test_threads_follow_the_affinity_mask(dataset):
     run_cli("info", dataset, "--threads", "1")
     r = run_cli("info", dataset, "--threads", "0", ok=False)
     assert r.returncode == 1 and "--threads" in r.stderr
+
+
+def test_views_bundles_and_dumps_pass_as_values_without_files(tmp_path, monkeypatch, dataset):
+    import tempfile
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))
+    monkeypatch.setenv("TMPDIR", str(scratch))
+    # A view dict draws what the same view file draws.
+    run_cli("render", dataset, "--view", "fit", "--width", "160", "--height", "120", "-o",
+            tmp_path / "v.png", "--save-view", tmp_path / "v.json")
+    import json
+    view = json.loads((tmp_path / "v.json").read_text())
+    by_dict = graspscope.render(dataset, view=view, width=160, height=120)
+    by_file = graspscope.render(dataset, view=tmp_path / "v.json", width=160, height=120)
+    np.testing.assert_array_equal(by_dict, by_file)
+    # A bundle dict (detect()'s end_points) draws what its .npz draws.
+    frame = graspscope.load_frame(dataset, graspness=True)
+    pts = np.array(frame.points)[:3000]
+    bundle = {"point_clouds": pts[None].astype(np.float32),
+              "graspness_score": np.linspace(0, 1, len(pts), dtype=np.float32)[None]}
+    np.savez(tmp_path / "b.npz", **bundle)
+    a = graspscope.render(dataset, bundle=bundle, color="graspness_pred", width=160, height=120)
+    b = graspscope.render(dataset, bundle=tmp_path / "b.npz", color="graspness_pred", width=160,
+                          height=120)
+    np.testing.assert_array_equal(a, b)
+    # A dict dump scores what the same dump folder scores.
+    g = graspscope.labels_to_grasps(dataset, frame=0)[::10]
+    folder = tmp_path / "dump" / "scene_0000" / "kinect"
+    folder.mkdir(parents=True)
+    np.save(folder / "0000.npy", g)
+    from_dict = graspscope.evaluate(dataset, {0: g}, scene=0, frames=[0])
+    from_folder = graspscope.evaluate(dataset, tmp_path / "dump", scenes=[0], frames=[0])
+    assert from_dict["overall"] == from_folder["overall"]
+    np.testing.assert_array_equal(from_dict["verdicts"][(0, 0)],
+                                  from_folder["verdicts"][(0, 0)])
+    with pytest.raises(graspscope.Error, match=r"lacks 1 of the 2 frames .*dump\[\(0, 1\)\]"):
+        graspscope.evaluate(dataset, {0: g}, scene=0, frames=[0, 1])
+    assert list(scratch.iterdir()) == []  # nothing went through a temporary file
