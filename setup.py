@@ -3,7 +3,7 @@
 The CMake tree is $GRASPSCOPE_BUILD_DIR or build/ (the one scripts/setup.sh makes, so an
 install after setup.sh compiles nothing new). The wheel holds, inside the package folder,
 _graspscope*.so, lib/graspscope/ (the GSNet, PLY and PCD plugins) and share/graspscope/ (the
-shipped model): the layout io/install_layout.h searches.
+shipped model): the layout io/formats/install_layout.h searches.
 """
 import os
 import pathlib

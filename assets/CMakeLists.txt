@@ -5,7 +5,7 @@ graspscope_embed_files(TARGET graspscope_assets NAMESPACE assets
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/graspscope_assets.h
   SOURCES ${GRASPSCOPE_GRIPPER_FILES})
 
-# The shipped GSNet model, where the binaries look for it (io/install_layout.h): build/share/
+# The shipped GSNet model, where the binaries look for it (io/formats/install_layout.h): build/share/
 # graspscope/ in the build tree, P/share/graspscope/ once installed.
 configure_file(models/gsnet_small.pt ${CMAKE_BINARY_DIR}/share/graspscope/models/gsnet_small.pt
                COPYONLY)

@@ -12,11 +12,11 @@
 #include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"
-#include "io/dataset_grasps.h"
-#include "io/eval_dataset.h"
-#include "io/eval_run.h"
-#include "io/grasp_files.h"
-#include "io/synthetic_dataset.h"
+#include "io/dataset/dataset_grasps.h"
+#include "io/dataset/eval_dataset.h"
+#include "io/dataset/eval_run.h"
+#include "io/dataset/synthetic_dataset.h"
+#include "io/formats/grasp_files.h"
 
 namespace fs = std::filesystem;
 using namespace graspscope;

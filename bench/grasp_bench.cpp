@@ -12,8 +12,8 @@
 #include "engine/core/random.h"
 #include "engine/grasp/grasp_nms.h"
 #include "engine/grasp/model_free_collision.h"
-#include "io/grasp_files.h"
-#include "io/input.h"
+#include "io/dataset/input.h"
+#include "io/formats/grasp_files.h"
 
 using namespace graspscope;
 using bench::printRow;

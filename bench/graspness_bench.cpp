@@ -13,8 +13,8 @@
 #include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"
-#include "io/graspness_files.h"
-#include "io/synthetic_dataset.h"
+#include "io/dataset/graspness_files.h"
+#include "io/dataset/synthetic_dataset.h"
 
 using namespace graspscope;
 

@@ -19,7 +19,7 @@
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"
 #include "engine/gsnet/net/gsnet_inference.h"
-#include "io/input.h"
+#include "io/dataset/input.h"
 
 namespace fs = std::filesystem;
 using namespace graspscope;

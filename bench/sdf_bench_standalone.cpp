@@ -11,7 +11,7 @@
 #include "engine/core/parallel.h"
 #include "engine/geometry/sdf_builder.h"
 #include "engine/synth/object_library.h"
-#include "io/sdf_file.h"
+#include "io/formats/sdf_file.h"
 
 using namespace graspscope;
 

@@ -19,9 +19,9 @@
 #include "engine/synth/object_library.h"
 #include "engine/synth/scene_collision.h"
 #include "engine/synth/scene_layout.h"
-#include "io/grasp_files.h"
-#include "io/grasp_label_files.h"
-#include "io/graspnet_layout.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/grasp_label_files.h"
 
 using namespace graspscope;
 

@@ -15,9 +15,9 @@
 #include "bench/bench_args.h"
 #include "bench/bench_timer.h"
 #include "engine/core/log.h"
-#include "io/grasp_files.h"
-#include "io/input.h"
-#include "io/prediction_bundle.h"
+#include "io/dataset/input.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/prediction_bundle.h"
 #include "viewer/window/viewer_window.h"
 
 using namespace graspscope;

@@ -3,7 +3,7 @@
 #   P/lib/graspscope/*.so                 plugins (GSNet on LibTorch, PLY, PCD readers)
 #   P/share/graspscope/models/            the shipped GSNet model
 #   P/<GRASPSCOPE_PYTHON_INSTALL_DIR>/graspscope/   the Python package
-# and the binaries find the rest relative to themselves (io/install_layout.h), so the prefix
+# and the binaries find the rest relative to themselves (io/formats/install_layout.h), so the prefix
 # can move. `cpack -G DEB` (run in build/) packs the same layout under /usr, its dependencies
 # computed by dpkg-shlibdeps from the libraries the build linked.
 include(GNUInstallDirs)

@@ -1,38 +1,41 @@
-# io: every file format, converting to engine types.
+# io: file formats (formats/) and dataset pipelines (dataset/), converting to engine types.
+# formats/: each file format, converting to engine types (nothing of synth, eval or gsnet);
+# dataset/: the GraspNet layout and the batch pipelines built on the formats.
+# scripts/check_includes.py keeps formats/ from including dataset/.
 add_library(graspscope_io STATIC
-  atomic_file.cpp
-  png_io.cpp
-  npy.cpp
-  mat_file.cpp
-  frame_loader.cpp
-  cloud_files.cpp
-  cloud_headers.cpp
-  npy_cloud.cpp
-  input.cpp
-  view_spec_json.cpp
-  model_names.cpp
-  plugin_loader.cpp
-  install_layout.cpp
-  npz.cpp
-  npy_stream.cpp
-  grasp_label_files.cpp
-  synthetic_dataset.cpp
-  dataset_grasps.cpp
-  graspness_files.cpp
-  view_landscape.cpp
-  prediction_bundle.cpp
-  replay_script.cpp
-  eval_dataset.cpp
-  eval_results.cpp
-  eval_run.cpp
-  shard_manifest.cpp
-  grasp_files.cpp
-  graspnet_layout.cpp
-  annotation_xml.cpp
-  mesh_files.cpp
-  sdf_file.cpp
-  dataset_frames.cpp
-  gsnet_training_data.cpp
+  formats/annotation_xml.cpp
+  formats/atomic_file.cpp
+  formats/cloud_files.cpp
+  formats/cloud_headers.cpp
+  formats/frame_loader.cpp
+  formats/grasp_files.cpp
+  formats/grasp_label_files.cpp
+  formats/install_layout.cpp
+  formats/mat_file.cpp
+  formats/mesh_files.cpp
+  formats/npy.cpp
+  formats/npy_cloud.cpp
+  formats/npy_stream.cpp
+  formats/npz.cpp
+  formats/plugin_loader.cpp
+  formats/png_io.cpp
+  formats/prediction_bundle.cpp
+  formats/replay_script.cpp
+  formats/sdf_file.cpp
+  formats/view_spec_json.cpp
+  dataset/dataset_frames.cpp
+  dataset/dataset_grasps.cpp
+  dataset/eval_dataset.cpp
+  dataset/eval_results.cpp
+  dataset/eval_run.cpp
+  dataset/graspness_files.cpp
+  dataset/graspnet_layout.cpp
+  dataset/gsnet_training_data.cpp
+  dataset/input.cpp
+  dataset/model_names.cpp
+  dataset/shard_manifest.cpp
+  dataset/synthetic_dataset.cpp
+  dataset/view_landscape.cpp
 )
 
 target_link_libraries(graspscope_io
@@ -44,7 +47,7 @@ graspscope_warnings(graspscope_io)
 # Reader plugins: Open3D (PLY) and PCL (PCD) types stay inside these modules, which load only
 # when such a file is read (linking both into the CLI cost ~140 ms per process start).
 function(graspscope_reader_plugin name source)
-  add_library(${name} MODULE ${source} atomic_file.cpp)
+  add_library(${name} MODULE ${source} formats/atomic_file.cpp)
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_link_libraries(${name} PRIVATE graspscope_engine ${ARGN})
   graspscope_warnings(${name})

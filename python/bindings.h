@@ -12,7 +12,7 @@
 
 #include "app/session/request_parsing.h"
 #include "engine/grasp/grasp.h"
-#include "io/input.h"
+#include "io/dataset/input.h"
 
 namespace graspscope::python {
 namespace py = pybind11;

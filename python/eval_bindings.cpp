@@ -6,7 +6,7 @@
 #include "app/session/eval_flags.h"
 #include "app/session/grasp_requests.h"
 #include "engine/core/error.h"
-#include "io/eval_results.h"
+#include "io/dataset/eval_results.h"
 #include "python/bindings.h"
 
 namespace graspscope::python {

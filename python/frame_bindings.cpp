@@ -4,8 +4,8 @@
 #include "app/session/request_parsing.h"
 #include "engine/core/error.h"
 #include "engine/graspness/graspness.h"
-#include "io/graspnet_layout.h"
-#include "io/png_io.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/png_io.h"
 #include "python/bindings.h"
 
 namespace graspscope::python {

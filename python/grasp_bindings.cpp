@@ -1,7 +1,7 @@
 // graspscope: python/grasp_bindings.cpp — nms(), collide(), labels_to_grasps().
 #include "app/session/grasp_requests.h"
 #include "engine/core/error.h"
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 #include "python/bindings.h"
 
 namespace graspscope::python {

@@ -6,8 +6,8 @@
 
 #include "app/cli/render_flags.h"
 #include "engine/core/error.h"
-#include "io/npz.h"
-#include "io/view_spec_json.h"
+#include "io/formats/npz.h"
+#include "io/formats/view_spec_json.h"
 #include "python/bindings.h"
 
 namespace graspscope::python {

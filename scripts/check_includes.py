@@ -18,7 +18,11 @@ INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', re.M)
 RULES = {
     "engine/gsnet/net/": ["engine/"],
     "engine/": ["engine/"],
-    "io/plugins/": ["engine/", "io/"],
+    "io/plugins/": ["engine/", "io/formats/", "io/plugins/"],
+    # The reader plugins' C ABI is the one header formats/ shares with io/plugins/.
+    "io/formats/": ["engine/", "io/formats/", "io/plugins/cloud_plugin_abi.h"],
+    "io/annotation/": ["engine/", "io/"],
+    "io/dataset/": ["engine/", "io/"],
     "io/": ["engine/", "io/"],
     "viewer/render/": ["engine/", "viewer/render/"],
     "viewer/ui/": ["engine/", "viewer/ui/"],
@@ -39,6 +43,9 @@ FORBIDDEN = {
     "engine/": GL + ("imgui", "CLI/", "pcl/", "open3d/", "GLFW/", "pybind11/", "torch/",
                      "ATen/", "png.h", "zip.h", "matio.h", "nlohmann/"),
     "io/plugins/": GL + ("imgui", "CLI/", "GLFW/"),
+    "io/formats/": GL + ("imgui", "CLI/", "pcl/", "open3d/", "GLFW/", "torch/"),
+    "io/annotation/": GL + ("imgui", "CLI/", "pcl/", "open3d/", "GLFW/", "torch/"),
+    "io/dataset/": GL + ("imgui", "CLI/", "pcl/", "open3d/", "GLFW/", "torch/"),
     "io/": GL + ("imgui", "CLI/", "pcl/", "open3d/", "GLFW/", "torch/"),
     "viewer/render/": ("imgui", "CLI/", "pcl/", "open3d/", "torch/"),
     "viewer/ui/": ("CLI/", "pcl/", "open3d/", "torch/", "GLFW/", "GL/", "EGL/"),

@@ -11,7 +11,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/shard.h"
-#include "io/graspnet_layout.h"
+#include "io/dataset/graspnet_layout.h"
 
 namespace graspscope::app {
 

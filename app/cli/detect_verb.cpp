@@ -15,9 +15,9 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
-#include "io/atomic_file.h"
-#include "io/eval_dataset.h"
-#include "io/grasp_files.h"
+#include "io/dataset/eval_dataset.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/grasp_files.h"
 
 namespace graspscope::app {
 namespace {

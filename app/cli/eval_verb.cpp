@@ -8,9 +8,9 @@
 #include "app/session/eval_flags.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
-#include "io/atomic_file.h"
-#include "io/eval_run.h"
-#include "io/shard_manifest.h"
+#include "io/dataset/eval_run.h"
+#include "io/dataset/shard_manifest.h"
+#include "io/formats/atomic_file.h"
 
 namespace graspscope::app {
 namespace fs = std::filesystem;

@@ -11,10 +11,10 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/grasp/model_free_collision.h"
-#include "io/atomic_file.h"
-#include "io/grasp_files.h"
-#include "io/input.h"
-#include "io/npy.h"
+#include "io/dataset/input.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/npy.h"
 
 namespace graspscope::app {
 namespace {

@@ -12,7 +12,7 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
-#include "io/graspness_files.h"
+#include "io/dataset/graspness_files.h"
 
 namespace graspscope::app {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/verbs.h"
-#include "io/input.h"
+#include "io/dataset/input.h"
 
 namespace graspscope::app {
 namespace {

@@ -15,8 +15,8 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/scene/picture_settings.h"
-#include "io/atomic_file.h"
-#include "io/shard_manifest.h"
+#include "io/dataset/shard_manifest.h"
+#include "io/formats/atomic_file.h"
 
 namespace graspscope::app {
 namespace {

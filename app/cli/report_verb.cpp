@@ -16,11 +16,11 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
-#include "io/atomic_file.h"
-#include "io/eval_dataset.h"
-#include "io/grasp_files.h"
-#include "io/png_io.h"
-#include "io/view_spec_json.h"
+#include "io/dataset/eval_dataset.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/png_io.h"
+#include "io/formats/view_spec_json.h"
 #include "viewer/picture_renderer.h"
 
 namespace graspscope::app {

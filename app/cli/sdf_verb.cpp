@@ -11,8 +11,8 @@
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
 #include "engine/geometry/sdf_builder.h"
-#include "io/mesh_files.h"
-#include "io/sdf_file.h"
+#include "io/formats/mesh_files.h"
+#include "io/formats/sdf_file.h"
 
 namespace graspscope::app {
 namespace {

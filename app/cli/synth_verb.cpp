@@ -11,8 +11,8 @@
 #include "app/session/shard_merge.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
-#include "io/shard_manifest.h"
-#include "io/synthetic_dataset.h"
+#include "io/dataset/shard_manifest.h"
+#include "io/dataset/synthetic_dataset.h"
 
 namespace graspscope::app {
 namespace {

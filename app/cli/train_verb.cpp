@@ -16,9 +16,9 @@
 #include "engine/core/log.h"
 #include "engine/core/parallel.h"
 #include "engine/core/progress.h"
-#include "io/atomic_file.h"
-#include "io/eval_results.h"
-#include "io/gsnet_training_data.h"
+#include "io/dataset/eval_results.h"
+#include "io/dataset/gsnet_training_data.h"
+#include "io/formats/atomic_file.h"
 
 namespace graspscope::app {
 namespace {

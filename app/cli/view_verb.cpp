@@ -10,7 +10,7 @@
 #include "app/session/picture_flags.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
-#include "io/view_spec_json.h"
+#include "io/formats/view_spec_json.h"
 #include "viewer/render/glfw_context.h"
 #include "viewer/window/viewer_window.h"
 
@@ -100,9 +100,10 @@ void addViewVerb(CLI::App& root) {
   verb->add_option("--height", o->height, "Window height in pixels")->capture_default_str();
   verb->add_flag("--z-up", o->zUp,
                  "Turntable about +z (world-frame clouds) instead of the table's normal");
-  verb->add_option("--replay", o->replay,
-                   "Play a replay JSON of mouse, key and panel actions (see io/replay_script.h), "
-                   "e.g. for tests");
+  verb->add_option(
+      "--replay", o->replay,
+      "Play a replay JSON of mouse, key and panel actions (see io/formats/replay_script.h), "
+      "e.g. for tests");
   verb->add_flag("--hidden", o->hidden, "Do not show the window (replays and benchmarks)");
   verb->add_flag("--stats", o->stats,
                  "Redraw continuously and print frame-time statistics on exit");

@@ -16,7 +16,7 @@
 #include "engine/scene/view_state.h"
 #include "engine/scene/viewer_model.h"
 #include "io/annotation/annotation_sidecar.h"
-#include "io/replay_script.h"
+#include "io/formats/replay_script.h"
 #include "viewer/window/viewer_client.h"
 
 namespace graspscope::app {

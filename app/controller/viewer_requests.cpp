@@ -7,8 +7,8 @@
 #include "app/controller/viewer_controller.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
-#include "io/atomic_file.h"
-#include "io/graspnet_layout.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/atomic_file.h"
 
 namespace graspscope::app {
 

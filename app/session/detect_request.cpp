@@ -4,7 +4,7 @@
 #include "app/session/gsnet_plugin.h"
 #include "engine/core/error.h"
 #include "engine/grasp/model_free_collision.h"
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 
 namespace graspscope::app {
 

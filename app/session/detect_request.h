@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/gsnet/gsnet_api.h"
-#include "io/prediction_bundle.h"
+#include "io/formats/prediction_bundle.h"
 
 namespace graspscope::app {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "io/eval_run.h"
-#include "io/shard_manifest.h"
+#include "io/dataset/eval_run.h"
+#include "io/dataset/shard_manifest.h"
 
 namespace CLI {
 class App;  // add() is defined in app/cli/

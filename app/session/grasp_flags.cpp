@@ -5,7 +5,7 @@
 
 #include "app/session/request_parsing.h"
 #include "engine/core/log.h"
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 
 namespace graspscope::app {
 

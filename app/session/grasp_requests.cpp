@@ -10,8 +10,8 @@
 #include "engine/core/stage_timer.h"
 #include "engine/grasp/grasp_nms.h"
 #include "engine/graspness/graspness.h"
-#include "io/dataset_grasps.h"
-#include "io/graspnet_layout.h"
+#include "io/dataset/dataset_grasps.h"
+#include "io/dataset/graspnet_layout.h"
 
 namespace graspscope::app {
 namespace {

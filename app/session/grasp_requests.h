@@ -9,7 +9,7 @@
 #include "app/session/grasp_flags.h"
 #include "engine/grasp/grasp.h"
 #include "engine/grasp/model_free_collision.h"
-#include "io/graspness_files.h"
+#include "io/dataset/graspness_files.h"
 
 namespace graspscope::app {
 

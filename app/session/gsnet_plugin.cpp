@@ -7,10 +7,10 @@
 #include "engine/core/error.h"
 #include "engine/core/parallel.h"
 #include "engine/graspness/workspace_mask.h"
-#include "io/graspness_files.h"
-#include "io/graspnet_layout.h"
-#include "io/install_layout.h"
-#include "io/plugin_loader.h"
+#include "io/dataset/graspness_files.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/install_layout.h"
+#include "io/formats/plugin_loader.h"
 
 namespace graspscope::app {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "app/session/request_parsing.h"
 #include "engine/gsnet/gsnet_api.h"
-#include "io/input.h"
-#include "io/prediction_bundle.h"
+#include "io/dataset/input.h"
+#include "io/formats/prediction_bundle.h"
 
 namespace graspscope::app {
 

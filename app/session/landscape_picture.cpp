@@ -11,8 +11,8 @@
 #include "engine/grasp/grasp_grid.h"
 
 #include "engine/core/log.h"
-#include "io/atomic_file.h"
-#include "io/graspnet_layout.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/atomic_file.h"
 
 namespace graspscope::app {
 

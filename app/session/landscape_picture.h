@@ -7,10 +7,10 @@
 #include "app/session/request_parsing.h"
 #include "engine/camera/view_spec.h"
 #include "engine/scene/overlay_style.h"
-#include "io/input.h"
-#include "io/prediction_bundle.h"
+#include "io/dataset/input.h"
+#include "io/formats/prediction_bundle.h"
 
-#include "io/view_landscape.h"
+#include "io/dataset/view_landscape.h"
 
 namespace graspscope {
 class PictureRenderer;

@@ -8,7 +8,7 @@
 #include "app/session/request_parsing.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
-#include "io/model_names.h"
+#include "io/dataset/model_names.h"
 #include "viewer/picture_renderer.h"
 
 namespace graspscope::app {

@@ -16,9 +16,9 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/stage_timer.h"
-#include "io/atomic_file.h"
-#include "io/png_io.h"
-#include "io/view_spec_json.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/png_io.h"
+#include "io/formats/view_spec_json.h"
 #include "viewer/picture_renderer.h"
 
 namespace graspscope::app {

@@ -14,7 +14,7 @@
 #include "engine/camera/view_spec.h"
 #include "engine/grasp/grasp.h"
 #include "engine/image/image.h"
-#include "io/input.h"
+#include "io/dataset/input.h"
 
 namespace graspscope::app {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/eval_results.h"
+#include "io/dataset/eval_results.h"
 
 namespace graspscope::app {
 

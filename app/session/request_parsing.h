@@ -10,7 +10,7 @@
 
 #include "engine/cloud/point_cloud.h"
 #include "engine/color/colormap.h"
-#include "io/input.h"
+#include "io/dataset/input.h"
 
 namespace CLI {
 class App;  // InputFlags::add is defined in app/cli/

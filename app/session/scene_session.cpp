@@ -11,12 +11,12 @@
 #include "engine/geometry/cloud_distance.h"
 #include "engine/geometry/kd_tree.h"
 #include "io/annotation/annotation_sidecar.h"
-#include "io/eval_dataset.h"
-#include "io/eval_results.h"
+#include "io/dataset/eval_dataset.h"
+#include "io/dataset/eval_results.h"
 
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 
-#include "io/graspnet_layout.h"
+#include "io/dataset/graspnet_layout.h"
 
 namespace graspscope::app {
 namespace fs = std::filesystem;

@@ -14,8 +14,8 @@
 
 #include "engine/grasp/grasp.h"
 #include "engine/scene/view_state.h"
-#include "io/input.h"
-#include "io/prediction_bundle.h"
+#include "io/dataset/input.h"
+#include "io/formats/prediction_bundle.h"
 
 namespace graspscope::app {
 

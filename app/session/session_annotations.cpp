@@ -9,8 +9,8 @@
 #include "engine/core/log.h"
 #include "engine/graspness/workspace_mask.h"
 #include "io/annotation/annotation_sidecar.h"
-#include "io/graspness_files.h"
-#include "io/graspnet_layout.h"
+#include "io/dataset/graspness_files.h"
+#include "io/dataset/graspnet_layout.h"
 
 namespace graspscope::app {
 namespace fs = std::filesystem;

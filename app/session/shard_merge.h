@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/shard_manifest.h"
+#include "io/dataset/shard_manifest.h"
 
 namespace graspscope::app {
 

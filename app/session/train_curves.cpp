@@ -7,8 +7,8 @@
 
 #include "engine/color/colormap.h"
 #include "engine/image/line_plot.h"
-#include "io/atomic_file.h"
-#include "io/png_io.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/png_io.h"
 
 namespace graspscope::app {
 namespace fs = std::filesystem;

@@ -10,8 +10,8 @@
 
 namespace graspscope {
 
-/// A camera as data. Saved to and loaded from JSON by io/view_spec_json, so that a view seen in
-/// the window renders identically headless. The camera frame is OpenCV's: x right, y down,
+/// A camera as data. Saved to and loaded from JSON by io/formats/view_spec_json, so that a view
+/// seen in the window renders identically headless. The camera frame is OpenCV's: x right, y down,
 /// z forward; `up` only orients the image.
 struct ViewSpec {
   Eigen::Vector3d eye{0, 0, 0};

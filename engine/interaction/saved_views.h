@@ -10,7 +10,7 @@
 
 namespace graspscope {
 
-/// Named views in the order the user saved them. Plain data: io/view_spec_json writes each
+/// Named views in the order the user saved them. Plain data: io/formats/view_spec_json writes each
 /// ViewSpec, so a saved view renders the same headless.
 struct SavedViews {
   std::vector<std::pair<std::string, ViewSpec>> views;

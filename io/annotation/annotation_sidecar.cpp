@@ -10,10 +10,10 @@
 #include <filesystem>
 
 #include "engine/core/error.h"
-#include "io/atomic_file.h"
-#include "io/grasp_files.h"
-#include "io/graspnet_layout.h"
-#include "io/npy.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/npy.h"
 
 namespace graspscope::io {
 namespace fs = std::filesystem;

@@ -8,8 +8,8 @@
 #include <fstream>
 
 #include "engine/core/error.h"
-#include "io/atomic_file.h"
-#include "io/cloud_files.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/cloud_files.h"
 #include "io/plugins/cloud_plugin_abi.h"
 
 namespace graspscope::io {

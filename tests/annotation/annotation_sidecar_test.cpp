@@ -7,7 +7,7 @@
 
 #include "engine/core/error.h"
 #include "io/annotation/annotation_sidecar.h"
-#include "io/npy.h"
+#include "io/formats/npy.h"
 #include "tests/annotation/annotation_fixtures.h"
 #include "tests/support/test_paths.h"
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "io/annotation/annotation_sidecar.h"
-#include "io/atomic_file.h"
-#include "io/input.h"
+#include "io/dataset/input.h"
+#include "io/formats/atomic_file.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/shared_dataset.h"
 #include "tests/support/test_paths.h"

@@ -9,9 +9,9 @@
 #include <random>
 
 #include "engine/core/log.h"
-#include "io/input.h"
-#include "io/prediction_bundle.h"
-#include "io/synthetic_dataset.h"
+#include "io/dataset/input.h"
+#include "io/dataset/synthetic_dataset.h"
+#include "io/formats/prediction_bundle.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 

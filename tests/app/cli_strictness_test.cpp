@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/atomic_file.h"
+#include "io/formats/atomic_file.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 

@@ -3,10 +3,10 @@
 
 #include <fstream>
 
-#include "io/atomic_file.h"
-#include "io/npy.h"
-#include "io/png_io.h"
-#include "io/view_spec_json.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/npy.h"
+#include "io/formats/png_io.h"
+#include "io/formats/view_spec_json.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/frame_fixtures.h"
 #include "tests/support/test_paths.h"

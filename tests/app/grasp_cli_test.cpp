@@ -3,13 +3,13 @@
 
 #include <optional>
 
-#include "io/atomic_file.h"
-#include "io/grasp_files.h"
-#include "io/input.h"
-#include "io/npy.h"
-#include "io/npz.h"
-#include "io/png_io.h"
-#include "io/view_landscape.h"
+#include "io/dataset/input.h"
+#include "io/dataset/view_landscape.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/npy.h"
+#include "io/formats/npz.h"
+#include "io/formats/png_io.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/scene_grasps.h"

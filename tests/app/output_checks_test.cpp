@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/atomic_file.h"
+#include "io/formats/atomic_file.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/shared_dataset.h"
 #include "tests/support/test_paths.h"

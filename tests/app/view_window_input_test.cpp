@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "io/view_spec_json.h"
+#include "io/formats/view_spec_json.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 

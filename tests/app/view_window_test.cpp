@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "engine/camera/view_spec.h"
-#include "io/input.h"
-#include "io/view_spec_json.h"
+#include "io/dataset/input.h"
+#include "io/formats/view_spec_json.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_paths.h"

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "io/input.h"
+#include "io/dataset/input.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/shared_dataset.h"

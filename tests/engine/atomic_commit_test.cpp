@@ -7,10 +7,10 @@
 
 #include "engine/core/error.h"
 
-#include "io/atomic_file.h"
-#include "io/mat_file.h"
-#include "io/npy_stream.h"
-#include "io/npz.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/mat_file.h"
+#include "io/formats/npy_stream.h"
+#include "io/formats/npz.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

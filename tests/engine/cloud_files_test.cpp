@@ -4,9 +4,9 @@
 #include <fstream>
 
 #include "engine/core/error.h"
-#include "io/cloud_files.h"
-#include "io/input.h"
-#include "io/npy.h"
+#include "io/dataset/input.h"
+#include "io/formats/cloud_files.h"
+#include "io/formats/npy.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "engine/grasp/model_free_collision.h"
-#include "io/grasp_files.h"
-#include "io/input.h"
-#include "io/npz.h"
+#include "io/dataset/input.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/npz.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/error.h"
-#include "io/frame_loader.h"
-#include "io/input.h"
-#include "io/mat_file.h"
-#include "io/png_io.h"
+#include "io/dataset/input.h"
+#include "io/formats/frame_loader.h"
+#include "io/formats/mat_file.h"
+#include "io/formats/png_io.h"
 #include "tests/support/frame_fixtures.h"
 #include "tests/support/test_paths.h"
 

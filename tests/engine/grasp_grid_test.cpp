@@ -4,9 +4,9 @@
 
 #include "engine/grasp/grasp_grid.h"
 #include "engine/grasp/gripper.h"
-#include "io/grasp_files.h"
-#include "io/npy.h"
-#include "io/npz.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/npy.h"
+#include "io/formats/npz.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

@@ -5,7 +5,7 @@
 
 #include "engine/core/random.h"
 #include "engine/grasp/grasp_nms.h"
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "engine/core/error.h"
-#include "io/atomic_file.h"
-#include "io/npy.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/npy.h"
 
 namespace graspscope::io {
 namespace {

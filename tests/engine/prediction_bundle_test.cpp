@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "engine/core/error.h"
-#include "io/npz.h"
-#include "io/prediction_bundle.h"
+#include "io/formats/npz.h"
+#include "io/formats/prediction_bundle.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

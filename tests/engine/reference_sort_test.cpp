@@ -9,8 +9,8 @@
 #include "engine/core/random.h"
 #include "engine/core/reference_sort.h"
 #include "engine/grasp/grasp_nms.h"
-#include "io/grasp_files.h"
-#include "io/npz.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/npz.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

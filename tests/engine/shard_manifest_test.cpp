@@ -1,6 +1,6 @@
 // graspscope: tests/engine/shard_manifest_test.cpp — shard manifests round-trip exactly, and a
 // shard set is refused, naming the culprit, unless it is one complete job.
-#include "io/shard_manifest.h"
+#include "io/dataset/shard_manifest.h"
 
 #include <gtest/gtest.h>
 

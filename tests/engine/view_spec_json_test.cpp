@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/error.h"
-#include "io/view_spec_json.h"
+#include "io/formats/view_spec_json.h"
 
 namespace graspscope {
 namespace {

@@ -7,9 +7,9 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.h"
-#include "io/eval_results.h"
-#include "io/eval_run.h"
+#include "io/dataset/eval_results.h"
+#include "io/dataset/eval_run.h"
+#include "io/formats/atomic_file.h"
 #include "tests/eval/eval_test_dataset.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"

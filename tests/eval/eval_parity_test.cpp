@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "engine/grasp/grasp_nms.h"
-#include "io/eval_dataset.h"
-#include "io/graspnet_layout.h"
-#include "io/npz.h"
+#include "io/dataset/eval_dataset.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/npz.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

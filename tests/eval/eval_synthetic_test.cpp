@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "io/eval_run.h"
+#include "io/dataset/eval_run.h"
 #include "tests/eval/eval_test_dataset.h"
 
 namespace graspscope {

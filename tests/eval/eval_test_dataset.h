@@ -10,11 +10,11 @@
 
 #include "engine/core/log.h"
 #include "engine/core/random.h"
-#include "io/dataset_grasps.h"
-#include "io/eval_dataset.h"
-#include "io/grasp_files.h"
-#include "io/npy.h"
-#include "io/synthetic_dataset.h"
+#include "io/dataset/dataset_grasps.h"
+#include "io/dataset/eval_dataset.h"
+#include "io/dataset/synthetic_dataset.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/npy.h"
 #include "tests/support/shared_dataset.h"
 
 namespace graspscope::test {

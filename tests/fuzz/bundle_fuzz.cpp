@@ -1,5 +1,5 @@
 // graspscope: tests/fuzz/bundle_fuzz.cpp — GSNet prediction bundles (.npz of end_points).
-#include "io/prediction_bundle.h"
+#include "io/formats/prediction_bundle.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_FILE(".npz")

@@ -1,6 +1,6 @@
 // graspscope: tests/fuzz/grasp_group_fuzz.cpp — GraspGroup rows (N, 17) as graspnetAPI saves
 // them: shapes, dtypes, non-finite values.
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_FILE(".npy")

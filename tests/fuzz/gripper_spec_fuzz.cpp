@@ -1,5 +1,5 @@
 // graspscope: tests/fuzz/gripper_spec_fuzz.cpp — gripper specifications (JSON).
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_TEXT()

@@ -1,6 +1,6 @@
 // graspscope: tests/fuzz/npy_fuzz.cpp — .npy images: header, dtypes, byte order, Fortran
 // order, truncation; then every conversion a caller uses.
-#include "io/npy.h"
+#include "io/formats/npy.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_TEXT()

@@ -1,6 +1,6 @@
 // graspscope: tests/fuzz/npz_fuzz.cpp — .npz archives (libzip): the directory, stored and
 // deflated members, and each member's .npy image.
-#include "io/npz.h"
+#include "io/formats/npz.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_FILE(".npz")

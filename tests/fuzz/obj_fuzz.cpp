@@ -1,5 +1,5 @@
 // graspscope: tests/fuzz/obj_fuzz.cpp — Wavefront OBJ meshes (models/NNN/textured.obj).
-#include "io/mesh_files.h"
+#include "io/formats/mesh_files.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_FILE(".obj")

@@ -1,5 +1,5 @@
 // graspscope: tests/fuzz/ply_fuzz.cpp — PLY clouds (header checks, then the Open3D plugin).
-#include "io/cloud_files.h"
+#include "io/formats/cloud_files.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_FILE(".ply")

@@ -1,5 +1,5 @@
 // graspscope: tests/fuzz/replay_fuzz.cpp — viewer replay scripts (JSON).
-#include "io/replay_script.h"
+#include "io/formats/replay_script.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_TEXT()

@@ -1,5 +1,5 @@
 // graspscope: tests/fuzz/sdf_fuzz.cpp — dex-net textured.sdf grids (text).
-#include "io/sdf_file.h"
+#include "io/formats/sdf_file.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_FILE(".sdf")

@@ -1,5 +1,5 @@
 // graspscope: tests/fuzz/view_json_fuzz.cpp — view specs and saved view states (JSON).
-#include "io/view_spec_json.h"
+#include "io/formats/view_spec_json.h"
 #include "tests/fuzz/fuzz_support.h"
 
 GRASPSCOPE_FUZZ_TEXT()

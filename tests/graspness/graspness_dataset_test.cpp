@@ -8,13 +8,13 @@
 
 #include "engine/core/error.h"
 #include "engine/geometry/kd_tree.h"
-#include "io/annotation_xml.h"
-#include "io/grasp_label_files.h"
-#include "io/graspness_files.h"
-#include "io/npy.h"
-#include "io/npz.h"
-#include "io/synthetic_dataset.h"
-#include "io/view_landscape.h"
+#include "io/dataset/graspness_files.h"
+#include "io/dataset/synthetic_dataset.h"
+#include "io/dataset/view_landscape.h"
+#include "io/formats/annotation_xml.h"
+#include "io/formats/grasp_label_files.h"
+#include "io/formats/npy.h"
+#include "io/formats/npz.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

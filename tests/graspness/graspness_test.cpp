@@ -12,7 +12,7 @@
 #include "engine/graspness/graspness.h"
 #include "engine/synth/grasp_labeler.h"
 #include "engine/synth/shapes.h"
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 
 namespace graspscope {
 namespace {

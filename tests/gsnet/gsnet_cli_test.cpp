@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "io/atomic_file.h"
-#include "io/grasp_files.h"
-#include "io/prediction_bundle.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/prediction_bundle.h"
 #include "tests/eval/eval_test_dataset.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"

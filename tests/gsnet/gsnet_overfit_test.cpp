@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/atomic_file.h"
+#include "io/formats/atomic_file.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 

@@ -12,10 +12,10 @@
 #include <fstream>
 #include <functional>
 
-#include "io/atomic_file.h"
-#include "io/grasp_files.h"
-#include "io/npy.h"
-#include "io/npz.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/npy.h"
+#include "io/formats/npz.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 

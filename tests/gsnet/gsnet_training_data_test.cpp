@@ -1,6 +1,6 @@
 // graspscope: tests/gsnet/gsnet_training_data_test.cpp — GSNet's training samples (reference
 // §6.2) on the viewer tests' synthetic dataset (one scene, two kinect frames, five objects).
-#include "io/gsnet_training_data.h"
+#include "io/dataset/gsnet_training_data.h"
 
 #include <gtest/gtest.h>
 
@@ -16,10 +16,10 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/geometry/kd_tree.h"
-#include "io/dataset_frames.h"
-#include "io/grasp_label_files.h"
-#include "io/npz.h"
-#include "io/synthetic_dataset.h"
+#include "io/dataset/dataset_frames.h"
+#include "io/dataset/synthetic_dataset.h"
+#include "io/formats/grasp_label_files.h"
+#include "io/formats/npz.h"
 #include "tests/support/shared_dataset.h"
 
 namespace graspscope::io {

@@ -13,8 +13,8 @@
 
 #include "engine/gsnet/net/gsnet_checkpoint.h"
 #include "engine/gsnet/net/gsnet_inference.h"
-#include "io/npy.h"
-#include "io/npz.h"
+#include "io/formats/npy.h"
+#include "io/formats/npz.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope::gsnet {

@@ -6,8 +6,8 @@
 #include <regex>
 
 #include "app/session/picture_composer.h"
-#include "io/grasp_files.h"
-#include "io/graspnet_layout.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/grasp_files.h"
 #include "tests/support/test_paths.h"
 #include "tests/viewer/viewer_fixture.h"
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/scene/procedural_scene.h"
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 #include "tests/support/scene_grasps.h"
 
 #include "tests/support/image_compare.h"

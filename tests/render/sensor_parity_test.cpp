@@ -2,7 +2,7 @@
 // point size 1 reproduces color.png at every pixel whose depth was kept.
 #include <gtest/gtest.h>
 
-#include "io/input.h"
+#include "io/dataset/input.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/test_paths.h"
 #include "viewer/picture_renderer.h"

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "engine/color/colormap.h"
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 #include "tests/support/image_compare.h"
 #include "tests/viewer/viewer_fixture.h"
 #include "viewer/picture_renderer.h"

@@ -16,9 +16,9 @@
 #include "engine/grasp/label_grasps.h"
 #include "engine/synth/grasp_labeler.h"
 #include "engine/synth/object_library.h"
-#include "io/grasp_files.h"
-#include "io/mesh_files.h"
-#include "io/sdf_file.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/mesh_files.h"
+#include "io/formats/sdf_file.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

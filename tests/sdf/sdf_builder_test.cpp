@@ -11,8 +11,8 @@
 #include "engine/geometry/sdf_builder.h"
 #include "engine/synth/object_library.h"
 #include "engine/synth/shapes.h"
-#include "io/mesh_files.h"
-#include "io/sdf_file.h"
+#include "io/formats/mesh_files.h"
+#include "io/formats/sdf_file.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

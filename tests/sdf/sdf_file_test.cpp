@@ -10,7 +10,7 @@
 #include "engine/core/random.h"
 #include "engine/geometry/sdf_builder.h"
 #include "engine/synth/shapes.h"
-#include "io/sdf_file.h"
+#include "io/formats/sdf_file.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope {

@@ -7,10 +7,10 @@
 
 #include "engine/core/error.h"
 #include "engine/image/image.h"
-#include "io/atomic_file.h"
-#include "io/mat_file.h"
-#include "io/npy.h"
-#include "io/png_io.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/mat_file.h"
+#include "io/formats/npy.h"
+#include "io/formats/png_io.h"
 
 namespace graspscope::test {
 namespace fs = std::filesystem;

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "io/png_io.h"
+#include "io/formats/png_io.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope::test {

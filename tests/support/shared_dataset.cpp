@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "io/synthetic_dataset.h"
+#include "io/dataset/synthetic_dataset.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope::test {

@@ -10,7 +10,7 @@
 #include "engine/synth/grasp_labeler.h"
 #include "engine/synth/scene_collision.h"
 #include "engine/synth/shapes.h"
-#include "io/grasp_files.h"
+#include "io/formats/grasp_files.h"
 
 namespace graspscope {
 namespace {

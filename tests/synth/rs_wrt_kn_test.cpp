@@ -4,8 +4,8 @@
 #include <Eigen/LU>
 
 #include "engine/synth/scene_layout.h"
-#include "io/graspnet_layout.h"
-#include "io/synthetic_dataset.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/dataset/synthetic_dataset.h"
 #include "tests/support/shared_dataset.h"
 
 namespace graspscope {

@@ -8,7 +8,7 @@
 
 #include "engine/core/error.h"
 #include "io/annotation/annotation_sidecar.h"
-#include "io/atomic_file.h"
+#include "io/formats/atomic_file.h"
 #include "tests/viewer/viewer_fixture.h"
 
 namespace graspscope {

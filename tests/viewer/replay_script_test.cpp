@@ -4,8 +4,8 @@
 
 #include "engine/core/error.h"
 #include "engine/scene/histogram.h"
-#include "io/replay_script.h"
-#include "io/view_spec_json.h"
+#include "io/formats/replay_script.h"
+#include "io/formats/view_spec_json.h"
 #include "tests/viewer/viewer_fixture.h"
 
 namespace graspscope {

@@ -8,8 +8,8 @@
 
 #include "engine/core/error.h"
 #include "io/annotation/annotation_sidecar.h"
-#include "io/npy.h"
-#include "io/view_spec_json.h"
+#include "io/formats/npy.h"
+#include "io/formats/view_spec_json.h"
 #include "tests/viewer/viewer_fixture.h"
 
 namespace graspscope {

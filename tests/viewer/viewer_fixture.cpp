@@ -4,11 +4,11 @@
 #include <random>
 
 #include "engine/core/log.h"
-#include "io/dataset_grasps.h"
-#include "io/grasp_files.h"
-#include "io/input.h"
-#include "io/prediction_bundle.h"
-#include "io/synthetic_dataset.h"
+#include "io/dataset/dataset_grasps.h"
+#include "io/dataset/input.h"
+#include "io/dataset/synthetic_dataset.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/prediction_bundle.h"
 #include "tests/support/shared_dataset.h"
 #include "tests/support/test_paths.h"
 

@@ -6,9 +6,9 @@
 
 #include <filesystem>
 
-#include "io/dataset_grasps.h"
-#include "io/eval_dataset.h"
-#include "io/grasp_files.h"
+#include "io/dataset/dataset_grasps.h"
+#include "io/dataset/eval_dataset.h"
+#include "io/formats/grasp_files.h"
 #include "tests/viewer/viewer_fixture.h"
 
 namespace graspscope {
