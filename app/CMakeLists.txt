@@ -14,11 +14,9 @@ add_library(graspscope_cli STATIC
   session/picture_composer.cpp
   session/picture_flags.cpp
   session/render_request.cpp
-  session/report_page.cpp
   session/request_parsing.cpp
   session/scene_session.cpp
   session/session_annotations.cpp
-  session/train_curves.cpp
   controller/viewer_annotations.cpp
   controller/viewer_controller.cpp
   controller/viewer_inspection.cpp

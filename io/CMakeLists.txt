@@ -22,6 +22,7 @@ add_library(graspscope_io STATIC
   formats/prediction_bundle.cpp
   formats/replay_script.cpp
   formats/sdf_file.cpp
+  formats/train_curves.cpp
   formats/view_spec_json.cpp
   dataset/dataset_frames.cpp
   dataset/dataset_grasps.cpp
@@ -30,6 +31,7 @@ add_library(graspscope_io STATIC
   dataset/eval_run.cpp
   dataset/graspness_files.cpp
   dataset/graspnet_layout.cpp
+  dataset/report_page.cpp
   dataset/gsnet_training_data.cpp
   dataset/input.cpp
   dataset/model_names.cpp

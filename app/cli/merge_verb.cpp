@@ -10,15 +10,19 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/verbs.h"
 #include "app/session/eval_flags.h"
-#include "app/session/report_page.h"
 #include "app/session/shard_merge.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/scene/picture_settings.h"
+#include "io/dataset/report_page.h"
 #include "io/dataset/shard_manifest.h"
 #include "io/formats/atomic_file.h"
 
 namespace graspscope::app {
+using io::ReportFrame;
+using io::reportFrameName;
+using io::reportHtml;
+using io::ReportPictures;
 namespace {
 namespace fs = std::filesystem;
 

@@ -11,12 +11,12 @@
 #include "app/session/eval_flags.h"
 #include "app/session/framed_picture.h"
 #include "app/session/picture_composer.h"
-#include "app/session/report_page.h"
 #include "app/session/scene_session.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
 #include "io/dataset/eval_dataset.h"
+#include "io/dataset/report_page.h"
 #include "io/formats/atomic_file.h"
 #include "io/formats/grasp_files.h"
 #include "io/formats/png_io.h"
@@ -24,6 +24,10 @@
 #include "viewer/picture_renderer.h"
 
 namespace graspscope::app {
+using io::ReportFrame;
+using io::reportFrameName;
+using io::reportHtml;
+using io::ReportPictures;
 namespace {
 namespace fs = std::filesystem;
 

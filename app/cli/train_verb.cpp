@@ -11,7 +11,6 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/verbs.h"
 #include "app/session/gsnet_plugin.h"
-#include "app/session/train_curves.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/parallel.h"
@@ -19,8 +18,10 @@
 #include "io/dataset/eval_results.h"
 #include "io/dataset/gsnet_training_data.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/train_curves.h"
 
 namespace graspscope::app {
+using io::CurveTable;
 namespace {
 namespace fs = std::filesystem;
 

@@ -54,8 +54,9 @@ WeightFileKind kindOf(const std::string& path) {
   }
 }
 
-TorchSaveArchive openArchive(const std::string& path) {
-  switch (kindOf(path)) {
+// graspscope's archive of a file already classified as `kind` (no second look at the zip).
+TorchSaveArchive openArchive(const std::string& path, WeightFileKind kind) {
+  switch (kind) {
     case WeightFileKind::Graspscope:
       break;
     case WeightFileKind::TorchSave:
@@ -71,10 +72,30 @@ TorchSaveArchive openArchive(const std::string& path) {
                            "torch.save checkpoint)");
   }
   try {
-    return readGraspscopeArchive(path);
+    return readClassifiedGraspscopeArchive(path);
   } catch (const TorchSaveError& e) {
     throw GsnetFileError(std::string("gsnet: ") + e.what());
   }
+}
+
+TorchSaveArchive openArchive(const std::string& path) {
+  return openArchive(path, kindOf(path));
+}
+
+int epochsOf(const TorchSaveArchive& archive, const std::string& path) {
+  const auto value = archive.root->find("gsnet_epoch");
+  if (!value) return 0;
+  const torch::Tensor epoch =
+      value->kind == PyValue::Kind::Tensor ? archive.tensor(*value) : torch::Tensor();
+  // item() of anything but one integer is a c10::Error, which the CLI would call internal.
+  if (!epoch.defined() || epoch.numel() != 1 ||
+      !c10::isIntegralType(epoch.scalar_type(), /*includeBool=*/false))
+    throw GsnetFileError("gsnet: " + path + ": bad epoch record (" +
+                         (epoch.defined() ? std::to_string(epoch.numel()) + " values of " +
+                                                std::string(c10::toString(epoch.scalar_type()))
+                                          : "a " + value->typeName()) +
+                         ")");
+  return static_cast<int>(epoch.item<std::int64_t>());
 }
 
 torch::Tensor readTensor(const TorchSaveArchive& archive, const std::string& key,
@@ -245,26 +266,17 @@ void loadGsnetWeights(GsnetNet& net, const std::string& path) {
 }
 
 int readGsnetEpochs(const std::string& path) {
-  const TorchSaveArchive archive = openArchive(path);
-  const auto value = archive.root->find("gsnet_epoch");
-  if (!value) return 0;
-  const torch::Tensor epoch =
-      value->kind == PyValue::Kind::Tensor ? archive.tensor(*value) : torch::Tensor();
-  // item() of anything but one integer is a c10::Error, which the CLI would call internal.
-  if (!epoch.defined() || epoch.numel() != 1 ||
-      !c10::isIntegralType(epoch.scalar_type(), /*includeBool=*/false))
-    throw GsnetFileError("gsnet: " + path + ": bad epoch record (" +
-                         (epoch.defined() ? std::to_string(epoch.numel()) + " values of " +
-                                                std::string(c10::toString(epoch.scalar_type()))
-                                          : "a " + value->typeName()) +
-                         ")");
-  return static_cast<int>(epoch.item<std::int64_t>());
+  return epochsOf(openArchive(path), path);
 }
 
-GsnetNet loadGsnet(const std::string& path) {
-  if (kindOf(path) == WeightFileKind::TorchSave) return loadReferenceCheckpoint(path);
-  GsnetNet net(readGsnetConfig(path));
-  loadGsnetWeights(net, path);
+GsnetNet loadGsnet(const std::string& path, int* epochs) {
+  const WeightFileKind kind = kindOf(path);
+  if (kind == WeightFileKind::TorchSave) return loadReferenceCheckpoint(path, epochs);
+  // One read of the archive gives the widths, the weights and the epochs.
+  const TorchSaveArchive archive = openArchive(path, kind);
+  GsnetNet net(readConfig(archive, path));
+  loadModuleState(net, archive, path);
+  if (epochs) *epochs = epochsOf(archive, path);
   return net;
 }
 

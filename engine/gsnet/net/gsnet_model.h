@@ -90,6 +90,8 @@ void loadGsnetWeights(GsnetNet& net, const std::string& path);
 /// throws GsnetFileError when the record is not one integer.
 int readGsnetEpochs(const std::string& path);
 /// Builds a network with the file's config and loads its weights (either format).
-GsnetNet loadGsnet(const std::string& path);
+/// The file is classified once and read once (torch.save checkpoints as loadReferenceCheckpoint
+/// reads them); `epochs`, when given, gets the epochs trained (0 when unknown).
+GsnetNet loadGsnet(const std::string& path, int* epochs = nullptr);
 
 }  // namespace graspscope::gsnet

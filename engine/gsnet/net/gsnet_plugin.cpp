@@ -47,7 +47,7 @@ bool isTorchSave(const std::string& path) {
 // when the file's size or modification time changes (a training run rewrote model.pt).
 struct CachedModel {
   GsnetNet net{nullptr};
-  ModelInfo info;  ///< set for torch.save checkpoints, whose description needs the whole file
+  ModelInfo info;  ///< from the same read as the weights (widths, epochs, format)
   fs::file_time_type mtime;
   std::uintmax_t size = 0;
 };
@@ -69,7 +69,9 @@ GsnetNet& cachedModel(const std::string& path) {
       entry.info = describeModel(entry.net->config(), epoch);
       entry.info.format = "graspness_implementation";
     } else {
-      entry.net = loadGsnet(path);
+      int epochs = 0;
+      entry.net = loadGsnet(path, &epochs);
+      entry.info = describeModel(entry.net->config(), epochs);
     }
     entry.net->eval();
     entry.mtime = mtime;
@@ -105,14 +107,11 @@ void evaluateEntry(const std::string& modelPath, const SampleSource& samples, st
 
 ModelInfo describeEntry(const std::string& modelPath) {
   return guarded([&] {
-    // A torch.save checkpoint is described by loading it (its widths are its tensor shapes),
-    // into the cache that the forward pass then uses.
-    if (isTorchSave(modelPath)) {
-      std::lock_guard lock(cacheMutex);
-      cachedModel(modelPath);
-      return cache[modelPath].info;
-    }
-    return describeGsnetFile(modelPath);
+    // Described by loading it into the cache that the forward pass then uses: `detect` reads
+    // the weight file once (a torch.save checkpoint's widths are its tensor shapes anyway).
+    std::lock_guard lock(cacheMutex);
+    cachedModel(modelPath);
+    return cache[modelPath].info;
   });
 }
 

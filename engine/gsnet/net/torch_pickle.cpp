@@ -143,6 +143,10 @@ TorchSaveArchive readTorchSave(const std::string& path) {
 TorchSaveArchive readGraspscopeArchive(const std::string& path) {
   if (weightFileKind(path) != WeightFileKind::Graspscope)
     throw TorchSaveError(path + ": not a graspscope weight file (no constants.pkl in a zip file)");
+  return readClassifiedGraspscopeArchive(path);
+}
+
+TorchSaveArchive readClassifiedGraspscopeArchive(const std::string& path) {
   TorchSaveArchive archive = readPickleAndStorages(path);
   if (archive.root->kind != PyValue::Kind::Object)
     throw TorchSaveError(path + ": its data.pkl holds a " + archive.root->typeName() +

@@ -31,6 +31,8 @@ TorchSaveArchive readTorchSave(const std::string& path);
 /// importer, which crashes on some damaged files (found by fuzz_weights). `root` is the module
 /// object; its entries are its attributes. Throws TorchSaveError naming `path`.
 TorchSaveArchive readGraspscopeArchive(const std::string& path);
+/// The same for a file weightFileKind() already called Graspscope (no second look at the zip).
+TorchSaveArchive readClassifiedGraspscopeArchive(const std::string& path);
 
 /// What kind of weight file `path` is, from its first bytes and zip records.
 enum class WeightFileKind {

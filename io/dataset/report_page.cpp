@@ -1,5 +1,5 @@
-// graspscope: app/session/report_page.cpp
-#include "app/session/report_page.h"
+// graspscope: io/dataset/report_page.cpp
+#include "io/dataset/report_page.h"
 
 #include <map>
 #include <set>
@@ -9,7 +9,7 @@
 #include "engine/color/colormap.h"
 #include "engine/eval/verdict_category.h"
 
-namespace graspscope::app {
+namespace graspscope::io {
 namespace {
 
 std::string escape(const std::string& s) {
@@ -81,7 +81,7 @@ std::string pointCaption(const ReportPictures& p) {
 
 /// "dex-net SDF" or "dex-net SDF (12 models), Embree rays (2 models)": how the run found the
 /// contacts, from the scenes' own records.
-std::string contactCaption(const io::EvalRun& run) {
+std::string contactCaption(const EvalRun& run) {
   std::map<std::string, std::set<int>> models;
   for (const auto& s : run.scenes)
     for (const auto& [id, name] : s.contactModels)
@@ -96,7 +96,7 @@ std::string contactCaption(const io::EvalRun& run) {
 
 }  // namespace
 
-std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,
+std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frames,
                        const std::string& resultsFile, const ReportPictures& pictures) {
   std::string h =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>graspscope "
@@ -130,7 +130,7 @@ std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& f
   h += ". Grippers: the dump's grasps that the verdict filter <code>" + escape(pictures.show) +
        "</code> selects. Points: " + escape(pointCaption(pictures)) + ".</p>\n<h2>Frames</h2>\n";
   for (const ReportFrame& f : frames) {
-    const io::FrameScore& s = f.score;
+    const FrameScore& s = f.score;
     char title[96];
     std::snprintf(title, sizeof title, "scene %d, frame %d", f.scene, s.frame);
     h += "<div class=frame><b>" + std::string(title) + "</b>";
@@ -154,4 +154,4 @@ std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& f
   return h;
 }
 
-}  // namespace graspscope::app
+}  // namespace graspscope::io

@@ -1,5 +1,5 @@
-// graspscope: app/session/train_curves.cpp
-#include "app/session/train_curves.h"
+// graspscope: io/formats/train_curves.cpp
+#include "io/formats/train_curves.h"
 
 #include <cmath>
 #include <cstdio>
@@ -10,7 +10,7 @@
 #include "io/formats/atomic_file.h"
 #include "io/formats/png_io.h"
 
-namespace graspscope::app {
+namespace graspscope::io {
 namespace fs = std::filesystem;
 
 void CurveTable::write(const fs::path& dir, const std::string& name) const {
@@ -78,4 +78,4 @@ void CurveTable::dropFrom(double epoch, double step) {
     rows.pop_back();
 }
 
-}  // namespace graspscope::app
+}  // namespace graspscope::io

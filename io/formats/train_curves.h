@@ -1,4 +1,4 @@
-// graspscope: app/session/train_curves.h — the CSV tables `graspscope train` keeps beside its
+// graspscope: io/formats/train_curves.h — the CSV tables `graspscope train` keeps beside its
 // checkpoints (losses.csv per step, validation.csv per validated epoch) and their log plots.
 #pragma once
 
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace graspscope::app {
+namespace graspscope::io {
 
 /// A table of numbers with named columns; every row has columns.size() values. Written
 /// atomically (CSV + a PNG plot of every column after the first `keyColumns`), read back on
@@ -28,4 +28,4 @@ struct CurveTable {
   void dropFrom(double epoch, double step);
 };
 
-}  // namespace graspscope::app
+}  // namespace graspscope::io

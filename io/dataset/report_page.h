@@ -1,4 +1,4 @@
-// graspscope: app/session/report_page.h — the summary page of `graspscope report`: AP tables and
+// graspscope: io/dataset/report_page.h — the summary page of `graspscope report`: AP tables and
 // one picture per frame, as a self-contained index.html (relative image links, inline CSS).
 #pragma once
 
@@ -7,12 +7,12 @@
 
 #include "io/dataset/eval_results.h"
 
-namespace graspscope::app {
+namespace graspscope::io {
 
 /// One frame of the report: its score and the picture beside the page.
 struct ReportFrame {
   int scene = 0;
-  io::FrameScore score;
+  FrameScore score;
   std::string image;  ///< relative to the page
 };
 
@@ -29,7 +29,7 @@ struct ReportPictures {
 /// The page: overall and split APs, per-scene APs, then per frame the picture, AP, AP0.8,
 /// AP0.4, the stage counts and how the evaluated grasps ended, and the verdict colours. The
 /// contact models named are those of `run`'s scenes.
-std::string reportHtml(const io::EvalRun& run, const std::vector<ReportFrame>& frames,
+std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frames,
                        const std::string& resultsFile, const ReportPictures& pictures);
 
-}  // namespace graspscope::app
+}  // namespace graspscope::io
