@@ -80,8 +80,16 @@ PointCloud readPcdWithPcl(const std::string& path) {
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
-  if (reader.read(path, blob) < 0)
-    throw Error(path, "cannot read as a PCD point cloud (corrupt or not a PCD file)");
+  int status = -1;
+  try {
+    status = reader.read(path, blob);
+  } catch (const std::exception& e) {
+    // PCL's header parser indexes its token vectors with at(): a header whose FIELDS, SIZE,
+    // TYPE or COUNT lines disagree throws std::out_of_range (found by fuzz_pcd).
+    throw Error(path, std::string("cannot read as a PCD point cloud: its header is malformed (") +
+                          e.what() + ")");
+  }
+  if (status < 0) throw Error(path, "cannot read as a PCD point cloud (corrupt or not a PCD file)");
   const std::size_t n = static_cast<std::size_t>(blob.width) * blob.height;
   if (n == 0) throw Error(path, "PCD file has no points");
   if (blob.data.size() < n * blob.point_step) throw Error(path, "PCD data is truncated");
