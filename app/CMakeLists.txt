@@ -1,9 +1,10 @@
 # app: the CLI (build/bin/graspscope) and the composition root where io, engine and viewer meet.
 # Three rooms (docs/ARCHITECTURE.md): session/ composes typed requests for every caller, with no
 # CLI11; controller/ drives the window; cli/ holds the verbs and their flags, the only code that
-# includes CLI11. One static library for now: the include rule is checked by
-# scripts/check_includes.py.
-add_library(graspscope_cli STATIC
+# includes CLI11. One library per room, so that each links only what it includes: python/
+# links graspscope_session and never sees CLI11 (scripts/check_links.py checks the links,
+# scripts/check_includes.py the include rules).
+add_library(graspscope_session STATIC
   session/detect_request.cpp
   session/eval_flags.cpp
   session/framed_picture.cpp
@@ -17,10 +18,21 @@ add_library(graspscope_cli STATIC
   session/request_parsing.cpp
   session/scene_session.cpp
   session/session_annotations.cpp
+)
+target_link_libraries(graspscope_session PUBLIC graspscope_io graspscope_io_annotation
+                      graspscope_viewer nlohmann_json::nlohmann_json)
+graspscope_warnings(graspscope_session)
+
+add_library(graspscope_controller STATIC
   controller/viewer_annotations.cpp
   controller/viewer_controller.cpp
   controller/viewer_inspection.cpp
   controller/viewer_requests.cpp
+)
+target_link_libraries(graspscope_controller PUBLIC graspscope_session)
+graspscope_warnings(graspscope_controller)
+
+add_library(graspscope_cli STATIC
   cli/cli_support.cpp
   cli/detect_verb.cpp
   cli/eval_verb.cpp
@@ -37,7 +49,7 @@ add_library(graspscope_cli STATIC
   cli/train_verb.cpp
   cli/view_verb.cpp
 )
-target_link_libraries(graspscope_cli PUBLIC graspscope_io graspscope_io_annotation graspscope_viewer CLI11::CLI11
+target_link_libraries(graspscope_cli PUBLIC graspscope_controller graspscope_session CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 graspscope_warnings(graspscope_cli)
 

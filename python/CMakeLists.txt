@@ -1,5 +1,5 @@
 # python: the graspscope Python module. The compiled part (_graspscope, pybind11) links the same
-# app/ composition as the CLI; it and the package's __init__.py land in build/python/graspscope/,
+# app/session composition as the CLI (never app/cli: no CLI11); it and the package's __init__.py land in build/python/graspscope/,
 # so `PYTHONPATH=build/python /usr/bin/python3 -c 'import graspscope'` works from the build tree.
 # No LTO: pybind11 adds it by default, and one link then takes minutes on the 2-core VMs.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
@@ -13,7 +13,7 @@ pybind11_add_module(_graspscope
   gsnet_bindings.cpp
 )
 target_include_directories(_graspscope PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(_graspscope PRIVATE graspscope_cli)
+target_link_libraries(_graspscope PRIVATE graspscope_session)
 target_compile_definitions(_graspscope PRIVATE GRASPSCOPE_VERSION="${PROJECT_VERSION}")
 graspscope_warnings(_graspscope)
 set(GRASPSCOPE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/graspscope)

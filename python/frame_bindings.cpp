@@ -175,23 +175,18 @@ void bindFrames(py::module_& m) {
           [](const Frame& f) -> py::object {
             if (!f.reloadable) return py::none();
             const app::InputFlags& i = f.flags;
-            py::list a;
-            for (const std::string& s :
-                 {i.input, std::string("--scene"), std::to_string(i.scene), std::string("--frame"),
-                  std::to_string(i.frame), std::string("--camera"), i.camera})
-              a.append(s);
-            const auto add = [&a](std::initializer_list<std::string> words) {
-              for (const std::string& w : words)
-                a.append(w);
-            };
-            if (!i.label.empty()) add({"--label", i.label});
-            if (i.noMask) add({"--no-mask"});
-            if (i.dropNan) add({"--drop-nan"});
-            for (const std::string& field : i.fields)
-              add({"--field", field});
-            return a;
+            py::dict d;
+            d["input"] = i.input;
+            d["scene"] = i.scene;
+            d["frame"] = i.frame;
+            d["camera"] = i.camera;
+            if (!i.label.empty()) d["label"] = i.label;
+            if (i.noMask) d["no_mask"] = true;
+            if (i.dropNan) d["drop_nan"] = true;
+            d["fields"] = i.fields;
+            return d;
           },
-          "The INPUT and flags that load this frame again (None for arrays)")
+          "The INPUT and render() keywords that load this frame again (None for arrays)")
       .def_property_readonly(
           "_state",
           [](const Frame& f) {

@@ -1,7 +1,5 @@
 // graspscope: python/module.cpp — the compiled module graspscope._graspscope: error mapping,
 // logging, and the topic bindings. graspscope/__init__.py wraps it for Python callers.
-#include <CLI/CLI.hpp>
-
 #include <filesystem>
 
 #include "engine/core/error.h"
@@ -25,9 +23,6 @@ PYBIND11_MODULE(_graspscope, m) {
       // As the CLI reports it: a folder that cannot be created or written is the user's to fix.
       const std::string where = e.path1().empty() ? "" : e.path1().string() + ": ";
       PyErr_SetString(error.ptr(), (where + e.code().message()).c_str());
-    } catch (const CLI::Error& e) {
-      // A keyword that became a bad flag value: CLI11's own words, as on the command line.
-      PyErr_SetString(error.ptr(), e.what());
     }
     // Anything else goes on to pybind11's translators (RuntimeError, MemoryError, ...).
   });

@@ -58,11 +58,6 @@ FORBIDDEN = {
 
 # file -> (include, why). Keep this short; each entry is debt with a plan.
 EXCEPTIONS = {
-    ("python/render_bindings.cpp", "app/cli/render_flags.h"):
-        "render() still hands its keywords over as the render verb's flags; a keyword-built "
-        "RenderRequest (issue 26, item 1) removes it",
-    ("python/render_bindings.cpp", "CLI/CLI.hpp"): "the same: the verb's flag parser",
-    ("python/module.cpp", "CLI/CLI.hpp"): "maps CLI::Error (render's flag errors) to graspscope.Error",
     ("viewer/ui/ui_helpers.cpp", "viewer/render/gl_context.h"):
         "ImGui's OpenGL3 backend draws the panels; the font atlas's nearest sampling is the one "
         "GL call they share with the renderer (graspscope_ui links graspscope_render for it)",

@@ -1,5 +1,6 @@
 // graspscope: app/cli/render_verb.cpp — `graspscope render`: one headless PNG of an input, or (with
 // --all-frames) one per frame of a dataset, each drawn by renderRequest.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -41,7 +42,7 @@ void runRenderBatch(const RenderRequest& o, const RenderBatch& b, const CLI::App
     one.input.scene = scene;
     one.input.frame = frame;
     one.output = (std::filesystem::path(o.output) / name).string();
-    if (!(b.resume && std::filesystem::exists(one.output))) renderRequest(one, givenFlags(verb));
+    if (!(b.resume && std::filesystem::exists(one.output))) renderRequest(one);
     progress.advance();
   }
 }
@@ -52,10 +53,10 @@ GivenFlags givenFlags(const CLI::App& verb) {
   GivenFlags given;
   for (const CLI::Option* opt : verb.get_options()) {
     if (opt->count() == 0) continue;
-    for (const std::string& n : opt->get_lnames())
-      given.insert("--" + n);
-    for (const std::string& n : opt->get_snames())
-      given.insert("-" + n);
+    for (std::string n : opt->get_lnames()) {
+      std::replace(n.begin(), n.end(), '-', '_');
+      given.insert(n);
+    }
   }
   return given;
 }
@@ -96,6 +97,7 @@ void addRenderVerb(CLI::App& root) {
                  "--frames select, -o DIR gets DIR/scene_XXXX_<camera>_NNNN.png");
   addFrameBatchFlags(*verb, *b, "--all-frames", "pictures");
   verb->callback([o, b, verb] {
+    o->given = givenFlags(*verb);
     if (b->allFrames) {
       runRenderBatch(*o, *b, *verb);
       return;
@@ -104,7 +106,7 @@ void addRenderVerb(CLI::App& root) {
       throw Error(
           "--shard, --scenes, --frames and --resume select dataset frames: they need "
           "--all-frames");
-    renderRequest(*o, givenFlags(*verb));
+    renderRequest(*o);
   });
 }
 

@@ -44,7 +44,7 @@ void runView(const ViewOptions& o, const CLI::App& verb) {
   ViewerOptions vo;
   if (!o.view.empty()) vo.view = io::readViewState(o.view);
   const GivenFlags given = givenFlags(verb);
-  vo.settings = o.picture.settings(given, vo.view);
+  vo.settings = o.picture.settings(vo.view);
   vo.session = o.picture.session(o.input, given, vo.view, vo.settings);
   for (const std::string& f : {o.view, o.replay})
     if (!f.empty()) vo.session.otherInputs.push_back(f);

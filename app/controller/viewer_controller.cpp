@@ -33,7 +33,7 @@ ViewerController::ViewerController(ViewerOptions options) : options_(std::move(o
   }
   model_.settings = options_.settings;
   model_.zUp = options_.zUp;
-  if (options_.view) model_.settings.apply(options_.view->display);
+  if (options_.view) options_.view->display.applyTo(model_.settings);
   options_.session.groundTruthGraspness =
       model_.settings.color == "graspness" || model_.settings.color == "error";
   options_.session.editsAnnotations = true;  // the window saves over a damaged sidecar
@@ -295,12 +295,13 @@ void ViewerController::zoom(double steps, const Eigen::Vector2d& pixel) {
 ViewState ViewerController::viewState() const {
   ViewState s;
   s.camera = view();
-  s.display = composed_.toDisplayState();
   // The picture as drawn: the automatic choices made explicit, so `render --view` cannot
   // resolve them differently.
-  s.display.pointSize = picture().points.style.pointSize;
-  s.display.color =
+  PictureSettings drawn = composed_;
+  drawn.pointSize = picture().points.style.pointSize;
+  drawn.color =
       picture().points.style.source == ColorSource::Rgb ? "rgb" : picture().points.style.field;
+  s.display = DisplayState::savedFrom(drawn);
   if (session_->isDataset())
     s.frame = FrameRef{session_->options().input.scene, session_->frame(), session_->camera()};
   return s;

@@ -148,9 +148,9 @@ void ViewerController::playReplay() {
       replayEvents_.assign(a.events.begin(), a.events.end());
       break;
     case K::Set:
-      model_.settings.apply(a.display);
+      a.display.applyTo(model_.settings);
       // A selected grasp opens its inspector, as a click on it does.
-      if (a.display.inspectGrasp) inspectGraspRow(*a.display.inspectGrasp);
+      if (const auto row = a.display.get(&PictureSettings::inspectGrasp)) inspectGraspRow(*row);
       break;
     case K::Tool:
       model_.tool = a.paint ? ClickTool::Paint : ClickTool::Inspect;

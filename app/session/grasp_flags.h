@@ -4,10 +4,8 @@
 
 #include <string>
 
-#include "engine/cloud/point_cloud.h"
-#include "engine/grasp/grasp_selection.h"
 #include "engine/grasp/gripper.h"
-#include "engine/scene/grasp_style.h"
+#include "engine/grasp/model_free_collision.h"
 
 namespace CLI {
 class App;  // add() is defined in app/cli/
@@ -22,25 +20,19 @@ struct CollisionFlags {
   CollisionOptions options() const { return {approach, threshold, emptyThreshold}; }
 };
 
-/// Flags that choose and style the grasps drawn over a cloud.
+/// The grasp inputs of a picture; how they are filtered and coloured are display settings
+/// (PictureFlags::display).
 struct GraspFlags {
   std::string path;         ///< --grasps G.npy
   std::string gripperPath;  ///< --gripper FILE.json (default: the embedded GraspNet gripper)
-  std::size_t top = 50;
-  std::size_t perObject = 0;  ///< --per-object K
-  bool nms = false, noNms = false, collision = false, showCollided = false;
-  bool allowFar = false;  ///< --allow-far-grasps
-  double minScore = -1e300;
-  std::string colormap = "graspnet", range;
-  std::string verdicts;              ///< --verdicts V.npy
-  std::string color, verdictFilter;  ///< --grasp-color, --verdict-filter (empty: defaults)
+  bool allowFar = false;    ///< --allow-far-grasps
+  std::string verdicts;     ///< --verdicts V.npy
 
   CollisionFlags collide;
 
   void add(CLI::App& verb);
   bool enabled() const { return !path.empty(); }
   GripperSpec gripper() const;
-  GraspStyle style() const;
 };
 
 }  // namespace graspscope::app

@@ -9,6 +9,7 @@
 #include "engine/core/error.h"
 #include "engine/core/stage_timer.h"
 #include "engine/grasp/grasp_nms.h"
+#include "engine/grasp/grasp_selection.h"
 #include "engine/graspness/graspness.h"
 #include "io/dataset/dataset_grasps.h"
 #include "io/dataset/graspnet_layout.h"

@@ -28,8 +28,8 @@ struct PictureComposer::Keys {
   std::optional<bool> hideBackground;
   // Grasps.
   std::optional<std::tuple<bool, bool, bool, std::size_t, std::size_t, std::optional<double>,
-                           std::string, std::optional<ValueRange>, bool, double, double, double,
-                           double, std::string, std::string>>
+                           std::string, std::optional<ValueRange>, double, double, double, double,
+                           std::string, std::string>>
       grasps;
   // Selection.
   std::optional<
@@ -79,10 +79,10 @@ PictureChanges PictureComposer::update(const PictureSettings& s, const ViewSpec&
     changes.visibility = true;
   }
   const auto& co = s.collisionOptions;
-  const auto graspKey = std::make_tuple(
-      s.nms, s.collision, s.showCollided, s.top, s.perObject, s.minScore, s.graspColormap,
-      s.graspRange, s.graspAutoRange, s.collisionVoxel, co.approachDistance, co.collisionThreshold,
-      co.emptyThreshold, s.graspColor, s.verdictFilter);
+  const auto graspKey =
+      std::make_tuple(s.nms, s.collision, s.showCollided, s.top, s.perObject, s.minScore,
+                      s.graspColormap, s.graspRange, s.collisionVoxel, co.approachDistance,
+                      co.collisionThreshold, co.emptyThreshold, s.graspColor, s.verdictFilter);
   if (keys_->grasps != graspKey) {
     composeGrasps(s);
     keys_->grasps = graspKey;
@@ -229,7 +229,7 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
   GraspStyle gs;
   gs.colormap = parseColormap(s.graspColormap);
   gs.range = s.graspRange;
-  gs.autoRange = s.graspAutoRange;
+  gs.autoRange = !s.graspRange;  // the scores present, stated in the legend
   if (byVerdict) {
     gs.colormap = ColormapId::Verdict;
     gs.title = "grasp verdict (" + filter->name + ")";

@@ -16,18 +16,18 @@ class App;  // add() is defined in app/cli/
 
 namespace graspscope::app {
 
+/// What a picture shows: its inputs beside the cloud, and the display settings the caller chose
+/// (CLI flags, Python keywords).
 struct PictureFlags {
-  std::string color = "auto", colormap = "viridis", range, background;
-  float pointSize = 0.f;  ///< 0 = automatic
-  bool noLegend = false, hideBackground = false;
+  DisplayState display;  ///< set through setDisplayText / setDisplayFlag
   std::string bundle, annotations, model;
 
   int batch = 0;
   GraspFlags grasps;
 
   void add(CLI::App& verb);
-  /// Flags win over a view state's display settings; the view state wins over defaults.
-  PictureSettings settings(const GivenFlags& given, const std::optional<ViewState>& state) const;
+  /// The caller's display settings win over a view state's; the view state wins over defaults.
+  PictureSettings settings(const std::optional<ViewState>& state) const;
   /// The session these flags and `input` load (the view state's frame unless flags name one).
   SessionOptions session(const InputFlags& input, const GivenFlags& given,
                          const std::optional<ViewState>& state,

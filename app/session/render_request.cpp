@@ -62,14 +62,28 @@ ViewSpec chooseView(const RenderRequest& o, const SceneSession& session,
 }
 
 // Flags that would otherwise be ignored or give a silent wrong picture.
-void checkRenderFlags(const RenderRequest& o, const GivenFlags& given) {
-  for (const auto& [flag, value] : {std::pair{"--width", o.width}, std::pair{"--height", o.height}})
-    if (given.count(flag) && value <= 0)
-      throw Error(std::string(flag) + " must be a positive number of pixels, not " +
-                  std::to_string(value));
-  if (given.count("--zoom") && !(o.zoom > 0 && std::isfinite(o.zoom)))
-    throw Error("--zoom must be a positive distance scale (1 frames the scene), not " +
+void checkRenderFlags(const RenderRequest& o) {
+  const auto name = [&](const char* key) { return spelt(o.spelling, key); };
+  for (const auto& [key, value] : {std::pair{"width", o.width}, std::pair{"height", o.height}})
+    if (o.given.count(key) && value <= 0)
+      throw Error(name(key) + " must be a positive number of pixels, not " + std::to_string(value));
+  if (o.given.count("zoom") && !(o.zoom > 0 && std::isfinite(o.zoom)))
+    throw Error(name("zoom") + " must be a positive distance scale (1 frames the scene), not " +
                 std::to_string(o.zoom));
+  for (const auto& [key, value] :
+       {std::pair{"azimuth", o.azimuth}, std::pair{"elevation", o.elevation}})
+    if (!std::isfinite(value)) throw Error(name(key) + " must be a finite angle in degrees");
+  const CollisionFlags& c = o.picture.grasps.collide;
+  if (!(c.voxel > 0 && std::isfinite(c.voxel)))
+    throw Error(name("voxel") + " must be > 0 (m), not " + std::to_string(c.voxel));
+  for (const auto& [key, value] :
+       {std::pair{"approach", c.approach}, std::pair{"threshold", c.threshold},
+        std::pair{"empty_threshold", c.emptyThreshold}})
+    if (!(value >= 0 && std::isfinite(value)))
+      throw Error(name(key) + " must be >= 0, not " + std::to_string(value));
+  if (o.picture.batch < 0) throw Error(name("batch") + " must be >= 0");
+  if (!(o.landscape.radius > 0 && std::isfinite(o.landscape.radius)))
+    throw Error(name("landscape_radius") + " must be > 0 (m)");
 }
 
 // Every file the render reads, so that -o and --save-view can never replace one of them.
@@ -89,20 +103,20 @@ std::vector<std::string> renderInputs(const RenderRequest& o, const SceneSession
 
 }  // namespace
 
-RenderResult renderRequest(const RenderRequest& o, const GivenFlags& given,
-                           const RenderMemory& memory) {
-  checkRenderFlags(o, given);
+RenderResult renderRequest(const RenderRequest& o, const RenderMemory& memory) {
+  checkRenderFlags(o);
   const auto platform = render::headlessPlatformFromName(o.glPlatform);
-  if (!platform) throw Error("--gl-platform must be auto, device or surfaceless");
+  if (!platform)
+    throw Error(spelt(o.spelling, "gl_platform") + " must be auto, device or surfaceless");
   std::optional<ViewState> state;
   const bool fit = o.view == "fit";
   if (memory.view)
     state = memory.view;
   else if (!o.view.empty() && o.view != "sensor" && o.view != "orbit" && !fit)
     state = io::readViewState(o.view);
-  PictureSettings settings = o.picture.settings(given, state);
+  PictureSettings settings = o.picture.settings(state);
   settings.landscapeRadius = o.landscape.radius;
-  SessionOptions so = o.picture.session(o.input, given, state, settings);
+  SessionOptions so = o.picture.session(o.input, o.given, state, settings);
   if (state && !memory.view) so.otherInputs.push_back(o.view);
   so.preloadedBundle = memory.bundle;
   so.preloadedInput = memory.input;
@@ -161,7 +175,7 @@ RenderResult renderRequest(const RenderRequest& o, const GivenFlags& given,
   }
   t.reset();
   if (!o.saveView.empty()) {
-    ViewState saved{view, settings.toDisplayState(), std::nullopt};
+    ViewState saved{view, DisplayState::savedFrom(settings), std::nullopt};
     if (session->isDataset())
       saved.frame = FrameRef{so.input.scene, so.input.frame, so.input.camera};
     io::writeViewState(o.saveView, saved);

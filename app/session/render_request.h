@@ -18,7 +18,7 @@
 
 namespace graspscope::app {
 
-/// Every flag of `graspscope render`.
+/// Every flag of `graspscope render` (a Python render() keyword each).
 struct RenderRequest {
   InputFlags input;
   PictureFlags picture;
@@ -27,6 +27,8 @@ struct RenderRequest {
   std::string glPlatform = "auto";
   int width = 0, height = 0;
   double azimuth = 25, elevation = 35, zoom = 1;
+  GivenFlags given;                   ///< the fields the caller set (they win over a view file)
+  Spelling spelling = Spelling::Cli;  ///< how errors name the fields
 };
 
 /// What a caller holds in memory instead of files (the Python module's numpy arrays).
@@ -43,10 +45,8 @@ struct RenderResult {
   ViewSpec view;
 };
 
-/// Loads, composes and renders what `o` says; `given` lists the flags the caller set (they win
-/// over a view file's settings). Writes o.output (PNG), o.saveView and the landscape close-up
-/// when they are set; an empty o.output only returns the image. Throws graspscope::Error.
-RenderResult renderRequest(const RenderRequest& o, const GivenFlags& given,
-                           const RenderMemory& memory = {});
+/// Loads, composes and renders what `o` says. Writes o.output (PNG), o.saveView and the landscape
+/// close-up when they are set; an empty o.output only returns the image. Throws graspscope::Error.
+RenderResult renderRequest(const RenderRequest& o, const RenderMemory& memory = {});
 
 }  // namespace graspscope::app

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 #include "engine/core/error.h"
 #include "engine/core/shard.h"
@@ -21,7 +23,91 @@ bool parseFloat(const std::string& s, float& out) {
   return end == s.c_str() + s.size();
 }
 
+bool parseCount(const std::string& s, std::size_t& out) {
+  if (s.empty() ||
+      !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); }))
+    return false;
+  errno = 0;
+  const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
+  if (errno == ERANGE || v > std::numeric_limits<std::size_t>::max() / 2) return false;
+  out = static_cast<std::size_t>(v);
+  return true;
+}
+
+bool parseDouble(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+// One value of a display setting's field type from text.
+void fromText(std::string& out, const std::string& text, const std::string&) {
+  out = text;
+}
+void fromText(bool&, const std::string&, const std::string& name) {
+  throw Error(name + " is a switch and takes no value");
+}
+void fromText(float& out, const std::string& text, const std::string& name) {
+  if (!parseFloat(text, out) || !std::isfinite(out))
+    throw Error(name + " must be a number, not '" + text + "'");
+}
+void fromText(std::size_t& out, const std::string& text, const std::string& name) {
+  if (!parseCount(text, out))
+    throw Error(name + " must be a whole number >= 0, not '" + text + "'");
+}
+void fromText(std::optional<std::size_t>& out, const std::string& text, const std::string& name) {
+  fromText(out.emplace(), text, name);
+}
+void fromText(std::optional<double>& out, const std::string& text, const std::string& name) {
+  if (!parseDouble(text, out.emplace()))
+    throw Error(name + " must be a finite number, not '" + text + "'");
+}
+void fromText(std::optional<ValueRange>& out, const std::string& text, const std::string& name) {
+  if (text == "auto")
+    out.reset();
+  else
+    out = parseRange(text, name);
+}
+void fromText(std::optional<Eigen::Vector3f>& out, const std::string& text,
+              const std::string& name) {
+  out = parseColor(text, name);
+}
+
+void checkSetting(const DisplaySetting& row, const PictureSettings& values,
+                  const std::string& name) {
+  if (!row.problem) return;
+  if (const std::string problem = row.problem(values); !problem.empty())
+    throw Error(name + " " + problem);
+}
+
 }  // namespace
+
+void setDisplayText(DisplayState& out, const DisplaySetting& row, const std::string& text,
+                    const std::string& name) {
+  PictureSettings values;
+  std::visit([&](auto member) { fromText(values.*member, text, name); }, row.field);
+  checkSetting(row, values, name);
+  out.setFrom(row, values);
+}
+
+void setDisplayFlag(DisplayState& out, const DisplaySetting& row, bool value,
+                    const std::string& name) {
+  const auto* member = std::get_if<bool PictureSettings::*>(&row.field);
+  if (!member) throw Error(name + " takes a value, not a switch");
+  if (const auto before = out.get(*member); before && *before != value) {
+    const std::string on = name.rfind("--no-", 0) == 0 ? "--" + name.substr(5) : name;
+    throw Error(on + " and --no-" + on.substr(2) + " contradict each other");
+  }
+  out.set(*member, value);
+}
+
+std::string spelt(Spelling spelling, const std::string& key) {
+  if (spelling == Spelling::Python) return key + "=";
+  std::string flag = "--" + key;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
 
 void requireCamera(const std::string& camera) {
   if (camera != "kinect" && camera != "realsense")

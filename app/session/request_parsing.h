@@ -10,6 +10,7 @@
 
 #include "engine/cloud/point_cloud.h"
 #include "engine/color/colormap.h"
+#include "engine/scene/picture_settings.h"
 #include "io/dataset/input.h"
 
 namespace CLI {
@@ -18,10 +19,15 @@ class App;  // InputFlags::add is defined in app/cli/
 
 namespace graspscope::app {
 
-/// The flags a caller gave, by their CLI spelling ("--zoom"): fields of a request that are not
-/// listed keep their defaults or a view state's values. The CLI lists what it parsed; Python
-/// lists the keywords it was called with.
+/// The fields a caller gave, by key ("zoom", "scene": a CLI flag without "--" and with '_' for
+/// '-', a Python keyword): fields of a request that are not listed keep their defaults or a view
+/// state's values. The CLI lists what it parsed; Python lists the keywords it was called with.
 using GivenFlags = std::set<std::string>;
+
+/// How a caller spells a request's fields, so that an error names what the caller wrote.
+enum class Spelling { Cli, Python };
+/// Key "point_size" as the caller wrote it: "--point-size" (CLI) or "point_size=" (Python).
+std::string spelt(Spelling spelling, const std::string& key);
 
 /// Throws graspscope::Error "--camera must be kinect or realsense ..., not 'X'" for any other
 /// camera: the check of the request functions that Python calls without CLI11.
@@ -32,6 +38,17 @@ ValueRange parseRange(const std::string& text, const std::string& option);
 
 /// "R,G,B" (0–255), "white", "black" or "#rrggbb" → linear [0, 1] colour.
 Eigen::Vector3f parseColor(const std::string& text, const std::string& option);
+
+/// Sets display setting `row` of `out` from its text (a CLI flag's value, a Python keyword's
+/// value as text): numbers, counts, MIN:MAX ranges ("auto": none), colours as parseColor reads
+/// them. `name` is how the caller spelt it ("--point-size", "point_size="): errors name it.
+/// Throws graspscope::Error for text the setting cannot take or a value it refuses.
+void setDisplayText(DisplayState& out, const DisplaySetting& row, const std::string& text,
+                    const std::string& name);
+/// Sets a bool display setting (a CLI flag given, a Python True/False). Throws
+/// graspscope::Error when `row` is no bool, or when the caller already set the other value.
+void setDisplayFlag(DisplayState& out, const DisplaySetting& row, bool value,
+                    const std::string& name);
 
 /// The colormap called `name`; throws graspscope::Error listing the choices.
 ColormapId parseColormap(const std::string& name);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <type_traits>
 #include <vector>
@@ -131,11 +132,6 @@ void writeViewSpec(const std::string& path, const ViewSpec& view) {
 namespace {
 
 template <class T>
-void put(json& section, const char* key, const std::optional<T>& v) {
-  if (v) section[key] = *v;
-}
-
-template <class T>
 void take(const json& section, const char* key, std::optional<T>& out, const std::string& source) {
   if (!section.contains(key)) return;
   const json& v = section.at(key);
@@ -165,41 +161,22 @@ void take(const json& section, const char* key, std::optional<T>& out, const std
   }
 }
 
-}  // namespace
+template <class T>
+struct OptionalValue {
+  using type = T;
+};
+template <class T>
+struct OptionalValue<std::optional<T>> {
+  using type = T;
+};
 
-std::string viewStateToJson(const ViewState& state) {
-  json j = json::parse(viewSpecToJson(state.camera));
-  const DisplayState& d = state.display;
-  json display = json::object(), grasps = json::object(), selection = json::object();
-  put(display, "color", d.color);
-  put(display, "colormap", d.colormap);
-  if (d.range) display["range"] = {d.range->min, d.range->max};
-  put(display, "point_size", d.pointSize);
-  put(display, "legend", d.legend);
-  put(display, "hide_background", d.hideBackground);
-  if (d.background)
-    display["background"] = {d.background->x(), d.background->y(), d.background->z()};
-  put(grasps, "nms", d.nms);
-  put(grasps, "collision", d.collision);
-  put(grasps, "show_collided", d.showCollided);
-  put(grasps, "top", d.top);
-  put(grasps, "per_object", d.perObject);
-  put(grasps, "grasp_color", d.graspColor);
-  put(grasps, "min_score", d.minScore);
-  if (d.landscapeAt)
-    selection["landscape_at"] = {d.landscapeAt->x(), d.landscapeAt->y(), d.landscapeAt->z()};
-  put(selection, "grasp", d.inspectGrasp);
-  if (state.frame)
-    j["frame"] = {{"scene", state.frame->scene},
-                  {"frame", state.frame->frame},
-                  {"camera", state.frame->camera}};
-  if (!display.empty()) j["display"] = display;
-  if (!grasps.empty()) j["grasps"] = grasps;
-  if (!selection.empty()) j["selection"] = selection;
-  return j.dump(2) + "\n";
+std::string knownKeys(const char* section) {
+  std::string keys;
+  for (const DisplaySetting& row : displaySettings())
+    if (!section || std::string(row.section) == section)
+      keys += (keys.empty() ? "" : ", ") + std::string(row.key);
+  return "known: " + keys;
 }
-
-namespace {
 
 Eigen::Vector3f vec3f(const json& a, const char* key, const std::string& source) {
   if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() || !a[2].is_number())
@@ -207,40 +184,82 @@ Eigen::Vector3f vec3f(const json& a, const char* key, const std::string& source)
   return Eigen::Vector3f(a[0].get<float>(), a[1].get<float>(), a[2].get<float>());
 }
 
-void readDisplaySection(const json& d, DisplayState& out, const std::string& source) {
-  take(d, "color", out.color, source);
-  take(d, "colormap", out.colormap, source);
-  if (d.contains("range")) {
-    const json& r = d["range"];
-    if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
-      throw Error(source, "view state 'range' must be [min, max]");
-    out.range = ValueRange{r[0].get<float>(), r[1].get<float>()};
+// One display setting's value as JSON, by the type of its field.
+json settingJson(const std::string& v) {
+  return v;
+}
+json settingJson(bool v) {
+  return v;
+}
+json settingJson(float v) {
+  return v;
+}
+json settingJson(std::size_t v) {
+  return v;
+}
+json settingJson(const std::optional<double>& v) {
+  return *v;
+}
+json settingJson(const std::optional<std::size_t>& v) {
+  return *v;
+}
+json settingJson(const std::optional<ValueRange>& v) {
+  return {v->min, v->max};
+}
+json settingJson(const std::optional<Eigen::Vector3f>& v) {
+  return {v->x(), v->y(), v->z()};
+}
+
+template <class T>
+void readSetting(const json& j, const char* key, T& out, const std::string& source) {
+  if constexpr (std::is_same_v<T, std::optional<ValueRange>>) {
+    if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
+      throw Error(source, std::string("view state '") + key + "' must be [min, max]");
+    out = ValueRange{j[0].get<float>(), j[1].get<float>()};
+  } else if constexpr (std::is_same_v<T, std::optional<Eigen::Vector3f>>) {
+    out = vec3f(j, key, source);
+  } else {
+    json section = json::object();
+    section[key] = j;
+    std::optional<typename OptionalValue<T>::type> v;
+    take(section, key, v, source);
+    out = *v;
   }
-  take(d, "point_size", out.pointSize, source);
-  take(d, "legend", out.legend, source);
-  take(d, "hide_background", out.hideBackground, source);
-  if (d.contains("background")) out.background = vec3f(d["background"], "background", source);
 }
 
-void readGraspSection(const json& g, DisplayState& out, const std::string& source) {
-  take(g, "nms", out.nms, source);
-  take(g, "collision", out.collision, source);
-  take(g, "show_collided", out.showCollided, source);
-  take(g, "top", out.top, source);
-  take(g, "per_object", out.perObject, source);
-  take(g, "grasp_color", out.graspColor, source);
-  if (out.graspColor && *out.graspColor != "score" && *out.graspColor != "friction")
-    throw Error(source, "grasp_color must be score or friction, not '" + *out.graspColor + "'");
-  take(g, "min_score", out.minScore, source);
-}
-
-void readSelectionSection(const json& sel, DisplayState& out, const std::string& source) {
-  if (sel.contains("landscape_at"))
-    out.landscapeAt = vec3f(sel["landscape_at"], "landscape_at", source);
-  take(sel, "grasp", out.inspectGrasp, source);
+// Reads one setting through the table; false for a key that is not one (of `section`).
+bool readSettingKey(const json& j, const std::string& key, const char* section, DisplayState& out,
+                    const std::string& source) {
+  const DisplaySetting* row = displaySetting(key);
+  if (!row || (section && std::string(row->section) != section)) return false;
+  PictureSettings values;
+  std::visit([&](auto member) { readSetting(j, row->key, values.*member, source); }, row->field);
+  if (row->problem) {
+    const std::string problem = row->problem(values);
+    if (!problem.empty()) throw Error(source, std::string(row->key) + " " + problem);
+  }
+  out.setFrom(*row, values);
+  return true;
 }
 
 }  // namespace
+
+std::string viewStateToJson(const ViewState& state) {
+  json j = json::parse(viewSpecToJson(state.camera));
+  std::map<std::string, json> sections;
+  const PictureSettings& values = state.display.values();
+  for (const DisplaySetting& row : displaySettings())
+    if (state.display.has(row.key))
+      std::visit([&](auto member) { sections[row.section][row.key] = settingJson(values.*member); },
+                 row.field);
+  if (state.frame)
+    j["frame"] = {{"scene", state.frame->scene},
+                  {"frame", state.frame->frame},
+                  {"camera", state.frame->camera}};
+  for (const char* section : {"display", "grasps", "selection"})
+    if (sections.count(section)) j[section] = sections[section];
+  return j.dump(2) + "\n";
+}
 
 static ViewState viewStateFromJsonUnchecked(const std::string& text, const std::string& source) {
   ViewState s;
@@ -249,9 +268,13 @@ static ViewState viewStateFromJsonUnchecked(const std::string& text, const std::
   for (const char* section : {"display", "grasps", "selection", "frame"})
     if (j.contains(section) && !j[section].is_object())
       throw Error(source, std::string("view state '") + section + "' must be an object");
-  if (j.contains("display")) readDisplaySection(j["display"], s.display, source);
-  if (j.contains("grasps")) readGraspSection(j["grasps"], s.display, source);
-  if (j.contains("selection")) readSelectionSection(j["selection"], s.display, source);
+  for (const char* section : {"display", "grasps", "selection"}) {
+    if (!j.contains(section)) continue;
+    for (const auto& [key, value] : j[section].items())
+      if (!readSettingKey(value, key, section, s.display, source))
+        throw Error(source, "unknown " + std::string(section) + " setting '" + key +
+                                "' in view state (" + knownKeys(section) + ")");
+  }
   if (j.contains("frame")) {
     const json& f = j["frame"];
     std::optional<int> scene, frame;
@@ -265,7 +288,6 @@ static ViewState viewStateFromJsonUnchecked(const std::string& text, const std::
   }
   return s;
 }
-
 ViewState viewStateFromJson(const std::string& text, const std::string& source) {
   // nlohmann throws type, range and number-overflow errors from deep inside a document
   // (found by tests/fuzz): every one is a damaged file, never an internal error.
@@ -285,17 +307,10 @@ static DisplayState displayStateFromJsonUnchecked(const std::string& text,
     throw Error(source, std::string("is not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw Error(source, "display settings must be a JSON object");
-  static const std::vector<std::string> known = {
-      "color",        "colormap", "range",      "point_size",    "legend", "hide_background",
-      "background",   "nms",      "collision",  "show_collided", "top",    "min_score",
-      "landscape_at", "grasp",    "per_object", "grasp_color"};
-  for (const auto& [key, value] : j.items())
-    if (std::find(known.begin(), known.end(), key) == known.end())
-      throw Error(source, "unknown display setting '" + key + "'");
   DisplayState d;
-  readDisplaySection(j, d, source);
-  readGraspSection(j, d, source);
-  readSelectionSection(j, d, source);
+  for (const auto& [key, value] : j.items())
+    if (!readSettingKey(value, key, nullptr, d, source))
+      throw Error(source, "unknown display setting '" + key + "' (" + knownKeys(nullptr) + ")");
   return d;
 }
 

@@ -20,12 +20,13 @@ ViewSpec viewSpecFromJson(const std::string& text, const std::string& source);
 ViewSpec readViewSpec(const std::string& path);
 void writeViewSpec(const std::string& path, const ViewSpec& view);
 
-/// A view spec with the optional sections the window writes:
-///   "display": {"color", "colormap", "range": [min, max], "point_size", "legend",
-///               "hide_background", "background": [r, g, b]},
-///   "grasps": {"nms", "collision", "show_collided", "top", "min_score"},
-///   "selection": {"landscape_at": [x, y, z]}
-/// Plain view specs read as a ViewState with an empty display.
+/// A view spec with the optional sections the window writes, one key per display setting of
+/// displaySettings() (engine/scene/picture_settings.h) in the section its row names:
+///   "display": {"color", "colormap", "range": [min, max], "point_size", "legend", ...},
+///   "grasps": {"nms", "collision", "show_collided", "top", "per_object", "min_score", ...},
+///   "selection": {"landscape_at": [x, y, z], "grasp"},  "frame": {"scene", "frame", "camera"}
+/// Plain view specs read as a ViewState with an empty display; an unknown key is refused with
+/// the known ones listed.
 std::string viewStateToJson(const ViewState& state);
 ViewState viewStateFromJson(const std::string& text, const std::string& source);
 /// One flat object of display, grasp and selection keys (a replay file's "set" action).

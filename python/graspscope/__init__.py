@@ -206,23 +206,30 @@ def write_png(path, image):
 
 
 def render_flags():
-    """The flags of `graspscope render`: render()'s keywords are these, '-' written '_'."""
-    return _c._render_help()
+    """render()'s keywords, one per line with its help (each is a `graspscope render` flag,
+    '_' written '-'; a switch is True or False)."""
+    rows = sorted(_c._render_keywords())
+    width = max(len(k) for k, _, _ in rows) + 3
+    lines = ["render(input, output=None, *, grasps=, view=, bundle=, fields=, legend=, threads=,"
+             " **keywords); keywords:"]
+    for key, kind, help in rows:
+        lines.append("  %-*s%s%s" % (width, key + "=", "(True/False) " if kind == "switch" else "",
+                                     help))
+    return "\n".join(lines) + "\n"
 
 
 def _render_keywords():
-    return set(_c._render_keywords())
+    return {k for k, _, _ in _c._render_keywords()}
 
 
-def _flag_value(name, value):
-    """One keyword's value as the CLI spells it."""
-    if isinstance(value, _os.PathLike):
-        return _os.fspath(value)
+def _setting_text(name, value):
+    """A display setting's value as text: ranges (lo, hi) as "lo:hi", colours as "r,g,b"."""
     if isinstance(value, (tuple, list, _np.ndarray)):
         sep = ":" if name in ("range", "grasp_range") else ","
-        return sep.join(repr(float(v)) if name in ("range", "grasp_range") else str(v)
-                        for v in value)
-    return str(value)
+        return sep.join(repr(float(v)) if sep == ":" else str(v) for v in value)
+    if isinstance(value, _np.generic):
+        return value.item()  # numpy scalars as Python's int, float and bool
+    return value  # checked in C++, with the keyword named
 
 
 _PATH_KEYWORDS = {"verdicts", "landscape_json", "landscape_closeup", "gripper", "model",
@@ -239,18 +246,18 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
     grasps  (N, 17) GraspGroup array or a .npy path / dump folder; drawn as the top 50 after
             grasp NMS by default (nms=False: without it; with verdicts= NMS is off unless
             nms=True), collision=True, show_collided=True, min_score=, grasp_range=(0, 1), ...
-    view    'sensor', 'orbit', 'fit', a view JSON path, or a view dict (as --save-view writes).
+    view    'sensor', 'orbit', 'fit', a view JSON path, or a view dict (as save_view= writes).
     bundle  GSNet end_points: a bundle .npz path or the dict detect() returns (or any dict of
             GSNet's end_points names as numpy arrays, e.g. dumped from graspness_implementation).
     fields  {name: FILE.npy or (N,) array} extra per-point fields (arrays need an array input
             or a Frame, which then is drawn as loaded).
     legend  False: no colour legend.
     threads see the module's help.
-    **keywords every other flag of `graspscope render` (see render_flags()): color='graspness',
-            colormap='turbo', range=(0, 1), width=, height= (pixels), azimuth=, elevation=
-            (degrees), zoom=, point_size= (pixels), background=(255, 255, 255) or 'white',
-            hide_background=True, model=, scene=, frame=, camera=, verdicts= (a path),
-            landscape=, ... True adds a bare flag.
+    **keywords every other setting of `graspscope render` (render_flags() lists them):
+            color='graspness', colormap='turbo', range=(0, 1), width=, height= (pixels),
+            azimuth=, elevation= (degrees), zoom=, point_size= (pixels),
+            background=(255, 255, 255) or 'white', hide_background=True, model=, scene=,
+            frame=, camera=, verdicts= (a path), landscape=, ...
 
     Returns an (H, W, 3) uint8 view of the picture (no copy; np.ascontiguousarray for libraries
     that need packed rows). Its pixels are those of the CLI's PNG for the same flags.
@@ -268,49 +275,42 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
                 k, type(keywords[k]).__name__,
                 " (write the array with numpy.save, as `graspscope eval` writes verdicts)"
                 if isinstance(keywords[k], _np.ndarray) else ""))
-    names = known | {"grasps", "view", "bundle", "fields", "field", "legend", "no_legend",
-                     "output", "no_nms"}
+    names = known | {"grasps", "view", "bundle", "fields", "field", "legend", "output"}
     with _Call(threads, names):
-        frame, args = _input_args(_as_input(input), keywords, fields)
+        kw = {k: _os.fspath(v) if isinstance(v, _os.PathLike) else _setting_text(k, v)
+              for k, v in keywords.items() if v is not None}
+        path, frame, files = _render_input(_as_input(input), kw, fields)
         if output is not None:
-            args += ["-o", _path(output, "output")]
+            kw["output"] = _path(output, "output")
         view_json = None
         if isinstance(view, dict):
             view_json = _json.dumps(view)  # parsed in C++ as a view file would be: no file
         elif view is not None:
-            args += ["--view", _path(view, "view")]
+            kw["view"] = _path(view, "view")
         memory_bundle = None
         if isinstance(bundle, dict):
             memory_bundle = _bundle_arrays(bundle)
         elif bundle is not None:
-            args += ["--bundle", _path(bundle, "bundle")]
+            kw["bundle"] = _path(bundle, "bundle")
         if not legend:
-            args.append("--no-legend")
+            kw["legend"] = False
         memory_grasps = None
         if grasps is not None:
             if isinstance(grasps, (str, _os.PathLike)):
-                args += ["--grasps", _os.fspath(grasps)]
+                kw["grasps"] = _os.fspath(grasps)
             else:
                 memory_grasps = grasps
-        for name, value in keywords.items():
-            if value is False and name == "nms":  # NMS is on by default, as in the CLI
-                args.append("--no-nms")
-                continue
-            if value is None or value is False:
-                continue
-            flag = "--" + name.replace("_", "-")
-            args += [flag] if value is True else [flag, _flag_value(name, value)]
-        image, _size = _c._render(args, frame, memory_grasps, memory_bundle, view_json)
+        image, _size = _c._render(path, frame, memory_grasps, memory_bundle, view_json, files, kw)
         return image
 
 
-def _input_args(input, keywords, fields):
-    """(the Frame to hand over in memory or None, the INPUT and its input flags)."""
+def _render_input(input, keywords, fields):
+    """(the INPUT path or None, the Frame to hand over in memory or None, NAME=FILE fields)."""
     fields = _field_dict(fields)
     arrays = {k: v for k, v in fields.items() if not isinstance(v, str)}
-    files = [a for k, v in fields.items() if k not in arrays for a in ("--field", k + "=" + v)]
+    files = [k + "=" + v for k, v in fields.items() if k not in arrays]
     if isinstance(input, str) and not arrays:
-        return None, [input] + files
+        return input, None, files
     if isinstance(input, str):
         keep = {k: keywords.pop(k) for k in ("scene", "frame", "camera", "label")
                 if k in keywords}
@@ -320,9 +320,22 @@ def _input_args(input, keywords, fields):
     elif arrays:
         raise Error("render: array fields go with a path or points array input, not a loaded "
                     "Frame (pass fields= to load_frame or cloud instead)")
-    if input._load_args is not None:  # loaded from files: load them again, as the CLI does
-        return None, list(input._load_args) + files
-    return input, [input.source] + files
+    if input._load_args is not None:
+        # Loaded from files: drawn from them again, because a dataset frame's picture needs
+        # its scene (ground-truth graspness, the annotation sidecar, the view's frame id),
+        # which a Frame does not carry.
+        return _frame_path_keywords(input, keywords, files)
+    return input.source, input, files
+
+
+def _frame_path_keywords(frame, keywords, files):
+    """A loaded Frame's path, with its load settings as render() keywords."""
+    load = dict(frame._load_args)
+    path = load.pop("input")
+    files = files + list(load.pop("fields"))
+    for key, value in load.items():
+        keywords.setdefault(key, value)
+    return path, None, files
 
 
 _BUNDLE_KEYS = ("point_clouds", "objectness_score", "graspness_score", "xyz_graspable",

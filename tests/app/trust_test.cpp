@@ -54,9 +54,10 @@ TEST(Trust, BadOptionValuesAreRefusedNamingTheOptionBeforeAnyWork) {
   io::writeGraspGroup((dir / "g.npy").string(), test::tableTopGrasps());
   const std::string g = (dir / "g.npy").string();
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"render", "builtin:tabletop", "--grasps", g, "--top", "-1", "-o", out}, "--top: must be"},
+      {{"render", "builtin:tabletop", "--grasps", g, "--top", "-1", "-o", out},
+       "--top must be a whole number >= 0"},
       {{"render", "builtin:tabletop", "--grasps", g, "--min-score", "nan", "-o", out},
-       "--min-score: must be a finite number"},
+       "--min-score must be a finite number"},
       {{"render", "builtin:tabletop", "--grasps", g, "--threshold", "-1", "-o", out},
        "--threshold: must be a number >= 0"},
       {{"collide", "builtin:tabletop", "--grasps", g, "--threshold", "-1", "-o", npy},

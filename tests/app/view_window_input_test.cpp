@@ -56,7 +56,7 @@ TEST(ViewWindowInput, OpensWithNmsOnLikeTheReadmeOverlay) {
     if (off) args.push_back("--no-nms");
     const auto r = runCli(args, kXvfb);
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    EXPECT_EQ(io::readViewState(view).display.nms, !off);
+    EXPECT_EQ(io::readViewState(view).display.get(&PictureSettings::nms), !off);
   }
 }
 
@@ -86,7 +86,8 @@ TEST(ViewWindowInput, AReplayClickOnAPanelButtonPressesIt) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   ASSERT_TRUE(fs::exists(dir / "view.json")) << "the replayed click did not press the button\n"
                                              << r.output;
-  EXPECT_FALSE(io::readViewState((dir / "view.json").string()).display.landscapeAt)
+  EXPECT_FALSE(
+      io::readViewState((dir / "view.json").string()).display.get(&PictureSettings::landscapeAt))
       << "the click also picked the point behind the panel";
 }
 

@@ -72,8 +72,10 @@ TEST(ViewWindow, ScreenshotEqualsTheHeadlessRenderOfTheSavedView) {
       {"view", root, "--width", "640", "--height", "360", "--replay", replay, "--hidden"}, kXvfb);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const ViewState state = io::readViewState(view);
-  EXPECT_EQ(state.display.color, "graspness");
-  ASSERT_TRUE(state.display.landscapeAt.has_value()) << "the click picked no seed:\n" << r.output;
+  EXPECT_EQ(state.display.get(&PictureSettings::color), "graspness");
+  ASSERT_TRUE(state.display.get(&PictureSettings::landscapeAt).has_value())
+      << "the click picked no seed:\n"
+      << r.output;
   ASSERT_TRUE(state.frame.has_value());
 
   const std::string headless = (dir / "headless.png").string();

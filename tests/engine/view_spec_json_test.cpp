@@ -50,8 +50,12 @@ TEST(ViewSpecJson, CountsMustBeWholeNumbersThatFit) {
           << e.what();
     }
   }
-  EXPECT_EQ(io::displayStateFromJson(R"({"top": 20, "per_object": 3.0})", "set.json").top, 20u);
-  EXPECT_EQ(io::displayStateFromJson(R"({"per_object": 3.0})", "set.json").perObject, 3u);
+  EXPECT_EQ(io::displayStateFromJson(R"({"top": 20, "per_object": 3.0})", "set.json")
+                .get(&PictureSettings::top),
+            20u);
+  EXPECT_EQ(io::displayStateFromJson(R"({"per_object": 3.0})", "set.json")
+                .get(&PictureSettings::perObject),
+            3u);
 }
 
 }  // namespace

@@ -65,6 +65,34 @@ def test_messages_name_keywords_not_flags(dataset):
         graspscope.nms(np.zeros((0, 17)), threads=0)
 
 
+
+def test_render_keywords_fill_a_typed_request(dataset, real_frame):
+    """render()'s keywords are the display-settings table plus the request's fields: no flag
+    parser in between, so a message names the keyword and its value as the caller wrote it."""
+    cases = [({"point_size": 0}, "point_size= must be a diameter in pixels in (0, 256]"),
+             ({"top": -1}, "top= must be a whole number >= 0, not '-1'"),
+             ({"top": True}, "top= takes a number or a string, not True"),
+             ({"nms": "yes"}, "nms= takes True or False, not 'yes'"),
+             ({"width": "wide"}, "width= must be a whole number, not 'wide'"),
+             ({"zoom": 0}, "zoom= must be a positive distance scale"),
+             ({"voxel": 0}, "voxel= must be > 0"),
+             ({"grasp_color": "nope"}, "grasp_color= must be score, friction or verdict"),
+             ({"range": (1, 0)}, "range= expects MIN:MAX with MIN < MAX"),
+             ({"background": (300, 0, 0)}, "background= expects R,G,B (0-255)")]
+    for kw, start in cases:
+        with pytest.raises(graspscope.Error) as e:
+            graspscope.render(real_frame, **kw)
+        assert str(e.value).startswith(start), (kw, str(e.value))
+        assert "--" not in str(e.value), str(e.value)
+    # numpy scalars are numbers; every row of the table is a keyword and is listed.
+    image = graspscope.render(real_frame, width=np.int64(64), point_size=np.float32(2.0))
+    assert image.shape == (36, 64, 3)
+    listed = graspscope.render_flags()
+    for key in ("color", "point_size", "hide_background", "grasp_colormap", "verdict_filter",
+                "per_object", "width", "zoom", "landscape"):
+        assert "  " + key + "=" in listed, key
+
+
 def test_nms_thresholds_are_keywords_in_degrees():
     g = np.zeros((0, 17))
     with pytest.raises(TypeError):

@@ -95,12 +95,14 @@ def test_gil_is_released_during_render(real_frame):
             ticks[0] += 1
             time.sleep(0.001)
 
-    t = threading.Thread(target=count)
+    t = threading.Thread(target=count, daemon=True)
     t.start()
     start = time.perf_counter()
-    graspscope.render(real_frame, width=640)
-    elapsed = time.perf_counter() - start
-    done.set()
-    t.join()
+    try:
+        graspscope.render(real_frame, width=640)
+    finally:  # a failing render must not leave the counter running (pytest would never exit)
+        elapsed = time.perf_counter() - start
+        done.set()
+        t.join()
     # A held GIL would leave the counter near zero for the whole render.
     assert ticks[0] > 0.3 * elapsed / 0.0011, (ticks[0], elapsed)

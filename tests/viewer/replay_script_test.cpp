@@ -35,8 +35,8 @@ TEST(ReplayScript, ParsesEveryAction) {
   ASSERT_EQ(a.size(), 23u);
   using K = io::ReplayAction::Kind;
   EXPECT_EQ(a[0].kind, K::Set);
-  EXPECT_EQ(a[0].display.color, "graspness");
-  EXPECT_EQ(a[0].display.top, 10u);
+  EXPECT_EQ(a[0].display.get(&PictureSettings::color), "graspness");
+  EXPECT_EQ(a[0].display.get(&PictureSettings::top), 10u);
   EXPECT_EQ(a[1].events.size(), 3u);  // move, press, release
   EXPECT_EQ(a[2].events.size(), 6u);
   EXPECT_LT(a[2].events[5].time - a[2].events[0].time, 0.35);  // close enough for a double click
@@ -80,20 +80,26 @@ TEST(ViewStateJson, RoundTripsEverySection) {
   s.camera.eye = {0.1, 0.2, 0.3};
   s.camera.width = 800;
   s.camera.height = 600;
-  s.display.color = "graspness";
-  s.display.colormap = "turbo";
-  s.display.range = ValueRange{0.1f, 0.9f};
-  s.display.pointSize = 3.f;
-  s.display.legend = false;
-  s.display.hideBackground = true;
-  s.display.background = Eigen::Vector3f(1, 1, 1);
-  s.display.nms = true;
-  s.display.collision = true;
-  s.display.showCollided = false;
-  s.display.top = 20;
-  s.display.minScore = 0.25;
-  s.display.landscapeAt = Eigen::Vector3f(0.01f, -0.02f, 0.6f);
-  s.display.inspectGrasp = 42;
+  s.display.set(&PictureSettings::color, "graspness");
+  s.display.set(&PictureSettings::colormap, "turbo");
+  s.display.set(&PictureSettings::range, ValueRange{0.1f, 0.9f});
+  s.display.set(&PictureSettings::pointSize, 3.f);
+  s.display.set(&PictureSettings::legend, false);
+  s.display.set(&PictureSettings::hideBackground, true);
+  s.display.set(&PictureSettings::background, Eigen::Vector3f(1, 1, 1));
+  s.display.set(&PictureSettings::nms, true);
+  s.display.set(&PictureSettings::collision, true);
+  s.display.set(&PictureSettings::showCollided, false);
+  s.display.set(&PictureSettings::top, 20);
+  s.display.set(&PictureSettings::minScore, 0.25);
+  s.display.set(&PictureSettings::landscapeAt, Eigen::Vector3f(0.01f, -0.02f, 0.6f));
+  s.display.set(&PictureSettings::inspectGrasp, 42);
+  s.display.set(&PictureSettings::perObject, 3);
+  s.display.set(&PictureSettings::graspColormap, "turbo");
+  s.display.set(&PictureSettings::graspRange, ValueRange{0.f, 1.f});
+  s.display.set(&PictureSettings::graspColor, "friction");
+  s.display.set(&PictureSettings::verdictFilter, "collision");
+  ASSERT_EQ(s.display.keys().size(), displaySettings().size()) << "a row this test leaves out";
   s.frame = FrameRef{3, 17, "realsense"};
   EXPECT_EQ(io::viewStateFromJson(io::viewStateToJson(s), "s.json"), s);
   // A plain view spec is a view state with nothing else set.
@@ -158,8 +164,8 @@ TEST_F(ReplayThroughController, AScriptDrivesTheControllerLikeAPerson) {
   EXPECT_TRUE(c.wantsQuit());
   EXPECT_TRUE(c.model().seed.has_value() || c.model().grasp.has_value());
   const ViewState s = io::readViewState(view);
-  EXPECT_EQ(s.display.color, "graspness");
-  EXPECT_EQ(s.display.top, 5u);
+  EXPECT_EQ(s.display.get(&PictureSettings::color), "graspness");
+  EXPECT_EQ(s.display.get(&PictureSettings::top), 5u);
 }
 
 }  // namespace

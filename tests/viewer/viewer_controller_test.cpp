@@ -256,10 +256,10 @@ TEST_F(ViewerController, ViewStateCarriesCameraDisplayFrameAndSelection) {
   const std::size_t i = test::bestObjectPoint(c.session().cloud(), "graspness");
   click(c, pixelOf(c.view(), c.session().cloud().positions[i]));
   const ViewState s = c.viewState();
-  EXPECT_EQ(s.display.color, "graspness");
-  EXPECT_EQ(s.display.nms, true);
-  EXPECT_TRUE(s.display.landscapeAt.has_value());
-  EXPECT_GT(*s.display.pointSize, 0.f);  // the automatic size, made explicit
+  EXPECT_EQ(s.display.get(&PictureSettings::color), "graspness");
+  EXPECT_EQ(s.display.get(&PictureSettings::nms), true);
+  EXPECT_TRUE(s.display.get(&PictureSettings::landscapeAt).has_value());
+  EXPECT_GT(*s.display.get(&PictureSettings::pointSize), 0.f);  // the automatic size, made explicit
   ASSERT_TRUE(s.frame.has_value());
   EXPECT_EQ(s.frame->frame, 0);
   const std::string path = (fs::path(root) / "state.json").string();
