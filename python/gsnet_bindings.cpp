@@ -51,7 +51,7 @@ py::dict detect(const py::handle& input, const std::string& model, std::size_t p
   for (const auto& [key, shape] : seedKeys)
     if (!d.contains(key)) d[key] = py::array_t<float>(shape);
   if (!d.contains("grasps")) d["grasps"] = py::array_t<double>(std::vector<py::ssize_t>{0, 17});
-  const gsnet::GsnetOutput& raw = out.raw;
+  const gsnet::ForwardStats& raw = out.stats;
   d["info"] =
       py::dict(py::arg("model") = out.modelPath, py::arg("width") = out.info.width,
                py::arg("seed_dim") = out.info.seedDim, py::arg("format") = out.info.format,

@@ -102,7 +102,7 @@ void runDetect(const DetectOptions& o) {
   const io::LoadedInput in = io::loadInput(o.input.input, o.input.options());
   const DetectResult r = detectGrasps(o.request, networkInput(in, o.input));
   const io::PredictionBundle& bundle = r.bundle;
-  const gsnet::GsnetOutput& raw = r.raw;
+  const gsnet::ForwardStats& raw = r.stats;
   const gsnet::ModelInfo& info = r.info;
   const std::size_t collided = r.collided;
   for (const std::string& file : {o.output, o.grasps})
@@ -114,15 +114,15 @@ void runDetect(const DetectOptions& o) {
       "GSNet (%s, C = %d, %s weights): %zu points in, %zu graspable, %zu seeds, %zu grasps%s\n"
       "ms: sample %.0f, backbone %.0f, FPS %.0f, view %.0f, grouping %.0f, operation %.0f, "
       "decode %.0f\n",
-      info.width.c_str(), info.seedDim, info.format.c_str(), raw.points.size(), raw.graspableCount,
-      raw.seeds.size(), bundle.grasps.size(),
+      info.width.c_str(), info.seedDim, info.format.c_str(), bundle.points.size(), raw.graspableCount,
+      bundle.seeds.size(), bundle.grasps.size(),
       o.request.collision ? (" after dropping " + std::to_string(collided) + " collided").c_str()
                           : "",
       raw.msSample, raw.msBackbone, raw.msFps, raw.msView, raw.msGroup, raw.msOperation,
       raw.msDecode);
-  if (raw.seeds.empty())
+  if (bundle.seeds.empty())
     Log::warn("no point was predicted graspable (objectness and graspness > 0.1): no grasps");
-  warnIfNotCameraFrame(raw.points);
+  warnIfNotCameraFrame(bundle.points);
   Log::info("wrote " + o.output + (o.grasps.empty() ? "" : " and " + o.grasps));
 }
 

@@ -22,7 +22,7 @@ DetectResult detectGrasps(const DetectRequest& r, const std::vector<Eigen::Vecto
   opt.seed = r.seed;
   opt.uniformSeeds = r.uniformSeeds;
   opt.asSampled = r.asSampled;
-  out.bundle = predictBundle(out.modelPath, cloud, opt, &out.raw);
+  out.bundle = predictBundle(out.modelPath, cloud, opt, &out.stats);
   if (r.collision && !out.bundle.grasps.empty()) {
     // graspness_implementation's test-time filter: the model-free detector on the input
     // cloud (voxel 0.01, approach 0.05, threshold 0.01), collided grasps dropped.

@@ -23,7 +23,7 @@ struct DetectRequest {
 
 struct DetectResult {
   io::PredictionBundle bundle;  ///< GSNet's end_points (grasps after the collision filter)
-  gsnet::GsnetOutput raw;       ///< with the stage timings
+  gsnet::ForwardStats stats;    ///< stage timings, graspable count
   gsnet::ModelInfo info;
   std::string modelPath;     ///< the weight file used
   std::size_t collided = 0;  ///< grasps the collision filter dropped

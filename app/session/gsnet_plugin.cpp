@@ -82,7 +82,7 @@ std::vector<Eigen::Vector3f> networkInput(const io::LoadedInput& input, const In
 io::PredictionBundle predictBundle(const std::string& modelPath,
                                    const std::vector<Eigen::Vector3f>& cloud,
                                    const gsnet::InferenceOptions& options,
-                                   gsnet::GsnetOutput* raw) {
+                                   gsnet::ForwardStats* stats) {
   if (cloud.empty()) throw Error(modelPath, "GSNet needs at least one input point");
   gsnet::GsnetOutput out;
   gsnet::InferenceOptions o = options;
@@ -94,19 +94,8 @@ io::PredictionBundle predictBundle(const std::string& modelPath,
   } catch (const std::exception& e) {
     throw Error(e.what());
   }
-  io::PredictionBundle b;
-  b.source = modelPath;
-  b.points = out.points;
-  b.objectness = out.objectness;
-  b.objectnessLogits = out.objectnessLogits;
-  b.graspness = out.graspness;
-  b.seeds = out.seeds;
-  b.viewScores = out.viewScores;
-  b.topViews = out.topViews;
-  b.graspScores = out.graspScores;
-  b.graspWidths = out.graspWidths;
-  b.grasps = out.grasps;
-  if (raw) *raw = std::move(out);
+  if (stats) *stats = out;
+  io::PredictionBundle b{std::move(static_cast<gsnet::EndPoints&>(out)), modelPath};
   return b;
 }
 

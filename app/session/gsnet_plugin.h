@@ -32,10 +32,11 @@ std::string resolveModelPath(const std::string& path);
 /// the workspace box, as in training), otherwise every point of the input.
 std::vector<Eigen::Vector3f> networkInput(const io::LoadedInput& input, const InputFlags& flags);
 
-/// One forward pass as a prediction bundle (GSNet's end_points names), for the viewer and files.
+/// One forward pass as a prediction bundle (GSNet's end_points, moved, not copied), for the
+/// viewer and files; `stats` receives the stage timings and the graspable count.
 io::PredictionBundle predictBundle(const std::string& modelPath,
                                    const std::vector<Eigen::Vector3f>& cloud,
                                    const gsnet::InferenceOptions& options,
-                                   gsnet::GsnetOutput* raw = nullptr);
+                                   gsnet::ForwardStats* stats = nullptr);
 
 }  // namespace graspscope::app

@@ -11,28 +11,9 @@
 #include <vector>
 
 #include "engine/grasp/grasp.h"
+#include "engine/gsnet/end_points.h"
 
 namespace graspscope::gsnet {
-
-/// What one forward pass produced, with GSNet's end_points meanings (reference §6.5).
-struct GsnetOutput {
-  std::vector<Eigen::Vector3f> points;  ///< the sampled input points (point_clouds)
-  std::vector<float> objectness;        ///< P(object) per point (softmax of the two logits)
-  /// objectness_score as the network gave it: (2, N) logits, background row then object row.
-  std::vector<float> objectnessLogits;
-  std::vector<float> graspness;        ///< graspness_score per point
-  std::vector<Eigen::Vector3f> seeds;  ///< xyz_graspable (M ≤ 1024; repeats when short)
-  std::vector<float> viewScores;       ///< M × 300 view_score
-  std::vector<int> topViews;           ///< M grasp_top_view_inds
-  std::vector<float> graspScores;      ///< M × 12 × 4 grasp_score_pred
-  std::vector<float> graspWidths;      ///< M × 12 × 4, metres (grasp_width_pred / 10)
-  GraspGroup grasps;                   ///< pred_decode (§6.6), seed order
-  std::size_t graspableCount = 0;      ///< points passing objectness and graspness > 0.1
-  /// Milliseconds: sampling + voxels, backbone + graspable head, FPS, view head, grouping,
-  /// operation head, decode.
-  double msSample = 0, msBackbone = 0, msFps = 0, msView = 0, msGroup = 0, msOperation = 0,
-         msDecode = 0;
-};
 
 struct InferenceOptions {
   std::size_t points = 15000;  ///< sampled from the cloud as GSNet's loader does (§6.2)
@@ -111,7 +92,7 @@ struct ModelInfo {
 /// The plugin's entry points. Errors are thrown as std::runtime_error whose what() names the
 /// file and the problem (graspscope::Error's type does not cross the dlopen boundary).
 struct GsnetPluginApi {
-  int abiVersion = 5;
+  int abiVersion = 6;  // 6: GsnetOutput is EndPoints + ForwardStats
   void (*predict)(const std::string& modelPath, const std::vector<Eigen::Vector3f>& cloud,
                   const InferenceOptions& options, GsnetOutput& out);
   void (*train)(const TrainRequest& request, const SampleSource& samples,

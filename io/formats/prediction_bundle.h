@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "engine/grasp/grasp.h"
+#include "engine/gsnet/end_points.h"
 
 namespace graspscope::io {
 
 class ArraySource;
 
-/// A prediction bundle. Every array is optional; present ones must agree in size. Shapes are
+/// A prediction bundle: GSNet's end_points (engine/gsnet/end_points.h) and where they came
+/// from. Every array is optional; present ones must agree in size. Shapes are
 /// GSNet's, with the batch dimension optional: point_clouds (B,N,3), objectness_score
 /// (B,2,N) logits, graspness_score (B,N), xyz_graspable (B,M,3), view_score (B,M,300),
 /// grasp_top_view_inds (B,M), grasp_score_pred (B,M,12,4), grasp_width_pred (B,M,12,4)
@@ -25,23 +26,8 @@ class ArraySource;
 ///   out = {k: end_points[k].detach().cpu().numpy() for k in keys if k in end_points}
 ///   out['grasps'] = pred_decode(end_points)[0].detach().cpu().numpy()
 ///   np.savez('bundle.npz', **out)
-struct PredictionBundle {
-  std::string source;
-  std::vector<Eigen::Vector3f> points;  ///< the network's input points (camera frame)
-  std::vector<float> objectness;        ///< P(object) per point: softmax of the two logits
-  /// objectness_score exactly as GSNet's end_points hold it: (2, N) logits, the background
-  /// row then the object row (empty when a bundle had only probabilities to give).
-  std::vector<float> objectnessLogits;
-  std::vector<float> graspness;        ///< predicted point graspness per point
-  std::vector<Eigen::Vector3f> seeds;  ///< xyz_graspable: the M sampled graspable points
-  std::vector<float> viewScores;       ///< M × 300 predicted view graspness
-  std::vector<int> topViews;           ///< M: the view each seed's grasps were decoded from
-  std::vector<float> graspScores;      ///< M × 12 × 4
-  std::vector<float> graspWidths;      ///< M × 12 × 4, metres (the bundle's ×10 undone)
-  GraspGroup grasps;
-
-  std::size_t pointCount() const { return points.size(); }
-  std::size_t seedCount() const { return seeds.size(); }
+struct PredictionBundle : gsnet::EndPoints {
+  std::string source;  ///< the file (or "bundle" for arrays, the model for a prediction)
 };
 
 /// Reads a bundle; `batch` picks the sample when arrays carry a batch dimension. Throws
