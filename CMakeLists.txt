@@ -2,6 +2,9 @@ cmake_minimum_required(VERSION 3.22)
 # C must be enabled: Debian's VTK 9.1 (pulled in by PCL) calls find_package(MPI COMPONENTS C).
 project(graspscope VERSION 0.1.0 LANGUAGES C CXX)
 
+# The targets, their sources and links as JSON (CMake's file API), read by scripts/check_links.py.
+file(WRITE ${CMAKE_BINARY_DIR}/.cmake/api/v1/query/codemodel-v2 "")
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -24,6 +24,7 @@ add_library(graspscope_io STATIC
   formats/sdf_file.cpp
   formats/train_curves.cpp
   formats/view_spec_json.cpp
+  formats/json_text.cpp
   dataset/dataset_frames.cpp
   dataset/dataset_grasps.cpp
   dataset/eval_dataset.cpp

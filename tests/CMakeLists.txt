@@ -172,6 +172,13 @@ add_test(NAME IncludeRulesCatchAnUpwardInclude
                  ${CMAKE_CURRENT_SOURCE_DIR}/include_rules/fixture)
 set_tests_properties(IncludeRulesCatchAnUpwardInclude PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(IncludeRules IncludeRulesCatchAnUpwardInclude PROPERTIES LABELS engine)
+# Each target links the libraries whose headers it includes (CMake's file API; top-level
+# CMakeLists.txt asks for the codemodel), and the checker catches its own cases.
+add_test(NAME LinkRules COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_links.py
+         ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME LinkRulesSelftest
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_links.py --selftest)
+set_tests_properties(LinkRules LinkRulesSelftest PROPERTIES LABELS engine)
 add_test(NAME FormatCheck COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(FormatCheck PROPERTIES LABELS engine SKIP_RETURN_CODE 77)
 

@@ -114,8 +114,8 @@ void runDetect(const DetectOptions& o) {
       "GSNet (%s, C = %d, %s weights): %zu points in, %zu graspable, %zu seeds, %zu grasps%s\n"
       "ms: sample %.0f, backbone %.0f, FPS %.0f, view %.0f, grouping %.0f, operation %.0f, "
       "decode %.0f\n",
-      info.width.c_str(), info.seedDim, info.format.c_str(), bundle.points.size(), raw.graspableCount,
-      bundle.seeds.size(), bundle.grasps.size(),
+      info.width.c_str(), info.seedDim, info.format.c_str(), bundle.points.size(),
+      raw.graspableCount, bundle.seeds.size(), bundle.grasps.size(),
       o.request.collision ? (" after dropping " + std::to_string(collided) + " collided").c_str()
                           : "",
       raw.msSample, raw.msBackbone, raw.msFps, raw.msView, raw.msGroup, raw.msOperation,

@@ -3,6 +3,7 @@
 
 #include "engine/core/error.h"
 #include "io/annotation/annotation_sidecar.h"
+#include "io/formats/json_text.h"
 
 namespace graspscope::io {
 using nlohmann::json;
@@ -185,12 +186,7 @@ std::string annotationJson(const AnnotationDocument& d) {
 }
 
 AnnotationDocument parseAnnotationJson(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e400
-    throw Error(source, std::string("is not valid JSON: ") + e.what());
-  }
+  const json j = parseJson(text, source);
   if (!j.is_object()) throw Error(source, "is not a graspscope annotation file (not an object)");
   const auto format = j.find("format");
   if (format == j.end() || *format != kAnnotationFormat)

@@ -7,6 +7,7 @@
 
 #include "engine/core/error.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/json_text.h"
 #include "io/formats/npy.h"
 
 namespace graspscope::io {
@@ -148,10 +149,8 @@ void writeEvalResults(const std::string& path, const EvalRun& run) {
 }
 
 EvalRun readEvalResults(const std::string& path) {
-  const auto bytes = readFileBytes(path);
-  json j;
+  const json j = readJsonFile(path);
   try {
-    j = json::parse(bytes.begin(), bytes.end());
     if (j.value("format", "") != "graspscope-eval")
       throw Error(path, "is not a graspscope eval results file");
     EvalRun run;
@@ -296,9 +295,8 @@ std::vector<SplitScore> datasetSplits(const std::string& root, const std::vector
   std::vector<SplitScore> all;
   const fs::path file = fs::path(root) / "splits.json";
   if (fs::exists(file)) {
-    const auto bytes = readFileBytes(file.string());
+    const json j = readJsonFile(file.string());
     try {
-      const json j = json::parse(bytes.begin(), bytes.end());
       for (const auto& [name, ids] : j.items())
         all.push_back({name, ids.get<std::vector<int>>(), 0, 0, 0});
     } catch (const json::exception& e) {

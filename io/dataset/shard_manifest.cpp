@@ -8,6 +8,7 @@
 
 #include "engine/core/error.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/json_text.h"
 
 namespace graspscope::io {
 namespace fs = std::filesystem;
@@ -87,9 +88,8 @@ void writeShardManifest(const std::string& dir, const ShardManifest& m) {
 }
 
 ShardManifest readShardManifest(const std::string& path) {
-  const auto bytes = readFileBytes(path);
+  const json j = readJsonFile(path);
   try {
-    const json j = json::parse(bytes.begin(), bytes.end());
     if (j.value("format", "") != "graspscope-shard")
       throw Error(path, "is not a graspscope shard manifest");
     if (j.at("version") != kManifestVersion)

@@ -6,6 +6,7 @@
 #include "engine/core/error.h"
 #include "graspscope_assets.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/json_text.h"
 #include "io/formats/npy.h"
 
 namespace graspscope::io {
@@ -32,12 +33,7 @@ void writeGraspGroup(const std::string& path, const GraspGroup& grasps) {
 }
 
 static GripperSpec parseGripperSpecUnchecked(const std::string& text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(source, std::string("is not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = parseJson(text, source);
   const auto number = [&](const nlohmann::json& obj, const char* section, const char* key) {
     if (!obj.contains(key) || !obj[key].is_number())
       throw Error(source, std::string("gripper spec needs a number ") + section + "." + key);
@@ -77,13 +73,8 @@ static GripperSpec parseGripperSpecUnchecked(const std::string& text, const std:
 }
 
 GripperSpec parseGripperSpec(const std::string& text, const std::string& source) {
-  // nlohmann throws type, range and number-overflow errors from deep inside a document
-  // (found by tests/fuzz): every one is a damaged file, never an internal error.
-  try {
-    return parseGripperSpecUnchecked(text, source);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(source, std::string("is not a valid gripper spec: ") + e.what());
-  }
+  return readJsonDocument(source, "gripper spec",
+                          [&] { return parseGripperSpecUnchecked(text, source); });
 }
 
 const GripperSpec& defaultGripperSpec() {

@@ -7,6 +7,7 @@
 
 #include "engine/core/error.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/json_text.h"
 #include "io/formats/view_spec_json.h"
 
 namespace graspscope::io {
@@ -231,12 +232,7 @@ ReplayAction parseAction(const json& a, const Reader& r, double& clock) {
 
 static std::vector<ReplayAction> parseReplayScriptUnchecked(const std::string& text,
                                                             const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse errors and number overflows
-    throw Error(source, std::string("is not valid JSON: ") + e.what());
-  }
+  const json j = parseJson(text, source);
   if (!j.is_object() || !j.contains("actions") || !j["actions"].is_array())
     throw Error(source, "a replay file is {\"version\": 1, \"actions\": [...]}");
   if (j.contains("version") && j["version"] != 1)
@@ -251,13 +247,8 @@ static std::vector<ReplayAction> parseReplayScriptUnchecked(const std::string& t
 }
 
 std::vector<ReplayAction> parseReplayScript(const std::string& text, const std::string& source) {
-  // nlohmann throws type, range and number-overflow errors from deep inside a document
-  // (found by tests/fuzz): every one is a damaged file, never an internal error.
-  try {
-    return parseReplayScriptUnchecked(text, source);
-  } catch (const json::exception& e) {
-    throw Error(source, std::string("is not a valid replay script: ") + e.what());
-  }
+  return readJsonDocument(source, "replay script",
+                          [&] { return parseReplayScriptUnchecked(text, source); });
 }
 
 std::vector<ReplayAction> readReplayScript(const std::string& path) {

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <type_traits>
 #include <vector>
 
 #include "engine/core/error.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/json_text.h"
 
 namespace graspscope::io {
 using nlohmann::json;
@@ -40,7 +40,7 @@ double readNumber(const json& j, const char* key, double fallback, const std::st
 
 }  // namespace
 
-std::string viewSpecToJson(const ViewSpec& v) {
+static json viewSpecJson(const ViewSpec& v) {
   json j;
   j["version"] = 1;
   j["eye"] = vec(v.eye);
@@ -57,16 +57,15 @@ std::string viewSpecToJson(const ViewSpec& v) {
                        {"cx", v.intrinsics->cx},
                        {"cy", v.intrinsics->cy}};
   }
-  return j.dump(2) + "\n";
+  return j;
+}
+
+std::string viewSpecToJson(const ViewSpec& v) {
+  return viewSpecJson(v).dump(2) + "\n";
 }
 
 static ViewSpec viewSpecFromJsonUnchecked(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse errors and number overflows
-    throw Error(source, std::string("is not valid JSON: ") + e.what());
-  }
+  const json j = parseJson(text, source);
   if (!j.is_object()) throw Error(source, "view spec must be a JSON object");
   if (j.contains("version") && j["version"] != 1)
     throw Error(source, "unsupported view spec version " + j["version"].dump());
@@ -111,13 +110,8 @@ static ViewSpec viewSpecFromJsonUnchecked(const std::string& text, const std::st
 }
 
 ViewSpec viewSpecFromJson(const std::string& text, const std::string& source) {
-  // nlohmann throws type, range and number-overflow errors from deep inside a document
-  // (found by tests/fuzz): every one is a damaged file, never an internal error.
-  try {
-    return viewSpecFromJsonUnchecked(text, source);
-  } catch (const json::exception& e) {
-    throw Error(source, std::string("is not a valid view file: ") + e.what());
-  }
+  return readJsonDocument(source, "view file",
+                          [&] { return viewSpecFromJsonUnchecked(text, source); });
 }
 
 ViewSpec readViewSpec(const std::string& path) {
@@ -245,7 +239,7 @@ bool readSettingKey(const json& j, const std::string& key, const char* section, 
 }  // namespace
 
 std::string viewStateToJson(const ViewState& state) {
-  json j = json::parse(viewSpecToJson(state.camera));
+  json j = viewSpecJson(state.camera);
   std::map<std::string, json> sections;
   const PictureSettings& values = state.display.values();
   for (const DisplaySetting& row : displaySettings())
@@ -264,7 +258,7 @@ std::string viewStateToJson(const ViewState& state) {
 static ViewState viewStateFromJsonUnchecked(const std::string& text, const std::string& source) {
   ViewState s;
   s.camera = viewSpecFromJson(text, source);
-  const json j = json::parse(text);
+  const json j = parseJson(text, source);
   for (const char* section : {"display", "grasps", "selection", "frame"})
     if (j.contains(section) && !j[section].is_object())
       throw Error(source, std::string("view state '") + section + "' must be an object");
@@ -289,23 +283,13 @@ static ViewState viewStateFromJsonUnchecked(const std::string& text, const std::
   return s;
 }
 ViewState viewStateFromJson(const std::string& text, const std::string& source) {
-  // nlohmann throws type, range and number-overflow errors from deep inside a document
-  // (found by tests/fuzz): every one is a damaged file, never an internal error.
-  try {
-    return viewStateFromJsonUnchecked(text, source);
-  } catch (const json::exception& e) {
-    throw Error(source, std::string("is not a valid view file: ") + e.what());
-  }
+  return readJsonDocument(source, "view file",
+                          [&] { return viewStateFromJsonUnchecked(text, source); });
 }
 
 static DisplayState displayStateFromJsonUnchecked(const std::string& text,
                                                   const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse errors and number overflows
-    throw Error(source, std::string("is not valid JSON: ") + e.what());
-  }
+  const json j = parseJson(text, source);
   if (!j.is_object()) throw Error(source, "display settings must be a JSON object");
   DisplayState d;
   for (const auto& [key, value] : j.items())
@@ -315,13 +299,8 @@ static DisplayState displayStateFromJsonUnchecked(const std::string& text,
 }
 
 DisplayState displayStateFromJson(const std::string& text, const std::string& source) {
-  // nlohmann throws type, range and number-overflow errors from deep inside a document
-  // (found by tests/fuzz): every one is a damaged file, never an internal error.
-  try {
-    return displayStateFromJsonUnchecked(text, source);
-  } catch (const json::exception& e) {
-    throw Error(source, std::string("is not a valid view file: ") + e.what());
-  }
+  return readJsonDocument(source, "view file",
+                          [&] { return displayStateFromJsonUnchecked(text, source); });
 }
 
 ViewState readViewState(const std::string& path) {

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <fstream>
 
+#include "engine/cloud/point_cloud.h"
 #include "engine/core/error.h"
 #include "io/formats/atomic_file.h"
-#include "io/formats/cloud_files.h"
 #include "io/plugins/cloud_plugin_abi.h"
 
 namespace graspscope::io {
