@@ -21,30 +21,30 @@ target_compile_definitions(graspscope_test_support PUBLIC
 
 # engine tier: algorithms, io and renderer logic on the mock backend; no GL context at all.
 add_executable(graspscope_engine_tests
-  engine/colormap_test.cpp
-  engine/view_spec_test.cpp
-  engine/picture_framing_test.cpp
-  engine/level_of_detail_test.cpp
-  engine/back_projection_test.cpp
-  engine/point_cloud_test.cpp
-  engine/renderer_mock_test.cpp
-  engine/npy_test.cpp
-  engine/frame_io_test.cpp
-  engine/cloud_files_test.cpp
-  engine/view_spec_json_test.cpp
-  engine/grasp_grid_test.cpp
-  engine/reference_sort_test.cpp
-  engine/grasp_nms_test.cpp
-  engine/collision_test.cpp
-  engine/grasp_io_test.cpp
-  engine/prediction_bundle_test.cpp
-  engine/progress_test.cpp
-  engine/shard_test.cpp
-  engine/shard_manifest_test.cpp
-  engine/fuzz_regressions_test.cpp
-  engine/cloud_distance_test.cpp
-  engine/parallel_test.cpp
-  engine/atomic_commit_test.cpp
+  engine/color/colormap_test.cpp
+  engine/camera/view_spec_test.cpp
+  engine/camera/picture_framing_test.cpp
+  engine/scene/level_of_detail_test.cpp
+  engine/frame/back_projection_test.cpp
+  engine/cloud/point_cloud_test.cpp
+  viewer/render/renderer_mock_test.cpp
+  io/formats/npy_test.cpp
+  io/formats/frame_io_test.cpp
+  io/formats/cloud_files_test.cpp
+  io/formats/view_spec_json_test.cpp
+  engine/grasp/grasp_grid_test.cpp
+  engine/core/reference_sort_test.cpp
+  engine/grasp/grasp_nms_test.cpp
+  engine/grasp/collision_test.cpp
+  io/formats/grasp_io_test.cpp
+  io/formats/prediction_bundle_test.cpp
+  engine/core/progress_test.cpp
+  engine/core/shard_test.cpp
+  io/dataset/shard_manifest_test.cpp
+  fuzz/fuzz_regressions_test.cpp
+  engine/geometry/cloud_distance_test.cpp
+  engine/core/parallel_test.cpp
+  io/formats/atomic_commit_test.cpp
 )
 
 target_link_libraries(graspscope_engine_tests PRIVATE graspscope_test_support graspscope_render
@@ -56,23 +56,23 @@ gtest_discover_tests(graspscope_engine_tests PROPERTIES LABELS engine DISCOVERY_
 # and the tier's logic is already covered by the mock renderer of the engine tier.
 if(NOT GRASPSCOPE_SANITIZE)
 add_executable(graspscope_render_tests
-  render/shader_compile_test.cpp
-  render/golden_render_test.cpp
-  render/sensor_parity_test.cpp
-  render/viewer_upload_test.cpp
-  render/figure_legends_test.cpp
-  viewer/viewer_fixture.cpp
+  viewer/render/shader_compile_test.cpp
+  viewer/render/golden_render_test.cpp
+  viewer/render/sensor_parity_test.cpp
+  viewer/render/viewer_upload_test.cpp
+  viewer/render/figure_legends_test.cpp
+  app/controller/viewer_fixture.cpp
 )
 target_link_libraries(graspscope_render_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)
 gtest_discover_tests(graspscope_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 endif()
 
 # app tier: build/bin/graspscope end to end on real files.
-add_executable(graspscope_app_tests app/cli_test.cpp app/grasp_cli_test.cpp app/view_window_test.cpp
-               app/view_window_input_test.cpp app/window_layout_test.cpp
-               app/cli_strictness_test.cpp app/bundle_frame_test.cpp
-               app/graspness_parameters_test.cpp app/annotated_frame_test.cpp
-               app/output_checks_test.cpp app/trust_test.cpp)
+add_executable(graspscope_app_tests app/cli/cli_test.cpp app/cli/grasp_cli_test.cpp viewer/window/view_window_test.cpp
+               viewer/window/view_window_input_test.cpp viewer/window/window_layout_test.cpp
+               app/cli/cli_strictness_test.cpp app/session/bundle_frame_test.cpp
+               app/cli/graspness_parameters_test.cpp app/session/annotated_frame_test.cpp
+               app/session/output_checks_test.cpp app/cli/trust_test.cpp)
 
 target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support graspscope_io_annotation nlohmann_json::nlohmann_json
                       GTest::gtest_main)
@@ -80,14 +80,25 @@ add_dependencies(graspscope_app_tests graspscope)
 gtest_discover_tests(graspscope_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
 
 # engine tier, synthetic scenes: object library, sampling, layout, labels.
-file(GLOB GRASPSCOPE_SYNTH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp)
+set(GRASPSCOPE_SYNTH_TEST_SOURCES
+    engine/geometry/mesh_sampling_test.cpp
+    engine/synth/grasp_labeler_test.cpp
+    engine/synth/object_library_test.cpp
+    engine/synth/shapes_test.cpp
+    io/dataset/rs_wrt_kn_test.cpp
+    io/dataset/synthetic_dataset_test.cpp)
 add_executable(graspscope_synth_tests ${GRASPSCOPE_SYNTH_TEST_SOURCES})
 target_link_libraries(graspscope_synth_tests PRIVATE graspscope_test_support graspscope_synth GTest::gtest_main)
 gtest_discover_tests(graspscope_synth_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
 # engine tier, signed distance grids: buildSdf, textured.sdf files, dex-net's contacts on them,
 # label/evaluation agreement, and the `sdf` verb (so it needs the CLI binary).
-file(GLOB GRASPSCOPE_SDF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdf/*.cpp)
+set(GRASPSCOPE_SDF_TEST_SOURCES
+    app/cli/sdf_cli_test.cpp
+    engine/eval/label_agreement_test.cpp
+    engine/eval/sdf_contacts_test.cpp
+    engine/geometry/sdf_builder_test.cpp
+    io/formats/sdf_file_test.cpp)
 add_executable(graspscope_sdf_tests ${GRASPSCOPE_SDF_TEST_SOURCES})
 target_link_libraries(graspscope_sdf_tests PRIVATE graspscope_test_support graspscope_synth graspscope_eval
                       GTest::gtest_main)
@@ -95,14 +106,56 @@ add_dependencies(graspscope_sdf_tests graspscope)
 gtest_discover_tests(graspscope_sdf_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
 # engine tier, ground-truth graspness.
-add_executable(graspscope_graspness_tests graspness/graspness_test.cpp graspness/graspness_dataset_test.cpp)
+add_executable(graspscope_graspness_tests engine/graspness/graspness_test.cpp io/dataset/graspness_dataset_test.cpp)
 target_link_libraries(graspscope_graspness_tests PRIVATE graspscope_test_support graspscope_synth graspscope_graspness
                       GTest::gtest_main)
 gtest_discover_tests(graspscope_graspness_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
+# The suites below are named by what they cover; their files sit beside the code they test
+# (tests/ mirrors the source folders), so each suite lists them.
+set(GRASPSCOPE_interaction_TEST_SOURCES
+    engine/interaction/camera_controller_test.cpp
+    engine/interaction/picking_test.cpp)
+set(GRASPSCOPE_annotation_TEST_SOURCES
+    engine/annotation/annotation_session_test.cpp
+    io/annotation/annotation_durability_test.cpp
+    io/annotation/annotation_json_test.cpp
+    io/annotation/annotation_sidecar_test.cpp)
+set(GRASPSCOPE_eval_TEST_SOURCES
+    app/cli/eval_cli_test.cpp
+    app/cli/report_cli_test.cpp
+    engine/eval/eval_outcomes_test.cpp
+    engine/eval/eval_stages_test.cpp
+    engine/eval/force_closure_test.cpp
+    io/dataset/eval_parity_test.cpp
+    io/dataset/eval_synthetic_test.cpp)
+set(GRASPSCOPE_gsnet_TEST_SOURCES
+    app/cli/gsnet_cli_test.cpp
+    app/cli/gsnet_overfit_test.cpp
+    app/cli/gsnet_reference_cli_test.cpp
+    engine/gsnet/cylinder_query_test.cpp
+    engine/gsnet/grasp_decode_test.cpp
+    engine/gsnet/gsnet_full_size_test.cpp
+    engine/gsnet/input_pipeline_test.cpp
+    engine/gsnet/python_pickle_test.cpp
+    engine/gsnet/rank_error_test.cpp
+    engine/gsnet/seed_selection_test.cpp
+    engine/gsnet/torch_zip_test.cpp
+    engine/gsnet/training_labels_test.cpp
+    io/dataset/gsnet_training_data_test.cpp)
+set(GRASPSCOPE_gsnet_net_TEST_SOURCES
+    engine/gsnet/net/gsnet_checkpoint_test.cpp
+    engine/gsnet/net/gsnet_inference_test.cpp
+    engine/gsnet/net/gsnet_loss_test.cpp
+    engine/gsnet/net/gsnet_model_test.cpp
+    engine/gsnet/net/gsnet_reference_test.cpp
+    engine/gsnet/net/gsnet_training_test.cpp
+    engine/gsnet/net/sparse_conv_test.cpp
+    engine/gsnet/net/torch_threads_env.cpp
+    engine/gsnet/net/weight_file_damage_test.cpp)
+
 # engine tier, viewer logic without GL: camera navigation and picking; annotations.
 foreach(suite interaction annotation)
-  file(GLOB GRASPSCOPE_${suite}_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   if(GRASPSCOPE_${suite}_TEST_SOURCES)
     add_executable(graspscope_${suite}_tests ${GRASPSCOPE_${suite}_TEST_SOURCES})
     target_link_libraries(graspscope_${suite}_tests PRIVATE graspscope_test_support graspscope_interaction
@@ -112,14 +165,14 @@ foreach(suite interaction annotation)
 endforeach()
 
 # engine tier, the window's logic without GL: controller, replay files, view states.
-add_executable(graspscope_viewer_tests viewer/viewer_fixture.cpp viewer/viewer_controller_test.cpp
-               viewer/replay_script_test.cpp viewer/viewer_navigation_test.cpp
-               viewer/signed_error_test.cpp viewer/seed_reach_test.cpp
-               viewer/annotation_binding_test.cpp)
+add_executable(graspscope_viewer_tests app/controller/viewer_fixture.cpp app/controller/viewer_controller_test.cpp
+               io/formats/replay_script_test.cpp app/controller/viewer_navigation_test.cpp
+               app/controller/signed_error_test.cpp app/controller/seed_reach_test.cpp
+               app/controller/annotation_binding_test.cpp)
 target_link_libraries(graspscope_viewer_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)
 gtest_discover_tests(graspscope_viewer_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 
-# engine tier, one target per folder of *_test.cpp files: eval (GraspNet evaluation), gsnet
+# engine tier, one target per suite: eval (GraspNet evaluation), gsnet
 # (GSNet's torch-free pieces), gsnet_net (the LibTorch network). gsnet_net needs the network
 # plugin, which a clang build (build-fuzz) does not have (engine/CMakeLists.txt says why); the
 # plain GCC build runs it.
@@ -128,7 +181,6 @@ if(NOT TARGET graspscope_gsnet_net)
   list(REMOVE_ITEM GRASPSCOPE_FOLDER_SUITES gsnet_net)
 endif()
 foreach(suite ${GRASPSCOPE_FOLDER_SUITES})
-  file(GLOB GRASPSCOPE_${suite}_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   if(GRASPSCOPE_${suite}_TEST_SOURCES)
     add_executable(graspscope_${suite}_tests ${GRASPSCOPE_${suite}_TEST_SOURCES})
     target_link_libraries(graspscope_${suite}_tests PRIVATE graspscope_test_support GTest::gtest_main)

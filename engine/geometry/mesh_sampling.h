@@ -28,9 +28,9 @@ std::vector<SurfaceSample> sampleSurfaceUniform(const Mesh& mesh, std::size_t n,
 /// and the surface is covered without large holes. Made by drawing about 10 uniform candidates
 /// per spacing² of area and keeping, in drawing order, each one that is at least `spacing` from
 /// all kept so far. About 0.58 · area / spacing² samples come back (measured 0.56–0.61 on
-/// boxes, spheres, cylinders and tori; tests/synth/mesh_sampling_test.cpp). The same seed gives the
-/// same samples. Throws graspscope::Error for spacing <= 0, a mesh without area, or a spacing so
-/// small that more than 20 million candidates would be needed.
+/// boxes, spheres, cylinders and tori; tests/engine/geometry/mesh_sampling_test.cpp). The same seed
+/// gives the same samples. Throws graspscope::Error for spacing <= 0, a mesh without area, or a
+/// spacing so small that more than 20 million candidates would be needed.
 std::vector<SurfaceSample> sampleSurfaceEven(const Mesh& mesh, float spacing, std::uint64_t seed);
 
 }  // namespace graspscope
