@@ -268,7 +268,7 @@ void loadReferenceState(GsnetNet& net, const StateDict& state, const std::string
       throw std::logic_error("gsnet: parameter " + name + " has no reference key");
 }
 
-ReferenceCheckpoint readReferenceCheckpoint(const std::string& path) {
+ReferenceCheckpoint readReferenceCheckpoint(const std::string& path, bool shapesOnly) {
   TorchSaveArchive archive;
   try {
     archive = readTorchSave(path);
@@ -300,7 +300,7 @@ ReferenceCheckpoint readReferenceCheckpoint(const std::string& path) {
     if (k->kind != PyValue::Kind::String) fail(path, "model_state_dict has a non-string key");
     if (v->kind != PyValue::Kind::Tensor)
       fail(path, "model_state_dict['" + k->text + "'] is a " + v->typeName() + ", not a tensor");
-    out.state.emplace_back(k->text, archive.tensor(*v));
+    out.state.emplace_back(k->text, shapesOnly ? archive.shape(*v) : archive.tensor(*v));
   }
   if (const auto epoch = root->find("epoch"); epoch && epoch->kind == PyValue::Kind::Int)
     out.epoch = static_cast<int>(epoch->integer);

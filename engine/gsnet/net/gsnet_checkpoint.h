@@ -56,7 +56,9 @@ struct ReferenceCheckpoint {
 };
 /// Reads a torch.save checkpoint; throws GsnetFileError naming the file when it cannot be
 /// read or holds no state dict.
-ReferenceCheckpoint readReferenceCheckpoint(const std::string& path);
+/// `shapesOnly`: the tensors are shapes without data (LibTorch's meta device), so a caller that
+/// needs only the widths (readGsnetConfig) reads the pickle and no weight.
+ReferenceCheckpoint readReferenceCheckpoint(const std::string& path, bool shapesOnly = false);
 
 /// readReferenceCheckpoint + referenceConfig + loadReferenceState, in eval mode.
 GsnetNet loadReferenceCheckpoint(const std::string& path, int* epoch = nullptr);

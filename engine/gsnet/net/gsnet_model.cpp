@@ -244,7 +244,7 @@ void saveGsnet(GsnetNet& net, const std::string& path) {
 
 GsnetConfig readGsnetConfig(const std::string& path) {
   if (kindOf(path) == WeightFileKind::TorchSave)
-    return referenceConfig(readReferenceCheckpoint(path).state, path);
+    return referenceConfig(readReferenceCheckpoint(path, /*shapesOnly=*/true).state, path);
   return readConfig(openArchive(path), path);
 }
 

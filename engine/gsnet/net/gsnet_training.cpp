@@ -323,7 +323,7 @@ ModelInfo describeGsnetFile(const std::string& path) {
     // readGsnetConfig below names the problem
   }
   if (torchSave) {
-    const ReferenceCheckpoint ckpt = readReferenceCheckpoint(path);
+    const ReferenceCheckpoint ckpt = readReferenceCheckpoint(path, /*shapesOnly=*/true);
     return describeModel(referenceConfig(ckpt.state, path), ckpt.epoch);
   }
   const GsnetConfig config = readGsnetConfig(path);  // throws naming the file

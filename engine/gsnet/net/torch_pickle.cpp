@@ -89,16 +89,19 @@ namespace {
 
 // data.pkl and the storages of the tensors it holds: the same layout in both kinds of file.
 TorchSaveArchive readPickleAndStorages(const std::string& path) {
-  const TorchZipArchive zip(path);
+  auto opened = std::make_shared<const TorchZipArchive>(path);
+  const TorchZipArchive& zip = *opened;
   if (zip.has("byteorder")) {
     const std::vector<char> order = zip.read("byteorder");
     if (std::string(order.begin(), order.end()).rfind("little", 0) != 0)
       throw TorchSaveError(path + ": saved on a big-endian machine, not supported");
   }
   TorchSaveArchive archive;
+  archive.zip = opened;
   archive.root = unpickle(zip.read("data.pkl"), path);
-  const auto load = [&](const TensorRecord& r) {
-    if (archive.storages.count(r.storage) != 0) return;
+  std::unordered_set<std::string> checked;
+  const auto check = [&](const TensorRecord& r) {
+    if (!checked.insert(r.storage).second) return;
     const std::string name = "data/" + r.storage;
     const ZipMember* member = zip.find(name);
     if (!member) throw TorchSaveError(path + ": the archive has no " + name);
@@ -106,7 +109,6 @@ TorchSaveArchive readPickleAndStorages(const std::string& path) {
     // wrap around to the record's size (then at::empty would be asked for exabytes).
     const std::uint64_t bytes = member->size;
     const std::int64_t numel = r.storageNumel;
-    const at::ScalarType dtype = scalarType(r.type);
     const std::size_t element = elementSize(r.type);
     const bool fits = numel >= 0 && static_cast<std::uint64_t>(numel) <= bytes / element;
     const std::uint64_t want = fits ? static_cast<std::uint64_t>(numel) * element : 0;
@@ -114,11 +116,8 @@ TorchSaveArchive readPickleAndStorages(const std::string& path) {
       throw TorchSaveError(path + ": " + name + " holds " + std::to_string(bytes) +
                            " bytes, expected " + std::to_string(numel) + " elements of " +
                            std::to_string(element) + " bytes");
-    at::Tensor t = at::empty({numel}, at::TensorOptions().dtype(dtype));
-    zip.readInto(name, static_cast<char*>(t.data_ptr()));
-    archive.storages[r.storage] = t;
   };
-  forEachTensor(*archive.root, load);
+  forEachTensor(*archive.root, check);
   return archive;
 }
 
@@ -155,12 +154,25 @@ TorchSaveArchive readClassifiedGraspscopeArchive(const std::string& path) {
 }
 
 at::Tensor TorchSaveArchive::tensor(const PyValue& value) const {
+  if (value.kind != PyValue::Kind::Tensor || !zip)
+    throw TorchSaveError("torch.save archive: a " + value.typeName() + " is not a tensor");
   const TensorRecord& r = value.tensorRecord;
-  const auto it = storages.find(r.storage);
-  if (value.kind != PyValue::Kind::Tensor || it == storages.end())
-    throw TorchSaveError("torch.save archive: a " + value.typeName() + " is not a loaded tensor");
+  auto it = storages.find(r.storage);
+  if (it == storages.end()) {
+    // Its size was checked when the archive opened; the bytes are read (and CRC-checked) now.
+    at::Tensor t = at::empty({r.storageNumel}, at::TensorOptions().dtype(scalarType(r.type)));
+    zip->readInto("data/" + r.storage, static_cast<char*>(t.data_ptr()));
+    it = storages.emplace(r.storage, std::move(t)).first;
+  }
   if (r.empty) return at::empty(r.size, it->second.options());
   return it->second.as_strided(r.size, r.stride, r.offset);
+}
+
+at::Tensor TorchSaveArchive::shape(const PyValue& value) const {
+  if (value.kind != PyValue::Kind::Tensor)
+    throw TorchSaveError("torch.save archive: a " + value.typeName() + " is not a tensor");
+  const TensorRecord& r = value.tensorRecord;
+  return at::empty(r.size, at::TensorOptions().dtype(scalarType(r.type)).device(at::kMeta));
 }
 
 }  // namespace graspscope::gsnet

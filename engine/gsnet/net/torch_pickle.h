@@ -1,24 +1,35 @@
 // graspscope: engine/gsnet/net/torch_pickle.h — reading a Python `torch.save` archive without
 // Python: the zip container (torch ≥ 1.6, engine/gsnet/torch_zip) and its pickle
-// (engine/gsnet/python_pickle), with every tensor's storage loaded.
+// (engine/gsnet/python_pickle). Storages are read when a tensor is first asked for, so reading
+// a file's config touches only the config's bytes.
 #pragma once
 
 #include <ATen/core/Tensor.h>
 
 #include <map>
+#include <memory>
 #include <string>
 
 #include "engine/gsnet/python_pickle.h"
 
 namespace graspscope::gsnet {
 
-/// A torch.save archive read into memory: the unpickled object and the storages its tensors
-/// view, each checked against its record's size.
+class TorchZipArchive;
+
+/// A torch.save archive: the unpickled object, and the storages its tensors view. Every
+/// storage's record is checked against the zip directory when the archive opens (present, and
+/// of the size the pickle says); its bytes are read, and checked against their CRC-32, the
+/// first time a tensor views it.
 struct TorchSaveArchive {
   PyRef root;
-  std::map<std::string, at::Tensor> storages;  ///< by key; tensors may share one storage
   /// The tensor of a Tensor value of `root` (a view of its storage, or an empty tensor).
+  /// Throws TorchSaveError naming the file when the storage's bytes fail their check.
   at::Tensor tensor(const PyValue& value) const;
+  /// The same tensor's shape and type without its data (a meta tensor): reads no byte.
+  at::Tensor shape(const PyValue& value) const;
+
+  std::shared_ptr<const TorchZipArchive> zip;
+  mutable std::map<std::string, at::Tensor> storages;  ///< read so far, by key (tensors share)
 };
 
 /// Reads a torch.save zip archive (torch ≥ 1.6, the default since then): unpickles data.pkl

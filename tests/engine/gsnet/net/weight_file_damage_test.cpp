@@ -20,6 +20,7 @@
 #include "engine/gsnet/net/gsnet_model.h"
 #include "engine/gsnet/net/gsnet_training.h"
 #include "engine/gsnet/net/torch_pickle.h"
+#include "engine/gsnet/torch_zip.h"
 #include "tests/support/test_paths.h"
 
 namespace graspscope::gsnet {
@@ -159,6 +160,53 @@ TEST(WeightFileDamage, OwnFilesLoadWithoutTheirTorchScriptCode) {
   const auto ab = net->named_buffers(), bb = loaded->named_buffers();
   for (const auto& p : ab)
     EXPECT_TRUE(torch::equal(p.value(), bb[p.key()])) << p.key();
+}
+
+// Flips one byte in the middle of the largest data/ member's bytes (its CRC-32 then fails).
+std::string damageLargestStorage(const std::string& path, const std::string& out) {
+  const TorchZipArchive zip(path);
+  const ZipMember* largest = nullptr;
+  for (const ZipMember& m : zip.members())
+    if (m.name.find("/data/") != std::string::npos && (!largest || m.size > largest->size))
+      largest = &m;
+  if (!largest) return "";
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t header = largest->localHeaderOffset;
+  const auto u16 = [&](std::size_t at) {
+    return static_cast<std::size_t>(static_cast<unsigned char>(bytes[at])) |
+           static_cast<std::size_t>(static_cast<unsigned char>(bytes[at + 1])) << 8;
+  };
+  const std::size_t data = header + 30 + u16(header + 26) + u16(header + 28);
+  bytes[data + largest->size / 2] ^= 0x5a;
+  std::ofstream(out, std::ios::binary) << bytes;
+  return largest->name;
+}
+
+TEST(WeightFileDamage, AHeaderReadTouchesOnlyItsBytesAndALoadChecksEveryWeight) {
+  // Tensors are read lazily: the widths of a file whose largest weight is damaged still read
+  // (readGsnetConfig needs the config record only), while loading it fails naming the file.
+  GsnetNet net(GsnetConfig::small());
+  const auto dir = test::freshOutputDir("weight_file_lazy");
+  const std::string path = (dir / "model.pt").string(), bad = (dir / "bad.pt").string();
+  saveGsnet(net, path);
+  ASSERT_FALSE(damageLargestStorage(path, bad).empty());
+  EXPECT_TRUE(readGsnetConfig(bad).describeMismatch(GsnetConfig::small()).empty());
+  try {
+    (void)loadGsnet(bad);
+    ADD_FAILURE() << "a damaged weight loaded";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.pt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("CRC"), std::string::npos) << e.what();
+  }
+  // A published checkpoint's widths come from its tensors' shapes, without their data.
+  const std::string reference =
+      (test::sharedDir() / "data/fixtures/gsnet_reference/gsnet_reference.tar").string();
+  if (!std::filesystem::exists(reference)) GTEST_SKIP() << reference << " is not here";
+  const std::string badReference = (dir / "bad_reference.tar").string();
+  ASSERT_FALSE(damageLargestStorage(reference, badReference).empty());
+  EXPECT_EQ(readGsnetConfig(badReference).backbone.outChannels, 512);
+  EXPECT_THROW((void)loadGsnet(badReference), std::exception);
 }
 
 }  // namespace
