@@ -30,7 +30,7 @@ py::dict detect(const py::handle& input, const std::string& model, std::size_t p
   {
     py::gil_scoped_release release;
     out = app::detectGrasps(r, app::networkInput(*f->input, f->flags));
-    arrays = io::bundleArrays(out.bundle);
+    arrays = io::bundleArrays(out.bundle, /*forwardPass=*/true);
   }
   py::dict d;
   for (io::BundleArray& a : arrays) {
@@ -40,17 +40,6 @@ py::dict detect(const py::handle& input, const std::string& model, std::size_t p
     else
       d[py::str(a.key)] = ownedArray(std::move(a.f64), shape);
   }
-  // No graspable point: the seed arrays are empty, not missing, so callers can index and
-  // concatenate them as for any frame (shapes as GSNet's end_points with M = 0).
-  const std::vector<std::pair<const char*, std::vector<py::ssize_t>>> seedKeys{
-      {"xyz_graspable", {1, 0, 3}},
-      {"view_score", {1, 0, 300}},
-      {"grasp_top_view_inds", {1, 0}},
-      {"grasp_score_pred", {1, 0, 12, 4}},
-      {"grasp_width_pred", {1, 0, 12, 4}}};
-  for (const auto& [key, shape] : seedKeys)
-    if (!d.contains(key)) d[key] = py::array_t<float>(shape);
-  if (!d.contains("grasps")) d["grasps"] = py::array_t<double>(std::vector<py::ssize_t>{0, 17});
   const gsnet::ForwardStats& raw = out.stats;
   d["info"] =
       py::dict(py::arg("model") = out.modelPath, py::arg("width") = out.info.width,

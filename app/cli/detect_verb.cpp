@@ -108,7 +108,7 @@ void runDetect(const DetectOptions& o) {
   for (const std::string& file : {o.output, o.grasps})
     if (const fs::path dir = fs::path(file).parent_path(); !file.empty() && !dir.empty())
       fs::create_directories(dir);
-  io::writePredictionBundle(o.output, bundle);
+  io::writePredictionBundle(o.output, bundle, /*forwardPass=*/true);
   if (!o.grasps.empty()) io::writeGraspGroup(o.grasps, bundle.grasps);
   std::printf(
       "GSNet (%s, C = %d, %s weights): %zu points in, %zu graspable, %zu seeds, %zu grasps%s\n"

@@ -125,15 +125,22 @@ void checkOutputPath(const std::string& output, const std::vector<std::string>& 
     throw Error(output, "the output must be a " + extension + " file (" +
                             (ext.empty() ? std::string("no extension") : "not " + ext) +
                             "): graspscope writes " + extension.substr(1) + " bytes");
+  for (const std::string& in : inputs)
+    if (!in.empty() && sameFile(output, in))
+      throw Error(output, "is also an input (" + in + "): refusing to overwrite it");
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path out = fs::weakly_canonical(output, ec);
-  for (const std::string& in : inputs) {
-    if (in.empty()) continue;
-    const bool same = fs::exists(output, ec) && fs::exists(in, ec)
-                          ? fs::equivalent(output, in, ec)
-                          : fs::weakly_canonical(in, ec) == out;
-    if (same) throw Error(output, "is also an input (" + in + "): refusing to overwrite it");
-  }
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  const auto normal = [](const std::string& p) {
+    std::error_code e;
+    fs::path n = fs::weakly_canonical(p, e);
+    if (e || n.empty()) n = fs::absolute(p, e).lexically_normal();
+    return n;
+  };
+  return normal(a) == normal(b);
 }
 
 ValueRange parseRange(const std::string& text, const std::string& option) {

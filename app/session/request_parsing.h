@@ -74,6 +74,10 @@ struct FrameBatchFlags {
   bool any() const { return !scenes.empty() || !frames.empty() || !shard.empty(); }
 };
 
+/// Whether paths `a` and `b` name one file: compared by identity when both exist, else by
+/// normalised absolute path (so a file about to be created is caught too).
+bool sameFile(const std::string& a, const std::string& b);
+
 /// Refuses an output file that would destroy an input or hold the wrong format: `output` the
 /// same file as any of `inputs` (compared by identity when both exist, else by normalised
 /// path), or a name that does not end in `extension` (".png", ".npy", ...; case-insensitive).

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "app/session/request_parsing.h"
 #include "app/session/scene_session.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
@@ -145,17 +146,9 @@ void checkSidecarPath(const std::string& sidecar, const std::vector<std::string>
   if (ext != ".json")
     throw Error(what + sidecar, "a sidecar path must end in .json (it is written as JSON)");
   std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(sidecar, ec);
-  const fs::path sidecarPath = ec || canonical.empty() ? fs::absolute(sidecar, ec) : canonical;
   for (const std::string& in : inputs) {
     if (in.empty() || fs::is_directory(in, ec)) continue;
-    std::error_code inEc;
-    fs::path other = fs::weakly_canonical(in, inEc);
-    if (inEc || other.empty()) other = fs::absolute(in, inEc);
-    const bool same = fs::exists(sidecar, ec) && fs::exists(in, ec)
-                          ? fs::equivalent(sidecar, in, ec)
-                          : !other.empty() && other == sidecarPath;
-    if (same)
+    if (sameFile(sidecar, in))
       throw Error(what + sidecar, "is also an input (" + in +
                                       "): annotations are never read from or saved over an input");
   }

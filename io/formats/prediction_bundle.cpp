@@ -144,7 +144,7 @@ PredictionBundle readPredictionBundle(const ArraySource& z, int batch) {
   return b;
 }
 
-std::vector<BundleArray> bundleArrays(const PredictionBundle& b) {
+std::vector<BundleArray> bundleArrays(const PredictionBundle& b, bool forwardPass) {
   std::vector<BundleArray> out;
   const std::size_t n = b.points.size(), m = b.seeds.size();
   const auto points = [](const std::vector<Eigen::Vector3f>& p) {
@@ -167,29 +167,31 @@ std::vector<BundleArray> bundleArrays(const PredictionBundle& b) {
     out.push_back({"objectness_score", {1, 2, n}, std::move(logits), {}});
   }
   if (b.graspness.size() == n && n) out.push_back({"graspness_score", {1, n}, b.graspness, {}});
-  if (m) out.push_back({"xyz_graspable", {1, m, 3}, points(b.seeds), {}});
-  if (b.viewScores.size() == m * 300 && m)
+  const bool seeds = m || forwardPass;
+  if (seeds) out.push_back({"xyz_graspable", {1, m, 3}, points(b.seeds), {}});
+  if (b.viewScores.size() == m * 300 && seeds)
     out.push_back({"view_score", {1, m, 300}, b.viewScores, {}});
-  if (b.topViews.size() == m && m) {
+  if (b.topViews.size() == m && seeds) {
     std::vector<float> top;
     for (int v : b.topViews)
       top.push_back(static_cast<float>(v));
     out.push_back({"grasp_top_view_inds", {1, m}, std::move(top), {}});
   }
-  if (b.graspScores.size() == m * 48 && m)
+  if (b.graspScores.size() == m * 48 && seeds)
     out.push_back({"grasp_score_pred", {1, m, 12, 4}, b.graspScores, {}});
-  if (b.graspWidths.size() == m * 48 && m) {
+  if (b.graspWidths.size() == m * 48 && seeds) {
     std::vector<float> widths10;
     for (float w : b.graspWidths)
       widths10.push_back(10.f * w);
     out.push_back({"grasp_width_pred", {1, m, 12, 4}, std::move(widths10), {}});
   }
-  if (!b.grasps.empty()) out.push_back({"grasps", {b.grasps.size(), 17}, {}, graspRows(b.grasps)});
+  if (!b.grasps.empty() || forwardPass)
+    out.push_back({"grasps", {b.grasps.size(), 17}, {}, graspRows(b.grasps)});
   return out;
 }
 
-void writePredictionBundle(const std::string& path, const PredictionBundle& b) {
-  const std::vector<BundleArray> arrays = bundleArrays(b);
+void writePredictionBundle(const std::string& path, const PredictionBundle& b, bool forwardPass) {
+  const std::vector<BundleArray> arrays = bundleArrays(b, forwardPass);
   std::vector<NpzMember> members;
   for (const BundleArray& a : arrays)
     members.push_back({a.key, a.f64.empty() ? DType::Float32 : DType::Float64, a.shape,

@@ -47,9 +47,13 @@ struct BundleArray {
 
 /// The arrays of a bundle with GSNet's key names and shapes (batch dimension 1), in file
 /// order; absent or inconsistent parts are left out. The Python module's detect() returns them.
-std::vector<BundleArray> bundleArrays(const PredictionBundle& bundle);
+/// `forwardPass`: the bundle is a whole forward pass (detect), so the seed arrays and the grasps
+/// are written even when no point was graspable, with M = 0 (xyz_graspable (1, 0, 3), ...,
+/// grasps (0, 17)): a script indexes them as for any frame.
+std::vector<BundleArray> bundleArrays(const PredictionBundle& bundle, bool forwardPass = false);
 
-/// Writes bundleArrays(bundle) as an .npz, atomically.
-void writePredictionBundle(const std::string& path, const PredictionBundle& bundle);
+/// Writes bundleArrays(bundle, forwardPass) as an .npz, atomically.
+void writePredictionBundle(const std::string& path, const PredictionBundle& bundle,
+                           bool forwardPass = false);
 
 }  // namespace graspscope::io

@@ -1,6 +1,7 @@
 // graspscope: tests/fuzz/weights_fuzz.cpp — GSNet weight files: graspscope's own LibTorch
 // archives and graspness_implementation's torch.save checkpoints (our zip + pickle reader),
-// through describeGsnetFile, which `graspscope info`/`detect --model` call first.
+// through describeGsnetFile: the header read (zip directory, pickle, every storage's size, the
+// config and epoch records) that every load starts with.
 //
 // The same bytes also go to the unpickler directly: inside a zip, almost every mutation of
 // data.pkl breaks the member's CRC and stops at the container, so the pickle seeds

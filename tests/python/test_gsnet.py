@@ -71,6 +71,21 @@ def test_detect_without_a_graspable_point_gives_empty_arrays(plugin):
     assert d["point_clouds"].shape == (1, 2048, 3)
 
 
+def test_detect_file_has_the_keys_of_the_dict_when_nothing_is_graspable(plugin, tmp_path):
+    flat = np.zeros((3000, 3), np.float32)
+    flat[:, 0] = np.linspace(-1, 1, 3000)
+    flat[:, 2] = 3.0
+    np.save(tmp_path / "flat.npy", flat)
+    run_cli("detect", tmp_path / "flat.npy", "--points", "2048", "-o", tmp_path / "b.npz")
+    d = graspscope.detect(flat, points=2048)
+    with np.load(tmp_path / "b.npz") as f:
+        assert sorted(f.files) == sorted(k for k in d if k != "info")
+        for k in f.files:
+            assert f[k].shape == d[k].shape, k
+    # and the file reads back as a bundle: the picture of a frame with nothing to grasp
+    assert graspscope.render(tmp_path / "b.npz", width=64).shape[1] == 64
+
+
 def _torch_and_blas_threads():
     """The process's LibTorch and OpenBLAS thread counts (what a PyTorch user would see)."""
     import ctypes

@@ -139,12 +139,6 @@ TorchSaveArchive readTorchSave(const std::string& path) {
   throw TorchSaveError(path + ": not a torch.save archive (no data.pkl in a zip file)");
 }
 
-TorchSaveArchive readGraspscopeArchive(const std::string& path) {
-  if (weightFileKind(path) != WeightFileKind::Graspscope)
-    throw TorchSaveError(path + ": not a graspscope weight file (no constants.pkl in a zip file)");
-  return readClassifiedGraspscopeArchive(path);
-}
-
 TorchSaveArchive readClassifiedGraspscopeArchive(const std::string& path) {
   TorchSaveArchive archive = readPickleAndStorages(path);
   if (archive.root->kind != PyValue::Kind::Object)

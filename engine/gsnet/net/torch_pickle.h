@@ -40,9 +40,8 @@ TorchSaveArchive readTorchSave(const std::string& path);
 /// Reads graspscope's own weight file (a torch::serialize archive: a TorchScript module whose
 /// attributes are tensors and nested modules) the same way, without LibTorch's TorchScript
 /// importer, which crashes on some damaged files (found by fuzz_weights). `root` is the module
-/// object; its entries are its attributes. Throws TorchSaveError naming `path`.
-TorchSaveArchive readGraspscopeArchive(const std::string& path);
-/// The same for a file weightFileKind() already called Graspscope (no second look at the zip).
+/// object; its entries are its attributes. For a file weightFileKind() already called
+/// Graspscope (the zip is not classified again). Throws TorchSaveError naming `path`.
 TorchSaveArchive readClassifiedGraspscopeArchive(const std::string& path);
 
 /// What kind of weight file `path` is, from its first bytes and zip records.
