@@ -29,6 +29,7 @@ add_library(graspscope_io STATIC
   dataset/dataset_grasps.cpp
   dataset/eval_dataset.cpp
   dataset/eval_results.cpp
+  dataset/eval_json.cpp
   dataset/eval_run.cpp
   dataset/graspness_files.cpp
   dataset/graspnet_layout.cpp

@@ -1,6 +1,7 @@
 // graspscope: python/render_bindings.cpp — render(): `graspscope render` in-process. Keywords
 // fill an app::RenderRequest directly (no argv, no CLI11, no temporary file) and renderRequest
 // draws it, so a keyword means what its flag means on the command line; errors name keywords.
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -54,6 +55,15 @@ io::NpyArray npyFrom(const py::array& a, const std::string& source) {
 
 // Python values for request fields, with errors that name the keyword.
 int wholeNumber(const py::handle& v, const std::string& name) {
+  if (py::isinstance<py::str>(v)) {  // "64", as argparse hands it over
+    const std::string t = v.cast<std::string>();
+    char* end = nullptr;
+    const long long n = std::strtoll(t.c_str(), &end, 10);
+    if (t.empty() || *end || n < std::numeric_limits<int>::min() ||
+        n > std::numeric_limits<int>::max())
+      throw Error(name + " must be a whole number, not '" + t + "'");
+    return static_cast<int>(n);
+  }
   if (py::isinstance<py::bool_>(v) || !py::isinstance<py::int_>(v))
     throw Error(name + " must be a whole number, not " + py::repr(v).cast<std::string>());
   const long long n = v.cast<long long>();
@@ -62,6 +72,13 @@ int wholeNumber(const py::handle& v, const std::string& name) {
   return static_cast<int>(n);
 }
 double number(const py::handle& v, const std::string& name) {
+  if (py::isinstance<py::str>(v)) {
+    const std::string t = v.cast<std::string>();
+    char* end = nullptr;
+    const double d = std::strtod(t.c_str(), &end);
+    if (t.empty() || *end) throw Error(name + " must be a number, not '" + t + "'");
+    return d;
+  }
   if (py::isinstance<py::bool_>(v) ||
       !(py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)))
     throw Error(name + " must be a number, not " + py::repr(v).cast<std::string>());
@@ -197,7 +214,11 @@ py::tuple render(const py::object& input, const py::object& frame, const py::obj
   o.input.fields = fields;
   for (const auto& [key, value] : keywords) {
     const std::string k = py::str(key), name = k + "=";
-    if (const DisplaySetting* row = displaySetting(k); row && row->option) {
+    // no_legend=True, no_nms=True: the CLI's --no-legend and --no-nms, spelt as keywords.
+    if (const DisplaySetting* row = k.rfind("no_", 0) == 0 ? displaySetting(k.substr(3)) : nullptr;
+        row && row->option && std::holds_alternative<bool PictureSettings::*>(row->field)) {
+      app::setDisplayFlag(o.picture.display, *row, !flag(value, name), name);
+    } else if (const DisplaySetting* row = displaySetting(k); row && row->option) {
       if (std::holds_alternative<bool PictureSettings::*>(row->field))
         app::setDisplayFlag(o.picture.display, *row, flag(value, name), name);
       else
@@ -238,11 +259,15 @@ py::tuple render(const py::object& input, const py::object& frame, const py::obj
 /// (keyword, kind, help) of every render() keyword: kind is "switch", "value" or "path".
 std::vector<std::tuple<std::string, std::string, std::string>> renderKeywords() {
   std::vector<std::tuple<std::string, std::string, std::string>> out;
-  for (const DisplaySetting& row : displaySettings())
-    if (row.option)
-      out.emplace_back(
-          row.key, std::holds_alternative<bool PictureSettings::*>(row.field) ? "switch" : "value",
-          row.help);
+  const PictureSettings defaults;
+  for (const DisplaySetting& row : displaySettings()) {
+    if (!row.option) continue;
+    const auto* flag = std::get_if<bool PictureSettings::*>(&row.field);
+    out.emplace_back(row.key, flag ? "switch" : "value", row.help);
+    if (flag && (defaults.**flag || row.negatable))
+      out.emplace_back(std::string("no_") + row.key, "switch",
+                       std::string("The same as ") + row.key + "=False");
+  }
   for (const auto& [key, entry] : requestKeywords())
     out.emplace_back(key, "value", entry.second);
   return out;

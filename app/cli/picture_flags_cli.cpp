@@ -28,14 +28,15 @@ void addDisplayOptions(CLI::App& verb, DisplayState& display) {
       if (!onByDefault)
         verb.add_flag_function(
             flag,
-            [&display, &row, flag](std::int64_t) { setDisplayFlag(display, row, true, flag); },
+            [&display, &row, flag](std::int64_t n) { setDisplayFlag(display, row, n > 0, flag); },
             row.help);
       if (onByDefault || row.negatable) {
         const std::string off = "--no-" + flag.substr(2);
         std::string help = row.help;
         help[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(help[0])));
         verb.add_flag_function(
-            off, [&display, &row, off](std::int64_t) { setDisplayFlag(display, row, false, off); },
+            off,
+            [&display, &row, off](std::int64_t n) { setDisplayFlag(display, row, n <= 0, off); },
             "Turn off: " + help + (onByDefault ? " (on by default)" : ""));
       }
       continue;
@@ -55,6 +56,15 @@ void addDisplayOptions(CLI::App& verb, DisplayState& display) {
               if constexpr (std::is_same_v<T, float> || std::is_same_v<T, std::optional<double>>)
                 return "NUMBER";
               return "TEXT";
+            },
+            row.field))
+        ->default_str(std::visit(
+            [&defaults](auto member) -> std::string {
+              const auto& v = defaults.*member;
+              using T = std::decay_t<decltype(v)>;
+              if constexpr (std::is_same_v<T, std::size_t>) return std::to_string(v);
+              if constexpr (std::is_same_v<T, std::string>) return v;
+              return "";
             },
             row.field));
   }

@@ -45,6 +45,9 @@ void runView(const ViewOptions& o, const CLI::App& verb) {
   if (!o.view.empty()) vo.view = io::readViewState(o.view);
   const GivenFlags given = givenFlags(verb);
   vo.settings = o.picture.settings(vo.view);
+  // The settings now hold the view's display under the flags; the controller, which applies a
+  // view's display over its settings, must not undo the flags with it.
+  if (vo.view) vo.view->display = {};
   vo.session = o.picture.session(o.input, given, vo.view, vo.settings);
   for (const std::string& f : {o.view, o.replay})
     if (!f.empty()) vo.session.otherInputs.push_back(f);

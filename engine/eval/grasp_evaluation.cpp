@@ -379,7 +379,7 @@ FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
     for (std::size_t k = 0; k < o.topK; ++k) {
       if (k < evaluated.size()) {
         const double s = r.verdicts[evaluated[k]].score;
-        good += (s > 0 && s <= kEvalFrictions[j] + 1e-9) ? 1 : 0;
+        good += succeedsAt(s, j) ? 1 : 0;
       }
       r.accuracy[k][j] = static_cast<double>(good) / static_cast<double>(k + 1);
     }

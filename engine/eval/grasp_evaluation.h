@@ -127,6 +127,12 @@ struct FrameEvaluation {
 FrameEvaluation evaluateFrame(const GraspGroup& grasps, const EvalFrame& frame,
                               const EvalOptions& options = {});
 
+/// Whether a grasp of graspnetAPI score `score` (its smallest closing μ; ≤ 0 for collided, empty
+/// or failed grasps) counts as a success at friction kEvalFrictions[friction]: 0 < score ≤ μ.
+inline bool succeedsAt(double score, std::size_t friction) {
+  return score > 0 && score <= kEvalFrictions[friction] + 1e-9;
+}
+
 /// Means of accuracy tables: over everything, and over the μ = 0.8 and 0.4 columns.
 void summariseAccuracy(const std::vector<std::array<double, 6>>& rows, double& ap, double& ap08,
                        double& ap04);

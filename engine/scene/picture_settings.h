@@ -71,6 +71,15 @@ struct DisplaySetting {
   bool negatable = false;  ///< a bool that the CLI also takes as --no-key
 };
 
+/// "" for a colormap name, else what is wrong (the choices listed).
+inline std::string unknownColormap(const std::string& name) {
+  if (colormapFromName(name)) return "";
+  std::string names;
+  for (auto n : colormapNames())
+    names += (names.empty() ? "" : ", ") + std::string(n);
+  return "names an unknown colormap '" + name + "' (choices: " + names + ")";
+}
+
 /// Every display setting, in the order help and view JSON list them (the table: a new setting
 /// is a field above and a row here).
 inline const std::vector<DisplaySetting>& displaySettings() {
@@ -82,7 +91,8 @@ inline const std::vector<DisplaySetting>& displaySettings() {
        "input has colours, else height)"},
       {"colormap", "display", &S::colormap,
        "viridis, turbo, graspnet (s,0,1-s), coolwarm, gray, categorical (default: viridis; "
-       "coolwarm, centred at 0, for the colour error)"},
+       "coolwarm, centred at 0, for the colour error)",
+       [](const S& s) { return unknownColormap(s.colormap); }},
       {"range", "display", &S::range,
        "Fixed colormap range MIN:MAX (default: the field's min:max)"},
       {"point_size", "display", &S::pointSize,
@@ -117,7 +127,9 @@ inline const std::vector<DisplaySetting>& displaySettings() {
        nullptr, [](const S& s) { return s.perObject > 0; }},
       {"min_score", "grasps", &S::minScore, "Drop grasps scoring below this"},
       {"grasp_colormap", "grasps", &S::graspColormap,
-       "Colormap of grasp scores (default graspnet: red good, blue bad)"},
+       "Colormap of grasp scores (default graspnet: red good, blue bad)",
+       [](const S& s) { return unknownColormap(s.graspColormap); },
+       [](const S& s) { return s.graspColormap != "graspnet"; }},
       {"grasp_range", "grasps", &S::graspRange,
        "Score range MIN:MAX of the grasp colormap, e.g. 0:1 like graspnetAPI's figures "
        "(default auto: the shown grasps' min to max)"},
@@ -136,7 +148,8 @@ inline const std::vector<DisplaySetting>& displaySettings() {
        "With verdicts, show only: evaluated (default: the frame's top-50), all, success, "
        "failed, collision, empty, no-contact, no-force-closure, removed, nms, object-cap, "
        "top-k, width-clipped",
-       nullptr, [](const S& s) { return !s.verdictFilter.empty(); }},
+       // Not kept either: a view state does not name its verdicts file.
+       nullptr, [](const S&) { return false; }},
       {"landscape_at", "selection", &S::landscapeAt,
        "The point whose view landscape is drawn (camera frame, m)", nullptr, nullptr, false},
       {"grasp", "selection", &S::inspectGrasp,

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
+#include "io/dataset/eval_json.h"
 #include "io/formats/atomic_file.h"
 #include "io/formats/json_text.h"
 #include "io/formats/npy.h"
@@ -25,8 +26,15 @@ FrameScore frameScore(int frame, const FrameEvaluation& e) {
   f.afterCap = e.afterCap;
   f.evaluated = e.evaluated;
   f.accuracy = e.accuracy;
-  for (const auto& v : e.verdicts)
+  for (const auto& v : e.verdicts) {
     if (v.stage == EvalStage::Evaluated) ++f.outcomes[static_cast<std::size_t>(v.outcome)];
+    if (v.widthClipped != 0) ++f.widthClipped;
+    if (v.stage != EvalStage::RemovedByNms && v.objectDistance > kFarFromObjects)
+      ++f.farFromObjects;
+  }
+  FrameApShares shares = decomposeFrameAp(e);
+  f.shares = shares.frame;
+  f.objectShares = std::move(shares.objects);
   return f;
 }
 
@@ -38,11 +46,34 @@ void summariseRun(EvalRun& run, const std::vector<SplitScore>& splits) {
       s += field(*it);
     return n ? s / static_cast<double>(n) : 0.0;
   };
+  // Shares are means as AP is (scene of frames, split and overall of scenes), so each level's
+  // decomposition adds up to its AP; an object absent from a frame adds 0 there.
+  const auto meanShares = [](const auto& items, auto share, auto objects, ApShare& out,
+                             std::map<int, ApShare>* outObjects) {
+    out = {};
+    if (outObjects) outObjects->clear();
+    if (items.empty()) return;
+    const double scale = 1.0 / static_cast<double>(items.size());
+    for (const auto& item : items) {
+      out.add(share(item), scale);
+      if (outObjects)
+        for (const auto& [model, s] : objects(item))
+          (*outObjects)[model].add(s, scale);
+    }
+  };
   for (SceneScore& s : run.scenes) {
+    meanShares(
+        s.frames, [](const FrameScore& f) -> const ApShare& { return f.shares; },
+        [](const FrameScore& f) -> const std::map<int, ApShare>& { return f.objectShares; },
+        s.shares, &s.objectShares);
     s.ap = mean(s.frames.begin(), s.frames.end(), [](const FrameScore& f) { return f.ap; });
     s.ap08 = mean(s.frames.begin(), s.frames.end(), [](const FrameScore& f) { return f.ap08; });
     s.ap04 = mean(s.frames.begin(), s.frames.end(), [](const FrameScore& f) { return f.ap04; });
   }
+  meanShares(
+      run.scenes, [](const SceneScore& s) -> const ApShare& { return s.shares; },
+      [](const SceneScore& s) -> const std::map<int, ApShare>& { return s.objectShares; },
+      run.shares, &run.objectShares);
   run.ap = mean(run.scenes.begin(), run.scenes.end(), [](const SceneScore& s) { return s.ap; });
   run.ap08 = mean(run.scenes.begin(), run.scenes.end(), [](const SceneScore& s) { return s.ap08; });
   run.ap04 = mean(run.scenes.begin(), run.scenes.end(), [](const SceneScore& s) { return s.ap04; });
@@ -52,6 +83,10 @@ void summariseRun(EvalRun& run, const std::vector<SplitScore>& splits) {
     for (const SceneScore& s : run.scenes)
       if (std::find(sp.scenes.begin(), sp.scenes.end(), s.scene) != sp.scenes.end())
         in.push_back(&s);
+    meanShares(
+        in, [](const SceneScore* s) -> const ApShare& { return s->shares; },
+        [](const SceneScore* s) -> const std::map<int, ApShare>& { return s->objectShares; },
+        sp.shares, nullptr);
     sp.ap = mean(in.begin(), in.end(), [](const SceneScore* s) { return s->ap; });
     sp.ap08 = mean(in.begin(), in.end(), [](const SceneScore* s) { return s->ap08; });
     sp.ap04 = mean(in.begin(), in.end(), [](const SceneScore* s) { return s->ap04; });
@@ -84,9 +119,12 @@ std::string evalResultsJson(const EvalRun& run) {
       "AP values are percentages (graspnetAPI's mean accuracy x 100); accuracy rows are "
       "precision@k per friction";
   j["overall"] = scores(run.ap, run.ap08, run.ap04);
+  j["overall"]["decomposition"] = apShareJson(run.shares);
+  j["objects"] = objectSharesJson(run.objectShares);
   json splits = json::array();
   for (const SplitScore& s : run.splits) {
     json e = scores(s.ap, s.ap08, s.ap04);
+    e["decomposition"] = apShareJson(s.shares);
     e["name"] = s.name;
     e["scenes"] = s.scenes;
     splits.push_back(e);
@@ -108,6 +146,14 @@ std::string evalResultsJson(const EvalRun& run) {
       for (int k = 0; k < 5; ++k)
         outcomes[evalOutcomeName(static_cast<EvalOutcome>(k))] = f.outcomes[k];
       fj["outcomes"] = outcomes;
+      fj["attrition"] = {{"read", f.input},
+                         {"width_clipped", f.widthClipped},
+                         {"after_nms", f.afterNms},
+                         {"far_from_objects", f.farFromObjects},
+                         {"after_object_cap", f.afterCap},
+                         {"ranked", f.evaluated}};
+      fj["decomposition"] = apShareJson(f.shares);
+      fj["objects"] = objectSharesJson(f.objectShares);
       fj["accuracy"] = f.accuracy;
       if (!f.warning.empty()) fj["warning"] = f.warning;
       frames.push_back(fj);
@@ -117,6 +163,8 @@ std::string evalResultsJson(const EvalRun& run) {
     for (const auto& [id, name] : s.contactModels)
       models[std::to_string(id)] = name;
     sj["contact_models"] = models;
+    sj["decomposition"] = apShareJson(s.shares);
+    sj["objects"] = objectSharesJson(s.objectShares);
     scenesJson.push_back(sj);
   }
   j["scenes"] = scenesJson;
@@ -164,11 +212,18 @@ EvalRun readEvalResults(const std::string& path) {
       ap04 = e.at("ap_0.4").get<double>() / 100;
     };
     read3(j.at("overall"), run.ap, run.ap08, run.ap04);
+    // Files written before the decomposition still read; compare refuses them by name.
+    run.decomposed = j.at("overall").contains("decomposition");
+    if (run.decomposed) {
+      run.shares = apShareFromJson(j.at("overall").at("decomposition"));
+      run.objectShares = objectSharesFromJson(j.at("objects"));
+    }
     for (const json& s : j.at("splits")) {
       SplitScore sp;
       sp.name = s.at("name");
       sp.scenes = s.at("scenes").get<std::vector<int>>();
       read3(s, sp.ap, sp.ap08, sp.ap04);
+      if (run.decomposed) sp.shares = apShareFromJson(s.at("decomposition"));
       run.splits.push_back(sp);
     }
     for (const json& s : j.at("scenes")) {
@@ -185,6 +240,12 @@ EvalRun readEvalResults(const std::string& path) {
         fs.evaluated = f.at("grasps").at("evaluated");
         fs.accuracy = f.at("accuracy").get<std::vector<std::array<double, 6>>>();
         fs.warning = f.value("warning", "");
+        if (run.decomposed) {
+          fs.shares = apShareFromJson(f.at("decomposition"));
+          fs.objectShares = objectSharesFromJson(f.at("objects"));
+          fs.widthClipped = f.at("attrition").at("width_clipped");
+          fs.farFromObjects = f.at("attrition").at("far_from_objects");
+        }
         for (int k = 0; k < 5; ++k)
           fs.outcomes[k] = f.at("outcomes").value(evalOutcomeName(static_cast<EvalOutcome>(k)), 0u);
         sc.frames.push_back(fs);
@@ -192,6 +253,10 @@ EvalRun readEvalResults(const std::string& path) {
       if (s.contains("contact_models"))
         for (const auto& [id, name] : s.at("contact_models").items())
           sc.contactModels[std::stoi(id)] = name.get<std::string>();
+      if (run.decomposed) {
+        sc.shares = apShareFromJson(s.at("decomposition"));
+        sc.objectShares = objectSharesFromJson(s.at("objects"));
+      }
       run.scenes.push_back(sc);
     }
     return run;

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/eval/ap_decomposition.h"
 #include "engine/eval/grasp_evaluation.h"
 
 namespace graspscope::io {
@@ -32,19 +33,31 @@ struct FrameScore {
   std::array<std::size_t, 6> outcomes{};  ///< evaluated grasps per EvalOutcome (0–4 used)
   std::vector<std::array<double, 6>> accuracy;
   std::string warning;
+  // Where the AP went (engine/eval/ap_decomposition.h) and how the grasps thinned out.
+  ApShare shares;
+  std::map<int, ApShare> objectShares;  ///< by model id
+  std::size_t widthClipped = 0;         ///< grasps whose width was raised to 0 or cut to 0.1 m
+  std::size_t farFromObjects = 0;       ///< NMS survivors > kFarFromObjects from every object
 };
+
+/// The distance from every object beyond which a surviving grasp counts as "far" in the
+/// attrition counts (informational: GraspNet assigns it to the nearest object anyway).
+inline constexpr double kFarFromObjects = 0.02;
 
 struct SceneScore {
   int scene = 0;
   double ap = 0, ap08 = 0, ap04 = 0;
   std::vector<FrameScore> frames;
   std::map<int, std::string> contactModels;  ///< model id → contact model used
+  ApShare shares;                            ///< the mean of its frames'
+  std::map<int, ApShare> objectShares;       ///< the mean over its frames (0 where absent)
 };
 
 struct SplitScore {
   std::string name;
   std::vector<int> scenes;
   double ap = 0, ap08 = 0, ap04 = 0;
+  ApShare shares;  ///< the mean of its scenes'
 };
 
 /// A whole run, as graspnetAPI would report it (×1 here; the JSON also has ×100).
@@ -54,6 +67,9 @@ struct EvalRun {
   std::vector<SceneScore> scenes;
   std::vector<SplitScore> splits;
   double ap = 0, ap08 = 0, ap04 = 0;
+  ApShare shares;                       ///< the mean of the scenes', as AP is
+  std::map<int, ApShare> objectShares;  ///< the mean of the scenes' object shares
+  bool decomposed = true;  ///< false for a results file written before the decomposition
 };
 
 /// FrameScore from a frame's evaluation.

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "engine/core/error.h"
+#include "io/dataset/eval_json.h"
 #include "io/formats/atomic_file.h"
 #include "io/formats/json_text.h"
 
@@ -16,7 +17,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr int kManifestVersion = 1;
+constexpr int kManifestVersion = 2;  // 2: frames carry their AP decomposition
 
 json frameJson(const FrameScore& f) {
   return {{"frame", f.frame},
@@ -29,7 +30,11 @@ json frameJson(const FrameScore& f) {
           {"evaluated", f.evaluated},
           {"outcomes", f.outcomes},
           {"accuracy", f.accuracy},
-          {"warning", f.warning}};
+          {"warning", f.warning},
+          {"decomposition", apShareJson(f.shares)},
+          {"objects", objectSharesJson(f.objectShares)},
+          {"width_clipped", f.widthClipped},
+          {"far_from_objects", f.farFromObjects}};
 }
 
 FrameScore frameFromJson(const json& j) {
@@ -45,6 +50,10 @@ FrameScore frameFromJson(const json& j) {
   f.outcomes = j.at("outcomes").get<std::array<std::size_t, 6>>();
   f.accuracy = j.at("accuracy").get<std::vector<std::array<double, 6>>>();
   f.warning = j.at("warning");
+  f.shares = apShareFromJson(j.at("decomposition"));
+  f.objectShares = objectSharesFromJson(j.at("objects"));
+  f.widthClipped = j.at("width_clipped");
+  f.farFromObjects = j.at("far_from_objects");
   return f;
 }
 

@@ -228,7 +228,12 @@ bool readSettingKey(const json& j, const std::string& key, const char* section, 
   if (!row || (section && std::string(row->section) != section)) return false;
   PictureSettings values;
   std::visit([&](auto member) { readSetting(j, row->key, values.*member, source); }, row->field);
-  if (row->problem) {
+  // A setting's default value is always valid (point_size 0 is automatic sizing: a replay's
+  // {"point_size": 0} turns it back on).
+  const PictureSettings defaults;
+  const bool automatic =
+      std::visit([&](auto member) { return values.*member == defaults.*member; }, row->field);
+  if (row->problem && !automatic) {
     const std::string problem = row->problem(values);
     if (!problem.empty()) throw Error(source, std::string(row->key) + " " + problem);
   }

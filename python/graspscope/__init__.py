@@ -266,7 +266,8 @@ def render(input, output=None, *, grasps=None, view=None, bundle=None, fields=No
     known = _render_keywords()
     for k in keywords:
         if k not in known:
-            close = _difflib.get_close_matches(k, sorted(known), n=1)
+            close = _difflib.get_close_matches(
+                k, sorted(known | {"grasps", "view", "bundle", "fields", "legend", "output"}), n=1)
             raise Error("render: no keyword '%s'%s (render_flags() lists them)"
                         % (k, " (did you mean %s=?)" % close[0] if close else ""))
     for k in _PATH_KEYWORDS & set(keywords):

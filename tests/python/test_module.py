@@ -69,7 +69,7 @@ def test_messages_name_keywords_not_flags(dataset):
 def test_render_keywords_fill_a_typed_request(dataset, real_frame):
     """render()'s keywords are the display-settings table plus the request's fields: no flag
     parser in between, so a message names the keyword and its value as the caller wrote it."""
-    cases = [({"point_size": 0}, "point_size= must be a diameter in pixels in (0, 256]"),
+    cases = [({"point_size": -1}, "point_size= must be a diameter in pixels in (0, 256]"),
              ({"top": -1}, "top= must be a whole number >= 0, not '-1'"),
              ({"top": True}, "top= takes a number or a string, not True"),
              ({"nms": "yes"}, "nms= takes True or False, not 'yes'"),
@@ -87,6 +87,12 @@ def test_render_keywords_fill_a_typed_request(dataset, real_frame):
     # numpy scalars are numbers; every row of the table is a keyword and is listed.
     image = graspscope.render(real_frame, width=np.int64(64), point_size=np.float32(2.0))
     assert image.shape == (36, 64, 3)
+    # Strings for numbers (as argparse gives them) and the CLI's --no-X switches as no_X=True.
+    np.testing.assert_array_equal(
+        graspscope.render(real_frame, width="64", no_legend=True),
+        graspscope.render(real_frame, width=64, legend=False))
+    with pytest.raises(graspscope.Error, match=r"did you mean fields=\?"):
+        graspscope.render(real_frame, field={"a": "b.npy"})
     listed = graspscope.render_flags()
     for key in ("color", "point_size", "hide_background", "grasp_colormap", "verdict_filter",
                 "per_object", "width", "zoom", "landscape"):

@@ -11,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "engine/eval/ap_decomposition.h"
 #include "engine/grasp/grasp_nms.h"
 #include "io/dataset/eval_dataset.h"
 #include "io/dataset/graspnet_layout.h"
@@ -135,6 +136,40 @@ TEST_P(EvalParity, SameSurvivorsOrderVerdictsAndApAsGraspnetApi) {
   EXPECT_LT(worstPoint, 1e-6);
   EXPECT_LT(worstNormal, 1e-6);
   EXPECT_LT(worstCone, 1e-5);
+}
+
+TEST_P(EvalParity, ApDecompositionAddsUpAndItsEarnedShareIsTheReferencesAp) {
+  // On every frame of the fixture: earned + Σ lost = 1 at each μ; earned is our AP exactly and
+  // the weighted sum of our successes; and the same weights over graspnetAPI's own ranked μ
+  // list (collided and empty grasps fail) give graspnetAPI's frame AP.
+  GRASPSCOPE_REQUIRE_FIXTURES();
+  const std::string name = GetParam();
+  for (int frame = 0; frame < 2; ++frame) {
+    SCOPED_TRACE(name + " frame " + std::to_string(frame));
+    const GraspGroup dump =
+        io::readDump(io::dumpPath((parityDir() / "dumps" / name).string(), 0, "kinect", frame));
+    const FrameEvaluation e = evaluateFrame(dump, sceneModels().frame(frame));
+    const FrameApShares s = decomposeFrameAp(e);
+    double earnedMean = 0;
+    for (std::size_t j = 0; j < 6; ++j) {
+      EXPECT_NEAR(s.frame.total(j), 1.0, 1e-12) << "mu " << kEvalFrictions[j];
+      double byObjects = 0;
+      for (const auto& [model, share] : s.objects)
+        byObjects += share.earned[j];
+      EXPECT_NEAR(byObjects, s.frame.earned[j], 1e-12) << "mu " << kEvalFrictions[j];
+      earnedMean += s.frame.earned[j] / 6;
+    }
+    EXPECT_NEAR(earnedMean, e.ap, 1e-15);
+    const Expected want = readExpected(name, frame);
+    const std::vector<double> w = rankWeights(50);
+    double reference = 0;
+    for (std::size_t j = 0; j < 6; ++j)
+      for (std::size_t k = 0; k < want.mu.size() && k < 50; ++k) {
+        const bool failed = want.collision[k] != 0 || want.empty[k] != 0;
+        if (!failed && succeedsAt(want.mu[k], j)) reference += w[k] / 6;
+      }
+    EXPECT_NEAR(100 * reference, want.ap, 1e-9);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Dumps, EvalParity, ::testing::Values("gtu", "pert", "ties"));

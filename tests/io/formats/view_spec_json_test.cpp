@@ -58,5 +58,32 @@ TEST(ViewSpecJson, CountsMustBeWholeNumbersThatFit) {
             3u);
 }
 
+TEST(ViewSpecJson, SavedViewsKeepWhatTheyCanReplayAndReadAutomaticValues) {
+  // A verdict filter and verdict colours need the verdicts file, which a view does not name:
+  // not kept, so the view replays without --verdicts. Defaults are not written.
+  PictureSettings s;
+  s.verdictFilter = "failed";
+  s.graspColor = "verdict";
+  DisplayState saved = DisplayState::savedFrom(s);
+  EXPECT_FALSE(saved.has("verdict_filter"));
+  EXPECT_FALSE(saved.has("grasp_color"));
+  EXPECT_FALSE(saved.has("grasp_colormap"));
+  EXPECT_FALSE(saved.has("point_size"));
+  s.graspColormap = "turbo";
+  s.pointSize = 3;
+  saved = DisplayState::savedFrom(s);
+  EXPECT_EQ(saved.get(&PictureSettings::graspColormap), "turbo");
+  EXPECT_EQ(saved.get(&PictureSettings::pointSize), 3.f);
+  // {"point_size": 0} is automatic sizing (a replay's way back to it), not a bad size.
+  EXPECT_EQ(
+      io::displayStateFromJson(R"({"point_size": 0})", "set.json").get(&PictureSettings::pointSize),
+      0.f);
+  for (const char* bad : {R"({"point_size": -2})", R"({"colormap": "rainbow"})",
+                          R"({"grasp_colormap": "nope"})", R"({"grasp_color": "blue"})"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW((void)io::displayStateFromJson(bad, "set.json"), Error);
+  }
+}
+
 }  // namespace
 }  // namespace graspscope

@@ -1,0 +1,89 @@
+// graspscope: engine/eval/ap_decomposition.cpp
+#include "engine/eval/ap_decomposition.h"
+
+namespace graspscope {
+
+const char* lossCauseName(LossCause cause) {
+  switch (cause) {
+    case LossCause::Collision:
+      return "collision";
+    case LossCause::Empty:
+      return "empty";
+    case LossCause::NoContact:
+      return "no_contact";
+    case LossCause::NoForceClosure:
+      return "no_force_closure";
+    case LossCause::Unfilled:
+      return "unfilled";
+  }
+  return "unknown";
+}
+
+void ApShare::add(const ApShare& other, double scale) {
+  for (std::size_t j = 0; j < 6; ++j) {
+    earned[j] += scale * other.earned[j];
+    for (std::size_t c = 0; c < kLossCauseCount; ++c)
+      lost[c][j] += scale * other.lost[c][j];
+  }
+}
+
+double ApShare::total(std::size_t j) const {
+  double t = earned[j];
+  for (std::size_t c = 0; c < kLossCauseCount; ++c)
+    t += lost[c][j];
+  return t;
+}
+
+std::vector<double> rankWeights(std::size_t topK) {
+  std::vector<double> w(topK, 0.0);
+  double tail = 0;  // Σ_{k=i..K} 1/k, from the last position up
+  for (std::size_t i = topK; i-- > 0;) {
+    tail += 1.0 / static_cast<double>(i + 1);
+    w[i] = tail / static_cast<double>(topK);
+  }
+  return w;
+}
+
+FrameApShares decomposeFrameAp(const FrameEvaluation& e) {
+  const std::size_t topK = e.accuracy.size();
+  const std::vector<double> w = rankWeights(topK);
+  // The ranked grasps by position (verdict.rank is their place among the evaluated).
+  std::vector<const GraspEvalVerdict*> ranked(topK, nullptr);
+  for (const GraspEvalVerdict& v : e.verdicts)
+    if (v.stage == EvalStage::Evaluated && v.rank >= 0 && static_cast<std::size_t>(v.rank) < topK)
+      ranked[static_cast<std::size_t>(v.rank)] = &v;
+  FrameApShares out;
+  for (std::size_t j = 0; j < kEvalFrictions.size(); ++j) {
+    double earned = 0;
+    for (std::size_t k = 0; k < topK; ++k)
+      earned += e.accuracy[k][j];
+    out.frame.earned[j] = topK ? earned / static_cast<double>(topK) : 0.0;
+  }
+  for (std::size_t i = 0; i < topK; ++i) {
+    const GraspEvalVerdict* v = ranked[i];
+    if (!v) {
+      for (std::size_t j = 0; j < 6; ++j)
+        out.frame.lost[static_cast<std::size_t>(LossCause::Unfilled)][j] += w[i];
+      continue;
+    }
+    ApShare& object = out.objects[v->modelId];
+    for (std::size_t j = 0; j < 6; ++j) {
+      if (succeedsAt(v->score, j)) {
+        object.earned[j] += w[i];
+        continue;
+      }
+      LossCause cause = LossCause::NoForceClosure;  // contacts, but μ_i above this μ, or none
+      if (v->outcome == EvalOutcome::Collision)
+        cause = LossCause::Collision;
+      else if (v->outcome == EvalOutcome::Empty)
+        cause = LossCause::Empty;
+      else if (v->outcome == EvalOutcome::NoContact)
+        cause = LossCause::NoContact;
+      object.lost[static_cast<std::size_t>(cause)][j] += w[i];
+      out.frame.lost[static_cast<std::size_t>(cause)][j] += w[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace graspscope
