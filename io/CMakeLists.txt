@@ -30,6 +30,7 @@ add_library(graspscope_io STATIC
   dataset/eval_dataset.cpp
   dataset/eval_results.cpp
   dataset/eval_json.cpp
+  dataset/report_decomposition.cpp
   dataset/eval_run.cpp
   dataset/graspness_files.cpp
   dataset/graspnet_layout.cpp

@@ -8,11 +8,10 @@
 
 #include "engine/color/colormap.h"
 #include "engine/eval/verdict_category.h"
+#include "io/dataset/report_decomposition.h"
 
 namespace graspscope::io {
-namespace {
-
-std::string escape(const std::string& s) {
+std::string htmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
@@ -33,6 +32,12 @@ std::string escape(const std::string& s) {
     }
   }
   return out;
+}
+
+namespace {
+
+std::string escape(const std::string& s) {
+  return htmlEscape(s);
 }
 
 std::string percent(double v) {
@@ -58,7 +63,9 @@ const char* kStyle =
     "8px;text-align:right}th{background:#eee}td.l,th.l{text-align:left}"
     ".frame{display:inline-block;vertical-align:top;margin:0 16px 20px 0;background:#fff;"
     "border:1px solid #ddd;padding:8px}.frame img{display:block;max-width:640px}"
-    ".sw{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;vertical-align:middle}";
+    ".sw{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;vertical-align:middle}"
+    ".bar{display:inline-flex;height:14px;background:#f0f0f0;vertical-align:middle}"
+    ".bar span{display:block;height:14px}";
 
 }  // namespace
 
@@ -120,7 +127,9 @@ std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frame
   for (const auto& s : run.scenes)
     h += "<tr><td class=l>" + std::to_string(s.scene) + "</td>" + apCells(s.ap, s.ap08, s.ap04) +
          "<td>" + std::to_string(s.frames.size()) + "</td></tr>\n";
-  h += "</table>\n<p>Grasp colours:";
+  h += "</table>\n";
+  if (run.decomposed) h += decompositionHtml(run);
+  h += "<p>Grasp colours:";
   const Colormap& palette = colormap(ColormapId::Verdict);
   for (int c = 1; c < kVerdictCategoryCount; ++c) {
     if (c == static_cast<int>(VerdictCategory::RemovedByNms)) break;  // not drawn: evaluated only
@@ -147,6 +156,7 @@ std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frame
     for (int k = 0; k < 5; ++k)
       h += "<td>" + std::to_string(s.outcomes[static_cast<std::size_t>(k)]) + "</td>";
     h += "</tr></table>";
+    if (run.decomposed) h += frameDecompositionHtml(s);
     if (!s.warning.empty()) h += "<p><b>warning:</b> " + escape(s.warning) + "</p>";
     h += "</div>\n";
   }

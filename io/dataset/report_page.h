@@ -16,6 +16,9 @@ struct ReportFrame {
   std::string image;  ///< relative to the page
 };
 
+/// `s` with <, >, & and " written as entities (text and attribute values of the page).
+std::string htmlEscape(const std::string& s);
+
 /// "frames/scene_XXXX_<camera>_NNNN.png": where a frame's picture goes, relative to the page.
 std::string reportFrameName(int scene, const std::string& camera, int frame);
 

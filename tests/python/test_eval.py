@@ -47,6 +47,37 @@ def test_evaluate_matches_the_cli(tmp_path, dataset):
     assert result["overall"]["ap"] > 0
 
 
+def test_evaluate_splits_the_ap_by_cause(dataset):
+    """earned + lost = 1 per frame and friction; earned is the AP; the run's decomposition is
+    the mean of its scenes' and the objects' shares add up with the unfilled ranks."""
+    rng = np.random.default_rng(1)
+    dump = {}
+    for f in (0, 1):
+        g = graspscope.labels_to_grasps(dataset, frame=f)[::7].copy()
+        g[:, 13:16] += rng.normal(0, 0.006, (len(g), 3))  # some collide, some miss
+        g[:, 0] = rng.uniform(0, 1, len(g))
+        dump[f] = g
+    r = graspscope.evaluate(dataset, dump, scene=0)
+    causes = ("collision", "empty", "no_contact", "no_force_closure", "unfilled")
+    lost_somewhere = set()
+    for frame in r["scenes"][0]["frames"]:
+        d = frame["decomposition"]
+        total = np.array(d["earned"]) + sum(np.array(d["lost"][c]) for c in causes)
+        np.testing.assert_allclose(total, 1.0, atol=1e-12)
+        assert abs(100 * np.mean(d["earned"]) - frame["ap"]) < 1e-9
+        objects = sum(np.array(o["decomposition"]["earned"]) +
+                      sum(np.array(o["decomposition"]["lost"][c]) for c in causes)
+                      for o in frame["objects"])
+        np.testing.assert_allclose(objects + np.array(d["lost"]["unfilled"]), 1.0, atol=1e-12)
+        lost_somewhere |= {c for c in causes if max(d["lost"][c]) > 0}
+        assert set(frame["attrition"]) == {"read", "width_clipped", "after_nms",
+                                           "far_from_objects", "after_object_cap", "ranked"}
+    assert lost_somewhere, "the perturbed grasps lost AP to some cause"
+    overall = r["overall"]["decomposition"]
+    assert abs(100 * np.mean(overall["earned"]) - r["overall"]["ap"]) < 1e-9
+    np.testing.assert_allclose(overall["earned"], r["scenes"][0]["decomposition"]["earned"])
+
+
 def test_evaluate_writes_the_clis_files(tmp_path, dataset):
     dump = {0: graspscope.labels_to_grasps(dataset, frame=0)[:30]}
     r = graspscope.evaluate(dataset, dump, scene=0, output=str(tmp_path / "o" / "r.json"))

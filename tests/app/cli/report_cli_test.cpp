@@ -132,6 +132,16 @@ TEST(Report, WritesPicturesPageAndResults) {
   ASSERT_EQ(run.scenes.size(), 1u);
   EXPECT_EQ(run.scenes[0].frames.size(), 2u);
   EXPECT_TRUE(fs::exists(io::verdictPath((dir / "verdicts").string(), 0, "kinect", 1)));
+  // Where the AP went: the section, a bar per scene and object, both plots; the results read
+  // back with the decomposition that adds up to each frame's AP.
+  EXPECT_NE(page.find("<h2>Where the AP went</h2>"), std::string::npos);
+  EXPECT_NE(page.find("precision@k (%)"), std::string::npos);
+  EXPECT_NE(page.find("where its AP went"), std::string::npos);
+  ASSERT_TRUE(run.decomposed);
+  EXPECT_FALSE(run.objectShares.empty());
+  for (const io::FrameScore& f : run.scenes[0].frames)
+    for (std::size_t j = 0; j < 6; ++j)
+      EXPECT_NEAR(f.shares.total(j), 1.0, 1e-12);
 }
 
 TEST(Report, CaptionsSayWhatThePicturesShowAndHowContactsWereFound) {
