@@ -34,6 +34,7 @@ graspscope_warnings(graspscope_controller)
 
 add_library(graspscope_cli STATIC
   cli/cli_support.cpp
+  cli/compare_verb.cpp
   cli/detect_verb.cpp
   cli/eval_verb.cpp
   cli/grasp_verbs.cpp

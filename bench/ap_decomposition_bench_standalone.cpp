@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   FrameEvaluation e;
   e.verdicts.resize(1024);
   std::vector<std::size_t> order(1024);
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
   std::shuffle(order.begin(), order.end(), rng);
   const EvalOutcome outcomes[] = {EvalOutcome::Success, EvalOutcome::Collision, EvalOutcome::Empty,
                                   EvalOutcome::NoContact, EvalOutcome::NoForceClosure};
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
                  double(iterations / 11 + 1));
   }
   std::sort(us.begin(), us.end());
-  std::printf("decomposeFrameAp + its JSON, 1,024 grasps, 50 ranked, 10 objects: median %.2f us "
-              "per frame (min %.2f; %d iterations in 11 rounds) [%g]\n",
-              us[5], us[0], iterations, sink > 0 ? 1.0 : 0.0);
+  std::printf(
+      "decomposeFrameAp + its JSON, 1,024 grasps, 50 ranked, 10 objects: median %.2f us "
+      "per frame (min %.2f; %d iterations in 11 rounds) [%g]\n",
+      us[5], us[0], iterations, sink > 0 ? 1.0 : 0.0);
 }

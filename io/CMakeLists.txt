@@ -31,6 +31,7 @@ add_library(graspscope_io STATIC
   dataset/eval_results.cpp
   dataset/eval_json.cpp
   dataset/report_decomposition.cpp
+  dataset/run_comparison.cpp
   dataset/eval_run.cpp
   dataset/graspness_files.cpp
   dataset/graspnet_layout.cpp

@@ -7,6 +7,7 @@
 #include "app/session/grasp_requests.h"
 #include "engine/core/error.h"
 #include "io/dataset/eval_results.h"
+#include "io/dataset/run_comparison.h"
 #include "python/bindings.h"
 
 namespace graspscope::python {
@@ -85,6 +86,16 @@ void bindEval(py::module_& m) {
 float64, one value per point of GraspNet's masked cloud (the points of
 load_frame(dataset, scene=, frame=, camera=, graspness=True)), min-max normalised. The
 values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is written.)");
+  m.def(
+      "_compare",
+      [](const std::string& a, const std::string& nameA, const std::string& b,
+         const std::string& nameB, std::size_t resamples, std::uint64_t seed) {
+        if (resamples < 100) throw Error("resamples= must be at least 100");
+        const io::EvalRun ra = io::parseEvalResults(a, nameA), rb = io::parseEvalResults(b, nameB);
+        return io::runComparisonJson(io::compareRuns(ra, rb, nameA, nameB, resamples, seed));
+      },
+      py::arg("a"), py::arg("name_a"), py::arg("b"), py::arg("name_b"), py::arg("resamples"),
+      py::arg("seed"), "compare() on two results JSON texts: the comparison's JSON text.");
   m.def("_evaluate", &evaluate, py::arg("dataset"), py::arg("dump"), py::arg("camera"),
         py::arg("scenes"), py::arg("frames"), py::arg("top"), py::arg("max_width"),
         py::arg("missing_as_empty"), py::arg("output"), py::arg("no_verdicts"),

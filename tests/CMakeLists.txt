@@ -122,6 +122,8 @@ set(GRASPSCOPE_annotation_TEST_SOURCES
     io/annotation/annotation_json_test.cpp
     io/annotation/annotation_sidecar_test.cpp)
 set(GRASPSCOPE_eval_TEST_SOURCES
+    engine/eval/paired_statistics_test.cpp
+    io/dataset/run_comparison_test.cpp
     engine/eval/ap_decomposition_test.cpp
     app/cli/eval_cli_test.cpp
     app/cli/report_cli_test.cpp

@@ -17,5 +17,6 @@ void addReportVerb(CLI::App& root);
 void addDetectVerb(CLI::App& root);
 void addTrainVerb(CLI::App& root);
 void addMergeVerb(CLI::App& root);
+void addCompareVerb(CLI::App& root);
 
 }  // namespace graspscope::app

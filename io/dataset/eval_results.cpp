@@ -197,7 +197,12 @@ void writeEvalResults(const std::string& path, const EvalRun& run) {
 }
 
 EvalRun readEvalResults(const std::string& path) {
-  const json j = readJsonFile(path);
+  const auto bytes = readFileBytes(path);
+  return parseEvalResults(std::string(bytes.begin(), bytes.end()), path);
+}
+
+EvalRun parseEvalResults(const std::string& text, const std::string& path) {
+  const json j = parseJson(text, path);
   try {
     if (j.value("format", "") != "graspscope-eval")
       throw Error(path, "is not a graspscope eval results file");

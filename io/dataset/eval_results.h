@@ -86,6 +86,8 @@ std::vector<double> evalAccuracyArray(const EvalRun& run, std::array<std::size_t
 /// results.json, and beside it <stem>_accuracy.npy, both atomically.
 void writeEvalResults(const std::string& path, const EvalRun& run);
 EvalRun readEvalResults(const std::string& path);
+/// The same from the JSON text of a results file (`source` names it in errors).
+EvalRun parseEvalResults(const std::string& text, const std::string& source);
 
 const std::vector<std::string>& verdictColumns();
 /// The rows of a verdict file, (N, verdictColumns().size()) row-major float64.

@@ -16,7 +16,9 @@ Grasps (GraspNet GraspGroup rows: (N, 17) [score, width, height, depth, R (9), t
     labels_to_grasps(dataset, scene, frame, camera)
 Ground truth and evaluation
     graspness(dataset, scene, frame, camera)      point graspness, (N, 1) float64
-    evaluate(dataset, dump_dir | {frame: grasps}) AP tables, accuracy array, verdicts
+    evaluate(dataset, dump_dir | {frame: grasps}) AP tables, accuracy array, verdicts, and
+                                                  where the AP went (decomposition)
+    compare(a, b)                                 two runs: delta AP by cause, bootstrap, sign test
 GSNet
     detect(input, model='default')                end_points dict (LibTorch plugin loaded on
                                                   first use)
@@ -49,7 +51,8 @@ Error.__module__ = __name__  # tracebacks say graspscope.Error
 __version__ = _c.__version__
 
 __all__ = ["Error", "Frame", "load_frame", "cloud", "render", "read_png", "write_png", "nms",
-           "collide", "labels_to_grasps", "graspness", "evaluate", "detect", "set_log_level",
+           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "detect",
+           "set_log_level",
            "render_flags", "__version__"]
 
 _FLAG = _re.compile(r"--([a-z][a-z0-9]*(?:-[a-z0-9]+)*)")
@@ -474,6 +477,35 @@ def evaluate(dataset, dump, *, camera="kinect", scenes=None, frames=None, scene=
         return results
 
 
+def _results_text(results, name):
+    """A results argument as (JSON text, the name errors use): a path or evaluate()'s dict."""
+    if isinstance(results, dict):
+        plain = {k: v for k, v in results.items() if k not in ("accuracy", "verdicts")}
+        if plain.get("dump") is None:
+            plain["dump"] = ""
+        return _json.dumps(plain), name + "= (a results dict)"
+    path = _path(results, name)
+    with open(path, "rb") as f:
+        return f.read().decode("utf-8", "replace"), path
+
+
+def compare(a, b, *, resamples=10000, seed=0):
+    """What changed between two evaluations of one dataset (`graspscope compare A B`).
+
+    a, b     results: a results.json path written by `graspscope eval`, or evaluate()'s dict
+             (a is the baseline; delta = b - a).
+    Returns {"frames", "scenes", "splits": [{"scene", "frame" | "name", "ap_a", "ap_b",
+    "delta", "delta_by_cause": {cause: B's loss minus A's}}], "overall": {..., "bootstrap_ci95",
+    "sign_test_p", "scenes_better", "scenes_worse", "scenes_tied"}}; AP and deltas in %.
+    Runs over different datasets, cameras, frames or top-K raise graspscope.Error naming the
+    difference.
+    """
+    with _Call(None, {"a", "b", "resamples", "seed"}):
+        ta, na = _results_text(a, "a")
+        tb, nb = _results_text(b, "b")
+        return _json.loads(_c._compare(ta, na, tb, nb, resamples, seed))
+
+
 def detect(input, model="default", *, points=15000, seed=0, collision=False, as_sampled=False,
            uniform_seeds=False, scene=0, frame=0, camera="kinect", threads=None):
     """GSNet on an input (`graspscope detect`, LibTorch on the CPU).
@@ -497,5 +529,5 @@ def detect(input, model="default", *, points=15000, seed=0, collision=False, as_
 
 
 for _f in (set_log_level, load_frame, cloud, read_png, write_png, render_flags, render, nms,
-           collide, labels_to_grasps, graspness, evaluate, detect):
+           collide, labels_to_grasps, graspness, evaluate, compare, detect):
     _f.__module__ = __name__

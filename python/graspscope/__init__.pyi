@@ -68,6 +68,8 @@ def evaluate(dataset: PathLike,
              top: int = ..., max_width: float = ..., missing_as_empty: bool = ...,
              output: Optional[PathLike] = ..., verdicts: bool = ...,
              threads: Optional[int] = ...) -> Dict[str, Any]: ...
+def compare(a: Union[PathLike, Mapping[str, Any]], b: Union[PathLike, Mapping[str, Any]], *,
+            resamples: int = ..., seed: int = ...) -> Dict[str, Any]: ...
 def detect(input: Input, model: PathLike = ..., *, points: int = ..., seed: int = ...,
            collision: bool = ..., as_sampled: bool = ..., uniform_seeds: bool = ...,
            scene: int = ..., frame: int = ..., camera: str = ...,

@@ -78,6 +78,24 @@ def test_evaluate_splits_the_ap_by_cause(dataset):
     np.testing.assert_allclose(overall["earned"], r["scenes"][0]["decomposition"]["earned"])
 
 
+def test_compare_matches_the_cli_and_takes_results_dicts(tmp_path, dataset):
+    gt = {f: graspscope.labels_to_grasps(dataset, frame=f)[::5] for f in (0, 1)}
+    cut = {f: g[:3] for f, g in gt.items()}
+    a = graspscope.evaluate(dataset, gt, scene=0, output=tmp_path / "a.json")
+    b = graspscope.evaluate(dataset, cut, scene=0, output=tmp_path / "b.json")
+    run_cli("compare", tmp_path / "a.json", tmp_path / "b.json", "--json", tmp_path / "c.json")
+    cli = json.loads((tmp_path / "c.json").read_text())
+    from_paths = graspscope.compare(tmp_path / "a.json", tmp_path / "b.json")
+    assert from_paths == cli
+    from_dicts = graspscope.compare(a, b)
+    assert from_dicts["frames"] == cli["frames"]
+    assert from_dicts["overall"]["bootstrap_ci95"] == cli["overall"]["bootstrap_ci95"]
+    # Three grasps a frame leave most ranks unfilled: B's loss is mostly "unfilled".
+    assert from_dicts["overall"]["delta_by_cause"]["unfilled"] > 0
+    with pytest.raises(graspscope.Error, match="the top-K differ"):
+        graspscope.compare(a, graspscope.evaluate(dataset, cut, scene=0, top=10))
+
+
 def test_evaluate_writes_the_clis_files(tmp_path, dataset):
     dump = {0: graspscope.labels_to_grasps(dataset, frame=0)[:30]}
     r = graspscope.evaluate(dataset, dump, scene=0, output=str(tmp_path / "o" / "r.json"))

@@ -199,6 +199,43 @@ TEST(EvalCli, TwoEvaluationsIntoOneFolderKeepTheirOwnVerdicts) {
   EXPECT_TRUE(fs::exists(dir / "out" / "cut_accuracy.npy"));
 }
 
+TEST(EvalCli, CompareSaysWhatChangedAndRefusesRunsThatDiffer) {
+  const auto& d = test::evalTestDataset();
+  const fs::path dir = test::freshOutputDir("eval_cli_compare");
+  const std::string gt = (dir / "gt.json").string(), rnd = (dir / "random.json").string();
+  ASSERT_EQ(runCli({"eval", d.root, "--dump", d.gtDump, "--no-verdicts", "-o", gt}).exitCode, 0);
+  ASSERT_EQ(runCli({"eval", d.root, "--dump", d.randomDump, "--no-verdicts", "-o", rnd}).exitCode,
+            0);
+  const std::string out = (dir / "cmp.json").string();
+  const auto r = runCli({"compare", gt, rnd, "--json", out, "--seed", "3"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(says(r, "paired bootstrap 95% interval")) << r.output;
+  const auto bytes = io::readFileBytes(out);
+  const auto j = nlohmann::json::parse(bytes.begin(), bytes.end());
+  ASSERT_EQ(j.at("frames").size(), 2u);
+  for (const auto& f : j.at("frames")) {
+    double lost = 0;
+    for (const auto& [cause, v] : f.at("delta_by_cause").items())
+      lost += v.get<double>();
+    EXPECT_NEAR(f.at("delta").get<double>(), -lost, 1e-9);
+    EXPECT_LT(f.at("delta").get<double>(), 0);  // random grasps score below ground truth
+  }
+  EXPECT_EQ(j.at("overall").at("seed"), 3);
+  EXPECT_EQ(j.at("overall").at("bootstrap_ci95").size(), 2u);
+  // The same inputs and seed: the same bytes.
+  const std::string again = (dir / "again.json").string();
+  ASSERT_EQ(runCli({"compare", gt, rnd, "--json", again, "--seed", "3"}).exitCode, 0);
+  EXPECT_EQ(io::readFileBytes(again), bytes);
+  // Refused, nothing written: an output that is an input, and runs of different top-K.
+  expectUserError(runCli({"compare", gt, rnd, "--json", gt}), "is also an input");
+  const std::string top10 = (dir / "top10.json").string();
+  ASSERT_EQ(
+      runCli({"eval", d.root, "--dump", d.randomDump, "--no-verdicts", "--top", "10", "-o", top10})
+          .exitCode,
+      0);
+  expectUserError(runCli({"compare", gt, top10}), "the top-K differ (50 vs 10)");
+}
+
 TEST(EvalCli, RefusesADatasetRootThatIsNotThere) {
   const fs::path dir = test::freshOutputDir("eval_cli_no_root");
   const std::string root = (dir / "nowhere").string();
