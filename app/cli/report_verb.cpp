@@ -156,7 +156,8 @@ void runReport(const ReportOptions& o) {
   io::writeEvalResults(results, run);
   printRun(run);
   std::string color = o.color;
-  const std::vector<ReportFrame> frames = renderFrames(o, q, run, dir, color);
+  std::vector<ReportFrame> frames = renderFrames(o, q, run, dir, color);
+  io::attachWorstLostPositions(frames, q.verdictDir, q.camera, run.topK);
   const std::string page = (dir / "index.html").string();
   const ReportPictures pictures{
       color, color == "graspness" ? std::string("viridis") : defaultColormapFor(color), o.show};

@@ -1,6 +1,8 @@
 // graspscope: engine/eval/ap_decomposition.cpp
 #include "engine/eval/ap_decomposition.h"
 
+#include <algorithm>
+
 namespace graspscope {
 
 const char* lossCauseName(LossCause cause) {
@@ -83,6 +85,37 @@ FrameApShares decomposeFrameAp(const FrameEvaluation& e) {
       out.frame.lost[static_cast<std::size_t>(cause)][j] += w[i];
     }
   }
+  return out;
+}
+
+std::vector<LostPosition> worstLostPositions(const std::vector<GraspEvalVerdict>& verdicts,
+                                             std::size_t topK, std::size_t count) {
+  const std::vector<double> w = rankWeights(topK);
+  std::vector<LostPosition> out;
+  for (std::size_t row = 0; row < verdicts.size(); ++row) {
+    const GraspEvalVerdict& v = verdicts[row];
+    if (v.stage != EvalStage::Evaluated || v.rank < 0 || static_cast<std::size_t>(v.rank) >= topK)
+      continue;
+    int failed = 0;
+    for (std::size_t j = 0; j < kEvalFrictions.size(); ++j)
+      failed += succeedsAt(v.score, j) ? 0 : 1;
+    if (failed == 0) continue;
+    LostPosition p;
+    p.row = row;
+    p.rank = v.rank;
+    p.modelId = v.modelId;
+    p.cause = v.outcome == EvalOutcome::Collision   ? LossCause::Collision
+              : v.outcome == EvalOutcome::Empty     ? LossCause::Empty
+              : v.outcome == EvalOutcome::NoContact ? LossCause::NoContact
+                                                    : LossCause::NoForceClosure;
+    p.lost = w[static_cast<std::size_t>(v.rank)] * failed / 6.0;
+    p.closesAt = v.score > 0 ? v.score : 0;
+    out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(), [](const LostPosition& a, const LostPosition& b) {
+    return a.lost != b.lost ? a.lost > b.lost : a.rank < b.rank;
+  });
+  if (out.size() > count) out.resize(count);
   return out;
 }
 

@@ -55,4 +55,19 @@ struct FrameApShares {
 /// weights of the positions that failed, by cause.
 FrameApShares decomposeFrameAp(const FrameEvaluation& e);
 
+/// A ranked grasp that lost AP: what a report lists first.
+struct LostPosition {
+  std::size_t row = 0;  ///< the grasp's row in the dump
+  int rank = 0;         ///< 0-based position among the ranked grasps
+  int modelId = -1;
+  LossCause cause = LossCause::NoForceClosure;  ///< its outcome's cause
+  double lost = 0;      ///< AP it lost, averaged over the frictions (w_rank · failed μ / 6)
+  double closesAt = 0;  ///< the μ at which it is in force closure (> 0), or 0 for none
+};
+
+/// The ranked grasps of `verdicts` that lost AP, the largest loss first (ties: the better rank
+/// first), at most `count` of them. K is `topK`.
+std::vector<LostPosition> worstLostPositions(const std::vector<GraspEvalVerdict>& verdicts,
+                                             std::size_t topK, std::size_t count);
+
 }  // namespace graspscope

@@ -5,9 +5,11 @@
 #include <set>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "engine/color/colormap.h"
 #include "engine/eval/verdict_category.h"
+#include "io/dataset/eval_run.h"
 #include "io/dataset/report_decomposition.h"
 
 namespace graspscope::io {
@@ -66,6 +68,28 @@ const char* kStyle =
     ".sw{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;vertical-align:middle}"
     ".bar{display:inline-flex;height:14px;background:#f0f0f0;vertical-align:middle}"
     ".bar span{display:block;height:14px}";
+
+}  // namespace
+
+void attachWorstLostPositions(std::vector<ReportFrame>& frames, const std::string& verdictDir,
+                              const std::string& camera, std::size_t topK, std::size_t count) {
+  for (ReportFrame& f : frames) {
+    const std::string path = verdictPath(verdictDir, f.scene, camera, f.score.frame);
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) continue;
+    f.worst = worstLostPositions(readVerdicts(path), topK, count);
+  }
+}
+
+namespace {
+
+// "no force closure": the results key with spaces, for the page.
+std::string causeText(LossCause cause) {
+  std::string t = lossCauseName(cause);
+  for (char& c : t)
+    if (c == '_') c = ' ';
+  return t;
+}
 
 }  // namespace
 
@@ -157,6 +181,21 @@ std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frame
       h += "<td>" + std::to_string(s.outcomes[static_cast<std::size_t>(k)]) + "</td>";
     h += "</tr></table>";
     if (run.decomposed) h += frameDecompositionHtml(s);
+    if (!f.worst.empty()) {
+      // The grasps to look at first, by their row in the dump (the window's grasp list shows it).
+      h += "<table><tr><th>rank</th><th>row</th><th>model</th><th class=l>lost to</th>"
+           "<th>AP lost</th><th>closes at &mu;</th></tr>";
+      for (const LostPosition& p : f.worst) {
+        char closes[16] = "never";
+        if (p.closesAt > 0) std::snprintf(closes, sizeof closes, "%.1f", p.closesAt);
+        char lost[16];
+        std::snprintf(lost, sizeof lost, "%.2f", 100 * p.lost);
+        h += "<tr><td>" + std::to_string(p.rank + 1) + "</td><td>" + std::to_string(p.row) +
+             "</td><td>" + std::to_string(p.modelId) + "</td><td class=l>" + causeText(p.cause) +
+             "</td><td>" + lost + "</td><td>" + closes + "</td></tr>";
+      }
+      h += "</table>";
+    }
     if (!s.warning.empty()) h += "<p><b>warning:</b> " + escape(s.warning) + "</p>";
     h += "</div>\n";
   }

@@ -13,8 +13,14 @@ namespace graspscope::io {
 struct ReportFrame {
   int scene = 0;
   FrameScore score;
-  std::string image;  ///< relative to the page
+  std::string image;                ///< relative to the page
+  std::vector<LostPosition> worst;  ///< its grasps that lost the most AP (from its verdicts)
 };
+
+/// Fills each frame's `worst` (at most `count`) from its verdict file under `verdictDir`
+/// (frames without one keep an empty list).
+void attachWorstLostPositions(std::vector<ReportFrame>& frames, const std::string& verdictDir,
+                              const std::string& camera, std::size_t topK, std::size_t count = 5);
 
 /// `s` with <, >, & and " written as entities (text and attribute values of the page).
 std::string htmlEscape(const std::string& s);

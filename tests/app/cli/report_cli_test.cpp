@@ -137,6 +137,7 @@ TEST(Report, WritesPicturesPageAndResults) {
   EXPECT_NE(page.find("<h2>Where the AP went</h2>"), std::string::npos);
   EXPECT_NE(page.find("precision@k (%)"), std::string::npos);
   EXPECT_NE(page.find("where its AP went"), std::string::npos);
+  EXPECT_NE(page.find("<th class=l>lost to</th>"), std::string::npos);  // random grasps lose
   ASSERT_TRUE(run.decomposed);
   EXPECT_FALSE(run.objectShares.empty());
   for (const io::FrameScore& f : run.scenes[0].frames)

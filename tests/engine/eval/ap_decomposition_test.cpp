@@ -96,6 +96,26 @@ TEST(ApDecomposition, EachPositionIsChargedToItsCauseAtEachFriction) {
   }
 }
 
+TEST(ApDecomposition, WorstLostPositionsComeLargestLossFirst) {
+  // The K = 4 frame above: rank 1 (collision) loses w2 at every μ, rank 2 (closes at 1.0) loses
+  // w3 at four of six, rank 0 (closes at 0.4) loses w1 at one of six.
+  std::vector<GraspEvalVerdict> v = {ranked(0, EvalOutcome::Success, 0.4, 7),
+                                     ranked(1, EvalOutcome::Collision, -1, 7),
+                                     ranked(2, EvalOutcome::Success, 1.0, 9)};
+  const std::vector<double> w = rankWeights(4);
+  const std::vector<LostPosition> worst = worstLostPositions(v, 4, 5);
+  ASSERT_EQ(worst.size(), 3u);
+  EXPECT_EQ(worst[0].row, 1u);
+  EXPECT_EQ(worst[0].cause, LossCause::Collision);
+  EXPECT_DOUBLE_EQ(worst[0].lost, w[1]);
+  EXPECT_EQ(worst[1].row, 2u);
+  EXPECT_DOUBLE_EQ(worst[1].lost, w[2] * 4 / 6);
+  EXPECT_DOUBLE_EQ(worst[1].closesAt, 1.0);
+  EXPECT_EQ(worst[2].row, 0u);
+  EXPECT_DOUBLE_EQ(worst[2].lost, w[0] / 6);
+  EXPECT_EQ(worstLostPositions(v, 4, 1).size(), 1u);
+}
+
 TEST(ApDecomposition, EmptyAndContactlessGraspsAndAnEmptyFrame) {
   FrameEvaluation e;
   e.verdicts = {ranked(0, EvalOutcome::Empty, -1, 1), ranked(1, EvalOutcome::NoContact, -1, 1),
