@@ -7,6 +7,9 @@
 add_library(graspscope_session STATIC
   session/detect_request.cpp
   session/eval_flags.cpp
+  session/explain_picture.cpp
+  session/explain_request.cpp
+  session/explanation_text.cpp
   session/framed_picture.cpp
   session/grasp_flags.cpp
   session/grasp_requests.cpp
@@ -35,6 +38,7 @@ graspscope_warnings(graspscope_controller)
 add_library(graspscope_cli STATIC
   cli/cli_support.cpp
   cli/compare_verb.cpp
+  cli/explain_verb.cpp
   cli/detect_verb.cpp
   cli/eval_verb.cpp
   cli/grasp_verbs.cpp

@@ -125,7 +125,9 @@ set(GRASPSCOPE_eval_TEST_SOURCES
     engine/eval/paired_statistics_test.cpp
     io/dataset/run_comparison_test.cpp
     engine/eval/ap_decomposition_test.cpp
+    engine/eval/grasp_explanation_test.cpp
     app/cli/eval_cli_test.cpp
+    app/cli/explain_cli_test.cpp
     app/cli/report_cli_test.cpp
     engine/eval/eval_outcomes_test.cpp
     engine/eval/eval_stages_test.cpp

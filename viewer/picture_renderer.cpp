@@ -47,8 +47,9 @@ void PictureRenderer::setVisibility(const std::vector<std::uint8_t>& visible) {
   renderer_->setVisibility(visible);
 }
 
-void PictureRenderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
-  renderer_->setOverlay(points, mesh);
+void PictureRenderer::setOverlay(const OverlayPoints& points, const Mesh& mesh,
+                                 const std::vector<OverlayMesh>& coloured) {
+  renderer_->setOverlay(points, mesh, coloured);
 }
 
 ImageRgba8 PictureRenderer::render(const ResolvedPointStyle* style, const PictureStyle& picture,

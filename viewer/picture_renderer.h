@@ -48,7 +48,8 @@ class PictureRenderer {
   /// Hides points whose flag is 0 (see Renderer::setVisibility).
   void setVisibility(const std::vector<std::uint8_t>& visible);
   /// Uploads overlay geometry (see Renderer::setOverlay).
-  void setOverlay(const OverlayPoints& points, const Mesh& mesh);
+  void setOverlay(const OverlayPoints& points, const Mesh& mesh,
+                  const std::vector<OverlayMesh>& coloured = {});
 
   /// Renders the current cloud with `style` from `view` (without the cloud when style is
   /// null), with the renderer's grasps and overlay when their styles are given, legends

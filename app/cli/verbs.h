@@ -18,5 +18,6 @@ void addDetectVerb(CLI::App& root);
 void addTrainVerb(CLI::App& root);
 void addMergeVerb(CLI::App& root);
 void addCompareVerb(CLI::App& root);
+void addExplainVerb(CLI::App& root);
 
 }  // namespace graspscope::app

@@ -21,6 +21,19 @@ const char* lossCauseName(LossCause cause) {
   return "unknown";
 }
 
+LossCause lossCauseOf(EvalOutcome outcome) {
+  switch (outcome) {
+    case EvalOutcome::Collision:
+      return LossCause::Collision;
+    case EvalOutcome::Empty:
+      return LossCause::Empty;
+    case EvalOutcome::NoContact:
+      return LossCause::NoContact;
+    default:  // contacts, but its μ lies above the one asked, or no μ closes it
+      return LossCause::NoForceClosure;
+  }
+}
+
 void ApShare::add(const ApShare& other, double scale) {
   for (std::size_t j = 0; j < 6; ++j) {
     earned[j] += scale * other.earned[j];
@@ -74,13 +87,7 @@ FrameApShares decomposeFrameAp(const FrameEvaluation& e) {
         object.earned[j] += w[i];
         continue;
       }
-      LossCause cause = LossCause::NoForceClosure;  // contacts, but μ_i above this μ, or none
-      if (v->outcome == EvalOutcome::Collision)
-        cause = LossCause::Collision;
-      else if (v->outcome == EvalOutcome::Empty)
-        cause = LossCause::Empty;
-      else if (v->outcome == EvalOutcome::NoContact)
-        cause = LossCause::NoContact;
+      const LossCause cause = lossCauseOf(v->outcome);
       object.lost[static_cast<std::size_t>(cause)][j] += w[i];
       out.frame.lost[static_cast<std::size_t>(cause)][j] += w[i];
     }
@@ -104,10 +111,7 @@ std::vector<LostPosition> worstLostPositions(const std::vector<GraspEvalVerdict>
     p.row = row;
     p.rank = v.rank;
     p.modelId = v.modelId;
-    p.cause = v.outcome == EvalOutcome::Collision   ? LossCause::Collision
-              : v.outcome == EvalOutcome::Empty     ? LossCause::Empty
-              : v.outcome == EvalOutcome::NoContact ? LossCause::NoContact
-                                                    : LossCause::NoForceClosure;
+    p.cause = lossCauseOf(v.outcome);
     p.lost = w[static_cast<std::size_t>(v.rank)] * failed / 6.0;
     p.closesAt = v.score > 0 ? v.score : 0;
     out.push_back(p);

@@ -26,6 +26,10 @@ inline constexpr std::size_t kLossCauseCount = 5;
 /// "collision", "empty", "no_contact", "no_force_closure", "unfilled" (the results JSON keys).
 const char* lossCauseName(LossCause cause);
 
+/// The cause charged to a ranked position that fails at some μ, by its outcome (a success that
+/// closes only above a μ lost that μ to force closure).
+LossCause lossCauseOf(EvalOutcome outcome);
+
 /// A share of AP per friction of kEvalFrictions: what was earned and what each cause lost, as
 /// fractions of 1 (a frame's earned + Σ lost = 1 at every μ).
 struct ApShare {

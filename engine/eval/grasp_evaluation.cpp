@@ -10,6 +10,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/reference_sort.h"
+#include "engine/eval/eval_collision.h"
 #include "engine/eval/force_closure.h"
 
 namespace graspscope {
@@ -89,81 +90,6 @@ std::vector<std::size_t> permuted(const std::vector<std::size_t>& rows,
   for (std::size_t k = 0; k < order.size(); ++k)
     out[k] = rows[order[k]];
   return out;
-}
-
-// The scene of the collision check: every object's sampled points posed, then the table.
-struct SceneCloud {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<int> source;                                       // object index, −1 for the table
-  std::vector<std::pair<std::size_t, std::size_t>> objectRange;  // [begin, end) per object
-};
-
-SceneCloud poseScene(const EvalFrame& f) {
-  SceneCloud s;
-  for (std::size_t i = 0; i < f.objects.size(); ++i) {
-    const Eigen::Matrix3d R = f.poses[i].block<3, 3>(0, 0);
-    const Eigen::Vector3d t = f.poses[i].block<3, 1>(0, 3);
-    const std::size_t begin = s.points.size();
-    for (const auto& p : f.objects[i]->sampledPoints) {
-      s.points.push_back(R * p + t);
-      s.source.push_back(static_cast<int>(i));
-    }
-    s.objectRange.emplace_back(begin, s.points.size());
-  }
-  for (const auto& p : f.tablePoints) {
-    s.points.push_back(p);
-    s.source.push_back(-1);
-  }
-  return s;
-}
-
-// collision_detection for one grasp against the points cropped around its object.
-void checkCollision(const Grasp& g, int object, const SceneCloud& scene,
-                    const std::vector<std::size_t>& crop, const EvalOptions& o,
-                    GraspEvalVerdict& v) {
-  const Eigen::Matrix3d& R = g.rotation;
-  const double w = g.width, d = g.depth, h = o.height / 2, fw = o.fingerWidth, base = o.depthBase;
-  for (std::size_t k : crop) {
-    const Eigen::Vector3d q = R.transpose() * (scene.points[k] - g.translation);
-    if (!(q.z() > -h && q.z() < h)) continue;
-    const bool alongFingers = q.x() > -base && q.x() < d;
-    const bool outerLeft = q.y() > -(w / 2 + fw), innerLeft = q.y() < -w / 2;
-    const bool outerRight = q.y()<w / 2 + fw, innerRight = q.y()> w / 2;
-    const bool left = alongFingers && outerLeft && innerLeft;
-    const bool right = alongFingers && outerRight && innerRight;
-    const bool bottom = outerLeft && outerRight && q.x() > -(base + fw) && q.x() < -base;
-    if (alongFingers && !innerLeft && !innerRight) ++v.innerPoints;
-    if (left) ++v.leftPoints;
-    if (right) ++v.rightPoints;
-    if (bottom) ++v.bottomPoints;
-    if (left || right || bottom) {
-      const int src = scene.source[k];
-      if (src < 0) {
-        ++v.tablePoints;
-      } else if (src == object) {
-        ++v.ownObjectPoints;
-      } else {
-        ++v.otherObjectPoints;
-      }
-    }
-  }
-}
-
-// The scene points inside the posed object's axis-aligned box ± margin (strict).
-std::vector<std::size_t> cropAround(const SceneCloud& scene, std::size_t object, double margin) {
-  const auto [begin, end] = scene.objectRange[object];
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (std::size_t k = begin; k < end; ++k) {
-    lo = lo.cwiseMin(scene.points[k]);
-    hi = hi.cwiseMax(scene.points[k]);
-  }
-  std::vector<std::size_t> crop;
-  for (std::size_t k = 0; k < scene.points.size(); ++k) {
-    const Eigen::Vector3d& p = scene.points[k];
-    if ((p.array() > lo.array() - margin).all() && (p.array() < hi.array() + margin).all())
-      crop.push_back(k);
-  }
-  return crop;
 }
 
 // Force closure on the mesh by rays (the fallback for models without textured.sdf).
@@ -292,7 +218,7 @@ FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
   r.afterNms = kept.size();
 
   // 3. Assignment to the object of the nearest sampled model point (first minimum on ties).
-  const SceneCloud scene = poseScene(frame);
+  const EvalSceneCloud scene = poseEvalScene(frame);
   t0 = Clock::now();
   r.times.setup = ms(t1, t0);
   const std::size_t modelPoints = scene.objectRange.empty() ? 0 : scene.objectRange.back().second;
@@ -352,8 +278,8 @@ FrameEvaluation evaluateFrame(const GraspGroup& input, const EvalFrame& frame,
   for (std::size_t i : evaluated) {
     GraspEvalVerdict& v = r.verdicts[i];
     const std::size_t obj = static_cast<std::size_t>(v.object);
-    if (crops[obj].empty()) crops[obj] = cropAround(scene, obj, o.cropMargin);
-    checkCollision(g[i], v.object, scene, crops[obj], o, v);
+    if (crops[obj].empty()) crops[obj] = cropAroundObject(scene, obj, o.cropMargin);
+    checkEvalCollision(g[i], v.object, scene, crops[obj], o, v);
     t1 = Clock::now();
     r.times.collision += ms(t0, t1);
     t0 = t1;

@@ -152,4 +152,19 @@ std::vector<std::size_t> graspNms(const GraspGroup& grasps, const NmsThresholds&
   return kept;
 }
 
+long nmsSuppressor(const GraspGroup& grasps, const std::vector<std::size_t>& kept, std::size_t row,
+                   const NmsThresholds& t) {
+  if (std::find(kept.begin(), kept.end(), row) != kept.end()) return -1;
+  // Kept grasps sweep in score order, so the first kept one ahead of `row` that is close
+  // enough is the one that marked it removed.
+  const std::vector<std::size_t> order = orderByScore(grasps);
+  std::vector<bool> isKept(grasps.size(), false);
+  for (std::size_t k : kept)
+    isKept[k] = true;
+  for (std::size_t r = 0; r < order.size() && order[r] != row; ++r)
+    if (isKept[order[r]] && suppresses(grasps[order[r]], grasps[row], t))
+      return static_cast<long>(order[r]);
+  return -1;
+}
+
 }  // namespace graspscope

@@ -25,6 +25,12 @@ std::vector<std::size_t> graspNmsReference(const GraspGroup& grasps, const NmsTh
 /// translation threshold, so each grasp is compared only with its 27 neighbouring cells.
 std::vector<std::size_t> graspNms(const GraspGroup& grasps, const NmsThresholds& t = {});
 
+/// Which grasp removed `row` in the greedy sweep: the first kept grasp before it in score order
+/// that is within both thresholds (the row of `grasps`), or −1 when `row` was kept.
+/// `kept` is graspNms's output for the same grasps and thresholds.
+long nmsSuppressor(const GraspGroup& grasps, const std::vector<std::size_t>& kept, std::size_t row,
+                   const NmsThresholds& t = {});
+
 /// Rotation angle between two grasps as the reference computes it.
 double graspRotationDistance(const Grasp& a, const Grasp& b);
 /// Translation distance as the reference computes it.

@@ -41,4 +41,57 @@ Mesh makeArrowMesh(const Eigen::Vector3f& tail, const Eigen::Vector3f& tip, floa
   return m;
 }
 
+Mesh makeConeMesh(const Eigen::Vector3f& apex, const Eigen::Vector3f& axis, float halfAngle,
+                  float height, int segments) {
+  Mesh m;
+  if (!(axis.norm() > 0) || !(height > 0) || segments < 3) return m;
+  const Eigen::Vector3f dir = axis.normalized(), u = dir.unitOrthogonal(), w = dir.cross(u);
+  const float radius = height * std::tan(halfAngle);
+  const Eigen::Vector3f base = apex + height * dir;
+  for (int s = 0; s < segments; ++s) {
+    const float a =
+        2.f * static_cast<float>(M_PI) * static_cast<float>(s) / static_cast<float>(segments);
+    m.vertices.push_back(base + radius * (std::cos(a) * u + std::sin(a) * w));
+  }
+  const int apexIndex = segments, baseIndex = segments + 1;
+  m.vertices.push_back(apex);
+  m.vertices.push_back(base);
+  for (int s = 0; s < segments; ++s) {
+    const int a = s, b = (s + 1) % segments;
+    m.triangles.emplace_back(apexIndex, b, a);
+    m.triangles.emplace_back(baseIndex, a, b);
+  }
+  return m;
+}
+
+Mesh makeSphereMesh(const Eigen::Vector3f& center, float radius, int rings, int segments) {
+  Mesh m;
+  if (!(radius > 0) || rings < 2 || segments < 3) return m;
+  // Latitude rings between the poles, then the two poles.
+  for (int r = 1; r < rings; ++r) {
+    const float theta =
+        static_cast<float>(M_PI) * static_cast<float>(r) / static_cast<float>(rings);
+    for (int s = 0; s < segments; ++s) {
+      const float phi =
+          2.f * static_cast<float>(M_PI) * static_cast<float>(s) / static_cast<float>(segments);
+      m.vertices.push_back(center + radius * Eigen::Vector3f(std::sin(theta) * std::cos(phi),
+                                                             std::sin(theta) * std::sin(phi),
+                                                             std::cos(theta)));
+    }
+  }
+  const int top = static_cast<int>(m.vertices.size()), bottom = top + 1;
+  m.vertices.push_back(center + Eigen::Vector3f(0, 0, radius));
+  m.vertices.push_back(center - Eigen::Vector3f(0, 0, radius));
+  const auto at = [&](int r, int s) { return r * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) {
+    m.triangles.emplace_back(top, at(0, s), at(0, s + 1));
+    m.triangles.emplace_back(bottom, at(rings - 2, s + 1), at(rings - 2, s));
+    for (int r = 0; r + 1 < rings - 1; ++r) {
+      m.triangles.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
+      m.triangles.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
+    }
+  }
+  return m;
+}
+
 }  // namespace graspscope

@@ -9,6 +9,17 @@ constexpr float kInspectedGraspDim = 0.7f;
 /// How much thicker the inspected gripper's fingers, palm and height are drawn.
 constexpr double kInspectedGripperThickening = 2.0;
 
+/// A mesh as the plain triangle list drawMesh reads.
+std::vector<float> triangleList(const Mesh& mesh) {
+  std::vector<float> tris;
+  tris.reserve(mesh.triangles.size() * 9);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c)
+        tris.push_back(mesh.vertices[static_cast<std::size_t>(t[k])][c]);
+  return tris;
+}
+
 /// The gripper template as the vertex buffer drawGrippers reads (base, per width, per depth).
 std::vector<float> templateVertices(const DrawingGripper& gripper) {
   const GripperTemplate t = gripperTemplate(gripper);
@@ -31,12 +42,24 @@ Renderer::~Renderer() {
   backend_.destroyBuffer(overlayPositions_);
   backend_.destroyBuffer(overlayValues_);
   backend_.destroyBuffer(overlayMesh_);
+  for (const ColouredMesh& m : colouredMeshes_)
+    backend_.destroyBuffer(m.vertices);
 }
 
-void Renderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
+void Renderer::setOverlay(const OverlayPoints& points, const Mesh& mesh,
+                          const std::vector<OverlayMesh>& coloured) {
   for (BufferHandle* b : {&overlayPositions_, &overlayValues_, &overlayMesh_}) {
     backend_.destroyBuffer(*b);
     *b = 0;
+  }
+  for (const ColouredMesh& m : colouredMeshes_)
+    backend_.destroyBuffer(m.vertices);
+  colouredMeshes_.clear();
+  for (const OverlayMesh& m : coloured) {
+    const std::vector<float> tris = triangleList(m.mesh);
+    if (tris.empty()) continue;
+    colouredMeshes_.push_back({backend_.createBuffer(tris.data(), tris.size() * sizeof(float)),
+                               tris.size() / 3, m.color});
   }
   overlayPointCount_ = std::min(points.positions.size(), points.values.size());
   if (overlayPointCount_) {
@@ -45,11 +68,7 @@ void Renderer::setOverlay(const OverlayPoints& points, const Mesh& mesh) {
     overlayValues_ =
         backend_.createBuffer(points.values.data(), overlayPointCount_ * sizeof(float));
   }
-  std::vector<float> tris;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c)
-        tris.push_back(mesh.vertices[static_cast<std::size_t>(t[k])][c]);
+  const std::vector<float> tris = triangleList(mesh);
   overlayMeshVertices_ = tris.size() / 3;
   if (overlayMeshVertices_)
     overlayMesh_ = backend_.createBuffer(tris.data(), tris.size() * sizeof(float));
@@ -171,6 +190,15 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
     m.eye = view.eye.cast<float>();
     backend_.drawMesh(m, viewProjection(view));
   }
+  if (overlay)
+    for (const ColouredMesh& c : colouredMeshes_) {
+      MeshDraw m;
+      m.vertices = c.vertices;
+      m.vertexCount = c.count;
+      m.color = c.color;
+      m.eye = view.eye.cast<float>();
+      backend_.drawMesh(m, viewProjection(view));
+    }
 
   if (grasps && graspCount_) {
     GripperDraw g;

@@ -49,8 +49,10 @@ class Renderer {
   std::size_t graspCount() const { return graspCount_; }
 
   /// Overlay geometry drawn over the scene: extra coloured point sprites (a view landscape's
-  /// discs) and one single-coloured mesh (its best-view arrow). Replaces previous overlays.
-  void setOverlay(const OverlayPoints& points, const Mesh& mesh);
+  /// discs), one mesh in the style's colour (its best-view arrow) and meshes in their own
+  /// colours (an explanation's contacts and cones). Replaces previous overlays.
+  void setOverlay(const OverlayPoints& points, const Mesh& mesh,
+                  const std::vector<OverlayMesh>& coloured = {});
 
   /// Clears a width×height target to the background, draws the cloud as styled (unless
   /// style is null) and, when given, the grippers and the overlay.
@@ -83,6 +85,12 @@ class Renderer {
   BufferHandle inspectedTemplate_ = 0, inspectedInstance_ = 0;  ///< the inspected one, bolder
   BufferHandle overlayPositions_ = 0, overlayValues_ = 0, overlayMesh_ = 0;
   std::size_t overlayPointCount_ = 0, overlayMeshVertices_ = 0;
+  struct ColouredMesh {
+    BufferHandle vertices = 0;
+    std::size_t count = 0;
+    Eigen::Vector3f color;
+  };
+  std::vector<ColouredMesh> colouredMeshes_;
   std::size_t gripperTemplateVertices_ = 0, graspCount_ = 0;
   bool graspInspected_ = false;
   std::map<std::string, BufferHandle> fields_;
