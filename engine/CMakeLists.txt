@@ -94,7 +94,7 @@ else()
 endif()
 
 # engine/eval: GraspNet-1Billion's evaluation with a verdict per grasp (contacts on meshes).
-add_library(graspscope_eval STATIC eval/grasp_evaluation.cpp eval/eval_collision.cpp eval/grasp_explanation.cpp eval/ap_decomposition.cpp eval/paired_statistics.cpp eval/force_closure.cpp eval/dexnet_contacts.cpp
+add_library(graspscope_eval STATIC eval/grasp_evaluation.cpp eval/eval_collision.cpp eval/grasp_explanation.cpp eval/grasp_matching.cpp eval/ap_decomposition.cpp eval/paired_statistics.cpp eval/force_closure.cpp eval/dexnet_contacts.cpp
             eval/verdict_category.cpp)
 target_link_libraries(graspscope_eval PUBLIC graspscope_engine)
 target_compile_options(graspscope_eval PRIVATE -ffp-contract=off)

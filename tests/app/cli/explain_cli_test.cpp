@@ -84,6 +84,9 @@ TEST(ExplainCli, EqualsTheVerdictRowAndGraspnetApisContacts) {
     }
     if (v.contactModel != ContactModel::None) {
       for (int jaw = 0; jaw < 2; ++jaw) {
+        const Eigen::Vector3d& mine = jaw == 0 ? v.contact1 : v.contact2;
+        for (int k = 0; k < 3 && mine.allFinite(); ++k)  // 17 digits: eval's double back
+          EXPECT_EQ(j.at("contacts").at(jaw).at(k).get<double>(), mine[k]);
         const auto& c = j.at("contacts").at(jaw);
         if (std::isnan(contacts[position * 6 + jaw * 3])) {
           EXPECT_TRUE(c.is_null());
