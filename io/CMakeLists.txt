@@ -32,6 +32,7 @@ add_library(graspscope_io STATIC
   dataset/eval_json.cpp
   dataset/report_decomposition.cpp
   dataset/run_comparison.cpp
+  dataset/grasp_transitions.cpp
   dataset/eval_run.cpp
   dataset/graspness_files.cpp
   dataset/graspnet_layout.cpp

@@ -89,13 +89,27 @@ values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is wri
   m.def(
       "_compare",
       [](const std::string& a, const std::string& nameA, const std::string& b,
-         const std::string& nameB, std::size_t resamples, std::uint64_t seed) {
+         const std::string& nameB, std::size_t resamples, std::uint64_t seed, bool files,
+         bool grasps) {
         if (resamples < 100) throw Error("resamples= must be at least 100");
         const io::EvalRun ra = io::parseEvalResults(a, nameA), rb = io::parseEvalResults(b, nameB);
-        return io::runComparisonJson(io::compareRuns(ra, rb, nameA, nameB, resamples, seed));
+        io::RunComparison c = io::compareRuns(ra, rb, nameA, nameB, resamples, seed);
+        if (!grasps) {
+          c.grasps.missing = "grasps=False was given";
+        } else if (!files) {
+          c.grasps.missing =
+              "a results dict carries no verdict files: pass the results.json paths that "
+              "graspscope eval (or evaluate(output=...)) wrote to compare grasp by grasp";
+        } else {
+          py::gil_scoped_release release;
+          c.grasps = io::compareGrasps(ra, io::runFiles(ra, nameA), io::runFiles(rb, nameB));
+        }
+        return io::runComparisonJson(c);
       },
       py::arg("a"), py::arg("name_a"), py::arg("b"), py::arg("name_b"), py::arg("resamples"),
-      py::arg("seed"), "compare() on two results JSON texts: the comparison's JSON text.");
+      py::arg("seed"), py::arg("files"), py::arg("grasps"),
+      "compare() on two results JSON texts (`files`: the names are their paths): the "
+      "comparison's JSON text.");
   m.def("_evaluate", &evaluate, py::arg("dataset"), py::arg("dump"), py::arg("camera"),
         py::arg("scenes"), py::arg("frames"), py::arg("top"), py::arg("max_width"),
         py::arg("missing_as_empty"), py::arg("output"), py::arg("no_verdicts"),

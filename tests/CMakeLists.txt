@@ -126,6 +126,7 @@ set(GRASPSCOPE_eval_TEST_SOURCES
     io/dataset/run_comparison_test.cpp
     engine/eval/ap_decomposition_test.cpp
     engine/eval/grasp_explanation_test.cpp
+    engine/eval/grasp_matching_test.cpp
     app/cli/eval_cli_test.cpp
     app/cli/explain_cli_test.cpp
     app/cli/report_cli_test.cpp

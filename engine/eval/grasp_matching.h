@@ -15,7 +15,13 @@
 namespace graspscope {
 
 /// What a ranked grasp ended as (its evaluated outcome).
-enum class GraspState : int { Success = 0, Collision = 1, Empty = 2, NoContact = 3, NoForceClosure = 4 };
+enum class GraspState : int {
+  Success = 0,
+  Collision = 1,
+  Empty = 2,
+  NoContact = 3,
+  NoForceClosure = 4
+};
 inline constexpr std::size_t kGraspStateCount = 5;
 /// "success", "collision", "empty", "no_contact", "no_force_closure" (the JSON keys).
 const char* graspStateName(GraspState state);

@@ -1,6 +1,8 @@
 // graspscope: io/dataset/run_comparison.cpp
 #include "io/dataset/run_comparison.h"
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -109,10 +111,53 @@ RunComparison compareRuns(const EvalRun& a, const EvalRun& b, const std::string&
         pc.name = pa.name;
         c.splits.push_back(pc);
       }
+  std::set<int> models;
+  for (const auto* run : {&a, &b})
+    for (const auto& [model, share] : run->objectShares)
+      models.insert(model);
+  for (int model : models) {
+    const auto ia = a.objectShares.find(model), ib = b.objectShares.find(model);
+    const ApShare none;
+    const ApShare& sa = ia == a.objectShares.end() ? none : ia->second;
+    const ApShare& sb = ib == b.objectShares.end() ? none : ib->second;
+    ComparedScore oc = compared(meanOf(sa.earned), meanOf(sb.earned), sa, sb);
+    oc.model = model;
+    c.objects.push_back(oc);
+  }
   c.overall = compared(a.ap, b.ap, a.shares, b.shares);
   c.statistics = pairedStatistics(sceneDeltas, resamples, seed);
   return c;
 }
+
+std::vector<ComparedScore> largestChanges(const std::vector<ComparedScore>& scores,
+                                          std::size_t count) {
+  std::vector<ComparedScore> out = scores;
+  std::stable_sort(out.begin(), out.end(), [](const ComparedScore& x, const ComparedScore& y) {
+    return std::abs(x.delta) > std::abs(y.delta);
+  });
+  if (out.size() > count) out.resize(count);
+  return out;
+}
+
+namespace {
+nlohmann::json transitionsJson(const GraspTransitions& t, bool all) {
+  nlohmann::json j = {{"matched", t.matchedCount()},
+                      {"changed", t.changedCount()},
+                      {"gone", t.goneCount()},
+                      {"new", t.addedCount()}};
+  nlohmann::json m = nlohmann::json::object();
+  for (std::size_t s = 0; s < kGraspStateCount; ++s) {
+    const char* from = graspStateName(static_cast<GraspState>(s));
+    for (std::size_t u = 0; u < kGraspStateCount; ++u)
+      if (all || t.matched[s][u])
+        m[transitionKey(from, graspStateName(static_cast<GraspState>(u)))] = t.matched[s][u];
+    if (all || t.gone[s]) m[transitionKey(from, "gone")] = t.gone[s];
+    if (all || t.added[s]) m[transitionKey("new", from)] = t.added[s];
+  }
+  j["transitions"] = m;
+  return j;
+}
+}  // namespace
 
 std::string runComparisonJson(const RunComparison& c) {
   using nlohmann::json;
@@ -125,6 +170,7 @@ std::string runComparisonJson(const RunComparison& c) {
     if (s.scene >= 0) j["scene"] = s.scene;
     if (s.frame >= 0) j["frame"] = s.frame;
     if (!s.name.empty()) j["name"] = s.name;
+    if (s.model >= 0) j["model_id"] = s.model;
     return j;
   };
   json j;
@@ -138,8 +184,9 @@ std::string runComparisonJson(const RunComparison& c) {
   j["note"] =
       "AP and deltas are percentages; delta = B - A; delta_by_cause[c] = B's loss to c minus "
       "A's (mean over frictions), so delta = -(sum of delta_by_cause)";
-  for (const auto& [key, list] : {std::pair{"frames", &c.frames}, std::pair{"scenes", &c.scenes},
-                                  std::pair{"splits", &c.splits}}) {
+  for (const auto& [key, list] :
+       {std::pair{"frames", &c.frames}, std::pair{"scenes", &c.scenes},
+        std::pair{"splits", &c.splits}, std::pair{"objects", &c.objects}}) {
     json a = json::array();
     for (const ComparedScore& s : *list)
       a.push_back(score(s));
@@ -157,6 +204,26 @@ std::string runComparisonJson(const RunComparison& c) {
   o["scenes_worse"] = st.worse;
   o["scenes_tied"] = st.ties;
   j["overall"] = o;
+  json g;
+  g["available"] = c.grasps.available;
+  if (!c.grasps.available) {
+    g["missing"] = c.grasps.missing;
+  } else {
+    g["matching"] =
+        "same object, translation < 3 cm and rotation < 30 deg (the NMS thresholds); greedy "
+        "and one to one, A's ranked grasps in rank order each taking the nearest unmatched B "
+        "grasp";
+    g["overall"] = transitionsJson(c.grasps.overall, true);
+    json frames = json::array();
+    for (const FrameTransitions& f : c.grasps.frames) {
+      json fj = transitionsJson(f.counts, false);
+      fj["scene"] = f.scene;
+      fj["frame"] = f.frame;
+      frames.push_back(fj);
+    }
+    g["frames"] = frames;
+  }
+  j["grasps"] = g;
   return j.dump(1) + "\n";
 }
 

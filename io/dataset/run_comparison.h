@@ -9,12 +9,14 @@
 
 #include "engine/eval/paired_statistics.h"
 #include "io/dataset/eval_results.h"
+#include "io/dataset/grasp_transitions.h"
 
 namespace graspscope::io {
 
 /// One frame, scene or split of both runs. AP as fractions (×1); delta = B − A.
 struct ComparedScore {
   int scene = -1, frame = -1;  ///< −1 where the level has none
+  int model = -1;              ///< an object's model id (objects only)
   std::string name;            ///< a split's
   double apA = 0, apB = 0, delta = 0;
   /// ΔAP by cause, averaged over the frictions as AP is: earned is delta itself; each cause's
@@ -26,9 +28,17 @@ struct RunComparison {
   std::string dataset, camera, dumpA, dumpB;
   std::size_t topK = 50;
   std::vector<ComparedScore> frames, scenes, splits;
+  /// Per object (model id): the AP its grasps earned in each run (the run's object share,
+  /// mean over μ), a model present in one run only counting 0 in the other.
+  std::vector<ComparedScore> objects;
   ComparedScore overall;
   PairedStatistics statistics;  ///< over the scenes' deltas
+  RunTransitions grasps;        ///< grasp by grasp (compareGrasps; unavailable until filled)
 };
+
+/// The frames with the largest |ΔAP|, at most `count`, largest first (ties: scene, frame).
+std::vector<ComparedScore> largestChanges(const std::vector<ComparedScore>& scores,
+                                          std::size_t count);
 
 /// Compares `a` and `b`. Throws graspscope::Error naming `nameA`/`nameB` and the difference when
 /// they cannot be compared: another dataset, camera, top-K, set of frames, or a results file

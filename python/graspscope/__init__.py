@@ -489,21 +489,51 @@ def _results_text(results, name):
         return f.read().decode("utf-8", "replace"), path
 
 
-def compare(a, b, *, resamples=10000, seed=0):
+def compare(a, b, *, resamples=10000, seed=0, grasps=True):
     """What changed between two evaluations of one dataset (`graspscope compare A B`).
 
     a, b     results: a results.json path written by `graspscope eval`, or evaluate()'s dict
              (a is the baseline; delta = b - a).
-    Returns {"frames", "scenes", "splits": [{"scene", "frame" | "name", "ap_a", "ap_b",
-    "delta", "delta_by_cause": {cause: B's loss minus A's}}], "overall": {..., "bootstrap_ci95",
-    "sign_test_p", "scenes_better", "scenes_worse", "scenes_tied"}}; AP and deltas in %.
+    grasps   match the runs' ranked grasps frame by frame (needs both as paths, with their
+             verdict files beside them; False skips it).
+    Returns {"frames", "scenes", "splits", "objects": [{"scene", "frame" | "name" | "model_id",
+    "ap_a", "ap_b", "delta", "delta_by_cause": {cause: B's loss minus A's}}], "overall": {...,
+    "bootstrap_ci95", "sign_test_p", "scenes_better", "scenes_worse", "scenes_tied"}, "grasps":
+    {"available", "overall": {"matched", "changed", "gone", "new", "transitions"}, "frames"}}
+    (AP and deltas in %), and "arrays": the same tables as numpy arrays, per level
+    ("frames", "scenes", "splits", "objects") {"ap_a", "ap_b", "delta" (n,), "delta_by_cause"
+    (n, 5) in the order of "causes"}, and "transition_matrix" (5, 6): A's state (rows, in the
+    order of "states") to B's, the last column A's grasps without a match.
     Runs over different datasets, cameras, frames or top-K raise graspscope.Error naming the
     difference.
     """
-    with _Call(None, {"a", "b", "resamples", "seed"}):
+    with _Call(None, {"a", "b", "resamples", "seed", "grasps"}):
         ta, na = _results_text(a, "a")
         tb, nb = _results_text(b, "b")
-        return _json.loads(_c._compare(ta, na, tb, nb, resamples, seed))
+        files = not isinstance(a, dict) and not isinstance(b, dict)
+        out = _json.loads(_c._compare(ta, na, tb, nb, resamples, seed, files, bool(grasps)))
+    import numpy as _np
+
+    causes = ["collision", "empty", "no_contact", "no_force_closure", "unfilled"]
+    arrays = {"causes": causes}
+    for level in ("frames", "scenes", "splits", "objects"):
+        rows = out[level]
+        arrays[level] = {
+            "ap_a": _np.array([r["ap_a"] for r in rows], dtype=_np.float64),
+            "ap_b": _np.array([r["ap_b"] for r in rows], dtype=_np.float64),
+            "delta": _np.array([r["delta"] for r in rows], dtype=_np.float64),
+            "delta_by_cause": _np.array([[r["delta_by_cause"][c] for c in causes] for r in rows],
+                                        dtype=_np.float64).reshape(len(rows), len(causes)),
+        }
+    states = ["success", "collision", "empty", "no_contact", "no_force_closure"]
+    arrays["states"] = states
+    g = out["grasps"]
+    if g["available"]:
+        t = g["overall"]["transitions"]
+        arrays["transition_matrix"] = _np.array(
+            [[t[f + "->" + u] for u in states + ["gone"]] for f in states], dtype=_np.int64)
+    out["arrays"] = arrays
+    return out
 
 
 def detect(input, model="default", *, points=15000, seed=0, collision=False, as_sampled=False,

@@ -86,7 +86,9 @@ def test_compare_matches_the_cli_and_takes_results_dicts(tmp_path, dataset):
     run_cli("compare", tmp_path / "a.json", tmp_path / "b.json", "--json", tmp_path / "c.json")
     cli = json.loads((tmp_path / "c.json").read_text())
     from_paths = graspscope.compare(tmp_path / "a.json", tmp_path / "b.json")
+    assert from_paths.pop("arrays")["frames"]["delta"].shape == (2,)
     assert from_paths == cli
+    assert "held in memory" in cli["grasps"]["missing"]
     from_dicts = graspscope.compare(a, b)
     assert from_dicts["frames"] == cli["frames"]
     assert from_dicts["overall"]["bootstrap_ci95"] == cli["overall"]["bootstrap_ci95"]
@@ -94,6 +96,29 @@ def test_compare_matches_the_cli_and_takes_results_dicts(tmp_path, dataset):
     assert from_dicts["overall"]["delta_by_cause"]["unfilled"] > 0
     with pytest.raises(graspscope.Error, match="the top-K differ"):
         graspscope.compare(a, graspscope.evaluate(dataset, cut, scene=0, top=10))
+
+
+def test_compare_grasp_by_grasp_and_as_arrays(tmp_path, dataset):
+    for name, rows in (("a", slice(None, None, 5)), ("b", slice(None, None, 7))):
+        for f in (0, 1):
+            folder = tmp_path / name / "scene_0000" / "kinect"
+            folder.mkdir(parents=True, exist_ok=True)
+            np.save(folder / f"{f:04d}.npy", graspscope.labels_to_grasps(dataset, frame=f)[rows])
+        graspscope.evaluate(dataset, str(tmp_path / name), scene=0,
+                            output=tmp_path / f"{name}.json")
+    c = graspscope.compare(tmp_path / "a.json", tmp_path / "b.json")
+    g = c["grasps"]
+    assert g["available"], g
+    m = c["arrays"]["transition_matrix"]
+    assert m.shape == (5, 6) and m.dtype == np.int64
+    assert m[:, :5].sum() == g["overall"]["matched"] > 0
+    assert m[:, 5].sum() == g["overall"]["gone"]
+    np.testing.assert_array_equal(c["arrays"]["frames"]["delta"], [f["delta"] for f in c["frames"]])
+    assert c["arrays"]["scenes"]["delta_by_cause"].shape == (1, 5)
+    run_cli("compare", tmp_path / "a.json", tmp_path / "b.json", "--json", tmp_path / "c.json")
+    assert json.loads((tmp_path / "c.json").read_text())["grasps"] == g
+    skipped = graspscope.compare(tmp_path / "a.json", tmp_path / "b.json", grasps=False)
+    assert not skipped["grasps"]["available"] and "transition_matrix" not in skipped["arrays"]
 
 
 def test_evaluate_writes_the_clis_files(tmp_path, dataset):

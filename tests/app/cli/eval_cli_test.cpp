@@ -221,6 +221,11 @@ TEST(EvalCli, CompareSaysWhatChangedAndRefusesRunsThatDiffer) {
     EXPECT_LT(f.at("delta").get<double>(), 0);  // random grasps score below ground truth
   }
   EXPECT_EQ(j.at("overall").at("seed"), 3);
+  // Without verdicts there is nothing to match grasp by grasp, and it says which option did it.
+  EXPECT_FALSE(j.at("grasps").at("available").get<bool>());
+  EXPECT_NE(j.at("grasps").at("missing").get<std::string>().find("--no-verdicts"),
+            std::string::npos);
+  EXPECT_TRUE(says(r, "evaluated with --no-verdicts")) << r.output;
   EXPECT_EQ(j.at("overall").at("bootstrap_ci95").size(), 2u);
   // The same inputs and seed: the same bytes.
   const std::string again = (dir / "again.json").string();
@@ -234,6 +239,47 @@ TEST(EvalCli, CompareSaysWhatChangedAndRefusesRunsThatDiffer) {
           .exitCode,
       0);
   expectUserError(runCli({"compare", gt, top10}), "the top-K differ (50 vs 10)");
+}
+
+// Grasp by grasp on graspnetAPI's fixture: a run against itself keeps every ranked grasp and its
+// state; against the perturbed dump, every ranked grasp of A is matched or gone and every one
+// of B matched or new, and the JSON's counts are the table's.
+TEST(EvalCli, CompareMatchesTheRankedGraspsOfBothRuns) {
+  GRASPSCOPE_REQUIRE_FIXTURES();
+  const fs::path parity = test::fixturesDir() / "eval_parity";
+  const fs::path dir = test::freshOutputDir("eval_cli_compare_grasps");
+  for (const std::string name : {"gtu", "pert"})
+    ASSERT_EQ(runCli({"eval", (parity / "dataset").string(), "--dump",
+                      (parity / "dumps" / name).string(), "-o", (dir / (name + ".json")).string()})
+                  .exitCode,
+              0);
+  const auto compare = [&](const std::string& a, const std::string& b) {
+    const std::string out = (dir / (a + "_" + b + "_cmp.json")).string();
+    const auto r = runCli(
+        {"compare", (dir / (a + ".json")).string(), (dir / (b + ".json")).string(), "--json", out});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    const auto bytes = io::readFileBytes(out);
+    return nlohmann::json::parse(bytes.begin(), bytes.end()).at("grasps");
+  };
+  const auto same = compare("gtu", "gtu");
+  ASSERT_TRUE(same.at("available").get<bool>());
+  EXPECT_EQ(same.at("overall").at("matched"), 100);  // 50 ranked grasps in each of 2 frames
+  EXPECT_EQ(same.at("overall").at("changed"), 0);
+  EXPECT_EQ(same.at("overall").at("gone"), 0);
+  EXPECT_EQ(same.at("overall").at("new"), 0);
+  const auto g = compare("gtu", "pert");
+  ASSERT_EQ(g.at("frames").size(), 2u);
+  for (const auto& f : g.at("frames")) {
+    const int matched = f.at("matched"), gone = f.at("gone"), added = f.at("new");
+    EXPECT_EQ(matched + gone, 50);
+    EXPECT_EQ(matched + added, 50);
+    int sum = 0;
+    for (const auto& [key, n] : f.at("transitions").items())
+      if (key.find("gone") == std::string::npos && key.find("new") == std::string::npos)
+        sum += n.get<int>();
+    EXPECT_EQ(sum, matched);
+  }
+  EXPECT_GT(g.at("overall").at("changed").get<int>(), 0);  // 5 mm and 5° move some verdicts
 }
 
 TEST(EvalCli, RefusesADatasetRootThatIsNotThere) {
