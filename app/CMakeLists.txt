@@ -7,6 +7,7 @@
 add_library(graspscope_session STATIC
   session/detect_request.cpp
   session/eval_flags.cpp
+  session/compare_pictures.cpp
   session/explain_picture.cpp
   session/explain_request.cpp
   session/explanation_text.cpp

@@ -33,6 +33,7 @@ add_library(graspscope_io STATIC
   dataset/report_decomposition.cpp
   dataset/run_comparison.cpp
   dataset/grasp_transitions.cpp
+  dataset/compare_report.cpp
   dataset/eval_run.cpp
   dataset/graspness_files.cpp
   dataset/graspnet_layout.cpp

@@ -2,20 +2,30 @@
 // two evaluations of one dataset, scene by scene and by cause, with a bootstrap interval and a
 // sign test over the scenes.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "app/cli/cli_support.h"
 #include "app/cli/verbs.h"
+#include "app/session/compare_pictures.h"
 #include "app/session/request_parsing.h"
 #include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "engine/core/progress.h"
+#include "io/dataset/compare_report.h"
+#include "io/dataset/report_page.h"
 #include "io/dataset/run_comparison.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/png_io.h"
+#include "viewer/picture_renderer.h"
 
 namespace graspscope::app {
 namespace {
 
 struct CompareFlags {
-  std::string a, b, json;
+  std::string a, b, json, output;
+  std::size_t framesShown = 8;
+  int width = 560;
   std::size_t resamples = 10000;
   std::uint64_t seed = 0;
   bool noGrasps = false;
@@ -53,8 +63,51 @@ void printScore(const char* label, const io::ComparedScore& s) {
   std::printf("\n");
 }
 
+/// compare -o DIR: comparison.json, the most changed frames' pictures, index.html.
+void writeReport(const CompareFlags& o, const io::RunComparison& c, const io::RunFiles& fa,
+                 const io::RunFiles& fb) {
+  namespace fs = std::filesystem;
+  const fs::path dir(o.output);
+  fs::create_directories(dir / "frames");
+  io::writeFileAtomic((dir / "comparison.json").string(), io::runComparisonJson(c));
+  std::vector<io::CompareReportFrame> frames;
+  if (c.grasps.available) {
+    const std::vector<io::ComparedScore> shown = io::largestChanges(c.frames, o.framesShown);
+    PictureRenderer renderer;
+    Progress progress("compare pictures", shown.size());
+    for (const io::ComparedScore& s : shown) {
+      io::CompareReportFrame f;
+      f.score = s;
+      f.match = io::matchFrameGrasps(fa, fb, s.scene, s.frame, c.topK);
+      const ComparedFramePictures p =
+          renderComparedFrame(renderer, c.dataset, c.camera, s.scene, s.frame, f.match, o.width);
+      const std::string stem = io::reportFrameName(s.scene, c.camera, s.frame);
+      const std::string base = fs::path(stem).stem().string();
+      f.pictureA = "frames/" + base + "_a.png";
+      f.pictureB = "frames/" + base + "_b.png";
+      io::writePng((dir / f.pictureA).string(), p.a);
+      io::writePng((dir / f.pictureB).string(), p.b);
+      frames.push_back(std::move(f));
+      progress.advance();
+    }
+    progress.finish();
+  }
+  io::writeFileAtomic((dir / "index.html").string(),
+                      io::compareReportHtml(c, frames, "comparison.json"));
+  std::printf("wrote %s\n", (dir / "index.html").string().c_str());
+}
+
 void runCompare(const CompareFlags& o) {
   if (!o.json.empty()) checkOutputPath(o.json, {o.a, o.b}, ".json");
+  if (!o.output.empty()) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(o.output, ec) && !fs::is_directory(o.output, ec))
+      throw Error(o.output, "is a file; -o names the report folder");
+    for (const std::string& in : {o.a, o.b})
+      if (sameFile(o.output, in)) throw Error(o.output, "is also an input (" + in + ")");
+    if (o.width < 160 || o.width > 2048) throw Error("--width must be between 160 and 2048");
+  }
   if (o.resamples < 100) throw Error("--resamples must be at least 100");
   const io::EvalRun a = io::readEvalResults(o.a), b = io::readEvalResults(o.b);
   io::RunComparison c = io::compareRuns(a, b, o.a, o.b, o.resamples, o.seed);
@@ -62,6 +115,8 @@ void runCompare(const CompareFlags& o) {
     c.grasps.missing = "--no-grasps was given";
   } else {
     c.grasps = io::compareGrasps(a, io::runFiles(a, o.a), io::runFiles(b, o.b));
+    if (!c.grasps.available && !o.output.empty())
+      Log::warn("compare: the report will have no pictures: " + c.grasps.missing);
   }
   std::printf(
       "A = %s\nB = %s\n(AP %%, delta = B - A; the cause columns: how much more AP B "
@@ -92,6 +147,7 @@ void runCompare(const CompareFlags& o) {
     io::writeFileAtomic(o.json, io::runComparisonJson(c));
     std::printf("wrote %s\n", o.json.c_str());
   }
+  if (!o.output.empty()) writeReport(o, c, io::runFiles(a, o.a), io::runFiles(b, o.b));
 }
 
 }  // namespace
@@ -110,6 +166,15 @@ void addCompareVerb(CLI::App& root) {
   verb->add_option("--resamples", o->resamples, "Bootstrap resamples of the scenes")
       ->capture_default_str();
   verb->add_option("--seed", o->seed, "Seed of the bootstrap (the same seed, the same interval)")
+      ->capture_default_str();
+  verb->add_option("-o,--output", o->output,
+                   "Write a report folder: index.html with the tables, the bars by cause and the "
+                   "transition matrix, the frames that changed most with A and B side by side "
+                   "(grasps coloured by what happened to them), and comparison.json");
+  verb->add_option("--frames-shown", o->framesShown,
+                   "Frames with the largest |delta AP| drawn in the report")
+      ->capture_default_str();
+  verb->add_option("--width", o->width, "Width of each report picture (pixels)")
       ->capture_default_str();
   verb->add_flag("--no-grasps", o->noGrasps,
                  "Skip the grasp-by-grasp matching (it reads both runs' dumps and verdicts)");

@@ -102,15 +102,33 @@ Table verdictTable() {
   return t;
 }
 
+// What happened to a ranked grasp between two runs (GraspChange): green kept, teal fixed, red
+// broken, grey failing in both, orange gone, blue new.
+Table transitionTable() {
+  Table t;
+  t.fill(Eigen::Vector3f(0.6f, 0.6f, 0.6f));
+  t[1] = {0.10f, 0.72f, 0.20f};  // success in both
+  t[2] = {0.00f, 0.85f, 0.80f};  // fixed: a failure in A, a success in B
+  t[3] = {0.90f, 0.08f, 0.08f};  // broken: a success in A, a failure in B
+  t[4] = {0.50f, 0.50f, 0.54f};  // a failure in both
+  t[5] = {1.00f, 0.58f, 0.08f};  // only in A (gone)
+  t[6] = {0.30f, 0.50f, 1.00f};  // only in B (new)
+  return t;
+}
+
 struct Entry {
   ColormapId id;
   std::string_view name;
 };
-constexpr Entry kEntries[] = {
-    {ColormapId::Viridis, "viridis"},   {ColormapId::Turbo, "turbo"},
-    {ColormapId::GraspNet, "graspnet"}, {ColormapId::Coolwarm, "coolwarm"},
-    {ColormapId::Gray, "gray"},         {ColormapId::Categorical, "categorical"},
-    {ColormapId::Verdict, "verdict"},   {ColormapId::Friction, "friction"}};
+constexpr Entry kEntries[] = {{ColormapId::Viridis, "viridis"},
+                              {ColormapId::Turbo, "turbo"},
+                              {ColormapId::GraspNet, "graspnet"},
+                              {ColormapId::Coolwarm, "coolwarm"},
+                              {ColormapId::Gray, "gray"},
+                              {ColormapId::Categorical, "categorical"},
+                              {ColormapId::Verdict, "verdict"},
+                              {ColormapId::Friction, "friction"},
+                              {ColormapId::Transition, "transition"}};
 
 }  // namespace
 
@@ -141,7 +159,7 @@ const Colormap& colormap(ColormapId id) {
       {ColormapId::Verdict, "verdict", verdictTable()},
       {ColormapId::Friction, "friction",
        tabulate([](double s) { return Eigen::Vector3f(float(1 - s), 0.f, float(s)); })},
-
+      {ColormapId::Transition, "transition", transitionTable()},
   };
   return maps[static_cast<int>(id)];
 }

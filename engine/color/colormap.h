@@ -17,7 +17,17 @@ namespace graspscope {
 /// (engine/eval/verdict_category.h), greens for force closure, warm colours for failures.
 /// `Friction` is GraspNet's colouring for friction mu (1−t, 0, t): red where little friction
 /// closes a grasp (mu 0.1, the best), blue where it takes 1.0.
-enum class ColormapId { Viridis, Turbo, GraspNet, Coolwarm, Gray, Categorical, Verdict, Friction };
+enum class ColormapId {
+  Viridis,
+  Turbo,
+  GraspNet,
+  Coolwarm,
+  Gray,
+  Categorical,
+  Verdict,
+  Friction,
+  Transition  ///< ids of engine/eval/grasp_matching.h's GraspChange (compare's pictures)
+};
 
 /// A colormap as a 256-entry lookup table. The same table is uploaded to the GPU as a texture
 /// and sampled here on the CPU for legends and tests, so the two cannot drift apart.
@@ -27,7 +37,10 @@ class Colormap {
 
   ColormapId id() const { return id_; }
   std::string_view name() const { return name_; }
-  bool categorical() const { return id_ == ColormapId::Categorical || id_ == ColormapId::Verdict; }
+  bool categorical() const {
+    return id_ == ColormapId::Categorical || id_ == ColormapId::Verdict ||
+           id_ == ColormapId::Transition;
+  }
 
   const std::array<Eigen::Vector3f, kSize>& table() const { return table_; }
 

@@ -92,6 +92,34 @@ std::vector<GraspPair> matchRankedGrasps(const std::vector<RankedGrasp>& a,
   return pairs;
 }
 
+const char* graspChangeName(GraspChange c) {
+  switch (c) {
+    case GraspChange::Kept:
+      return "success in both";
+    case GraspChange::Fixed:
+      return "fixed (fails in A, succeeds in B)";
+    case GraspChange::Broken:
+      return "broken (succeeds in A, fails in B)";
+    case GraspChange::Failing:
+      return "fails in both";
+    case GraspChange::Gone:
+      return "only in A";
+    case GraspChange::New:
+      return "only in B";
+  }
+  return "unknown";
+}
+
+GraspChange graspChange(const std::vector<RankedGrasp>& a, const std::vector<RankedGrasp>& b,
+                        const GraspPair& p) {
+  if (p.b < 0) return GraspChange::Gone;
+  if (p.a < 0) return GraspChange::New;
+  const bool okA = a[static_cast<std::size_t>(p.a)].state == GraspState::Success;
+  const bool okB = b[static_cast<std::size_t>(p.b)].state == GraspState::Success;
+  return okA ? (okB ? GraspChange::Kept : GraspChange::Broken)
+             : (okB ? GraspChange::Fixed : GraspChange::Failing);
+}
+
 void GraspTransitions::add(const GraspTransitions& o) {
   for (std::size_t s = 0; s < kGraspStateCount; ++s) {
     for (std::size_t u = 0; u < kGraspStateCount; ++u)

@@ -56,6 +56,14 @@ std::vector<GraspPair> matchRankedGrasps(const std::vector<RankedGrasp>& a,
                                          const std::vector<RankedGrasp>& b,
                                          const NmsThresholds& t = {});
 
+/// What happened to a grasp of a pair, in one word (the colour ids of ColormapId::Transition).
+enum class GraspChange : int { Kept = 1, Fixed = 2, Broken = 3, Failing = 4, Gone = 5, New = 6 };
+/// "success in both", "fixed", "broken", "failing in both", "only in A", "only in B".
+const char* graspChangeName(GraspChange change);
+/// The change of a pair (a and b index the ranked lists, −1 for none).
+GraspChange graspChange(const std::vector<RankedGrasp>& a, const std::vector<RankedGrasp>& b,
+                        const GraspPair& pair);
+
 /// Counts of what happened to the grasps of a frame (or many frames, added up).
 struct GraspTransitions {
   /// matched[s][t]: matched grasps that were state s in A and t in B.

@@ -10,6 +10,7 @@
 #include "io/dataset/eval_results.h"
 #include "io/dataset/eval_run.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/png_io.h"
 #include "tests/io/dataset/eval_test_dataset.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
@@ -280,6 +281,28 @@ TEST(EvalCli, CompareMatchesTheRankedGraspsOfBothRuns) {
     EXPECT_EQ(sum, matched);
   }
   EXPECT_GT(g.at("overall").at("changed").get<int>(), 0);  // 5 mm and 5° move some verdicts
+
+  // The report: the page, the JSON beside it (the same as --json), both runs' pictures of the
+  // frame that changed most, its pairs; a report folder that is a file is refused.
+  const fs::path report = dir / "report";
+  const auto r = runCli({"compare", (dir / "gtu.json").string(), (dir / "pert.json").string(), "-o",
+                         report.string(), "--frames-shown", "1", "--width", "400"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto page = io::readFileBytes((report / "index.html").string());
+  const std::string html(page.begin(), page.end());
+  EXPECT_NE(html.find("The frames that changed most"), std::string::npos);
+  EXPECT_NE(html.find("scene 0, frame 1"), std::string::npos);  // −63.38, the larger change
+  EXPECT_EQ(html.find("scene 0, frame 0:"), std::string::npos);
+  EXPECT_EQ(io::readFileBytes((report / "comparison.json").string()),
+            io::readFileBytes((dir / "gtu_pert_cmp.json").string()));
+  for (const char* run : {"a", "b"}) {
+    const io::PngImage png = io::readPng(
+        (report / "frames" / (std::string("scene_0000_kinect_0001_") + run + ".png")).string());
+    EXPECT_EQ(png.width, 400);
+  }
+  expectUserError(runCli({"compare", (dir / "gtu.json").string(), (dir / "pert.json").string(),
+                          "-o", (dir / "gtu.json").string()}),
+                  "is a file; -o names the report folder");
 }
 
 TEST(EvalCli, RefusesADatasetRootThatIsNotThere) {
