@@ -93,17 +93,24 @@ std::string transitionTable(const GraspTransitions& t) {
   for (const auto& row : t.matched)
     for (std::size_t n : row)
       top = std::max(top, n);
-  const auto cell = [&](std::size_t n, bool diagonal) {
+  // Each cell tinted in the colour of its change (kept, fixed, broken, failing), deeper with
+  // its count.
+  const Colormap& palette = colormap(ColormapId::Transition);
+  const auto cell = [&](std::size_t n, std::size_t s, std::size_t u) {
+    const bool okA = s == 0, okB = u == 0;
+    const GraspChange c = okA ? (okB ? GraspChange::Kept : GraspChange::Broken)
+                              : (okB ? GraspChange::Fixed : GraspChange::Failing);
+    const Rgb8 q = toRgb8(palette.category(static_cast<int>(c)));
     const double a = std::sqrt(static_cast<double>(n) / static_cast<double>(top));
     char style[96];
-    std::snprintf(style, sizeof style, " style=\"background:rgba(%s,%.2f)\"",
-                  diagonal ? "40,160,60" : "220,60,40", 0.08 + 0.6 * a);
+    std::snprintf(style, sizeof style, " style=\"background:rgba(%d,%d,%d,%.2f)\"", q.r, q.g, q.b,
+                  0.10 + 0.55 * a);
     return "<td" + std::string(n ? style : "") + ">" + std::to_string(n) + "</td>";
   };
   for (std::size_t s = 0; s < kGraspStateCount; ++s) {
     h += std::string("<tr><th class=l>") + graspStateName(static_cast<GraspState>(s)) + "</th>";
     for (std::size_t u = 0; u < kGraspStateCount; ++u)
-      h += cell(t.matched[s][u], s == u);
+      h += cell(t.matched[s][u], s, u);
     h += "<td>" + std::to_string(t.gone[s]) + "</td></tr>\n";
   }
   h += "<tr><th class=l>only in B</th>";
