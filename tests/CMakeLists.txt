@@ -174,7 +174,7 @@ endforeach()
 add_executable(graspscope_viewer_tests app/controller/viewer_fixture.cpp app/controller/viewer_controller_test.cpp
                io/formats/replay_script_test.cpp app/controller/viewer_navigation_test.cpp
                app/controller/signed_error_test.cpp app/controller/seed_reach_test.cpp
-               app/controller/annotation_binding_test.cpp)
+               app/controller/annotation_binding_test.cpp app/session/compared_runs_test.cpp)
 target_link_libraries(graspscope_viewer_tests PRIVATE graspscope_test_support graspscope_cli GTest::gtest_main)
 gtest_discover_tests(graspscope_viewer_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
 

@@ -116,6 +116,13 @@ void GraspFlags::add(CLI::App& verb) {
   verb.add_option("--verdicts", verdicts,
                   "Verdicts of these grasps written by graspscope eval "
                   "(verdicts/scene_XXXX/<camera>/NNNN.npy): colours grasps by verdict");
+  verb.add_option("--compare", compare,
+                  "A second run's dump (folder or this frame's .npy) compared with --grasps grasp "
+                  "by grasp: each run's top-50 drawn in the colour of what happened to it "
+                  "(--grasp-color transition, --compare-run a|b|both); verdicts either run "
+                  "lacks are evaluated on the dataset frame's models");
+  verb.add_option("--compare-verdicts", compareVerdicts,
+                  "The verdicts of --compare written by graspscope eval (else evaluated here)");
   verb.add_option("--gripper", gripperPath,
                   "Gripper dimensions JSON (default: assets/grippers/graspnet.json)");
   collide.add(verb);

@@ -3,7 +3,9 @@
 #include <cstdio>
 
 #include "app/controller/viewer_controller.h"
+
 #include "engine/core/error.h"
+#include "engine/eval/grasp_matching.h"
 #include "engine/grasp/grasp_grid.h"
 
 namespace graspscope::app {
@@ -121,6 +123,20 @@ void ViewerController::inspectGraspRow(std::size_t row) {
     // The evaluation's verdict (on the posed meshes) next to the model-free detector's.
     for (const std::string& line : describeVerdict(session_->verdicts()[row]))
       model_.grasp->verdicts.emplace_back("evaluation", line);
+  }
+  if (const std::size_t fromB = session_->comparedFrom(); fromB != std::string::npos) {
+    const auto name = [fromB](std::size_t r) {
+      return r < fromB ? "A row " + std::to_string(r) : "B row " + std::to_string(r - fromB);
+    };
+    const long partner = session_->comparePartners()[row];
+    const int change = session_->graspChanges()[row];
+    model_.grasp->verdicts.emplace_back(
+        "compared",
+        name(row) +
+            (partner >= 0 ? ", matched with " + name(static_cast<std::size_t>(partner))
+                          : std::string(change ? ", no match" : "")) +
+            (change ? std::string(": ") + graspChangeName(static_cast<GraspChange>(change))
+                    : std::string(": holds no ranked position")));
   }
 
   refreshModel();

@@ -40,7 +40,12 @@ void ViewerController::carryOutRequests() {
     model_.seed.reset();
     model_.grasp.reset();
   }
-  if (r.annotateGrasp && model_.grasp) {
+  const bool comparing = session_->comparedFrom() != std::string::npos;
+  if ((r.annotateGrasp || r.clearGraspAnnotation) && model_.grasp && comparing) {
+    // Rows here are A's and B's together; a sidecar keyed by them would point at other grasps
+    // once the window shows one run again.
+    model_.status = "grasp verdicts are not kept while two runs are compared (--compare)";
+  } else if (r.annotateGrasp && model_.grasp) {
     const GraspAnnotation a = *r.annotateGrasp;
     const std::size_t row = model_.grasp->index;
     const Grasp g = session_->grasps()[row];
@@ -48,7 +53,7 @@ void ViewerController::carryOutRequests() {
       return s.setGraspVerdict(row, g, a.verdict, a.reason, a.note);
     });
   }
-  if (r.clearGraspAnnotation && model_.grasp) {
+  if (r.clearGraspAnnotation && model_.grasp && !comparing) {
     const std::size_t row = model_.grasp->index;
     editAnnotations([&](AnnotationSession& s) { return s.clearGrasp(row); });
   }
@@ -272,6 +277,17 @@ void ViewerController::refreshModel() {
       e.evalCategory = static_cast<int>(c);
       e.evalName = verdictCategoryName(c);
     }
+    if (const std::size_t fromB = session_->comparedFrom(); fromB != std::string::npos) {
+      e.run = e.index < fromB ? 'A' : 'B';
+      e.runRow = e.index < fromB ? e.index : e.index - fromB;
+      e.change = session_->graspChanges()[e.index];
+      if (const long partner = session_->comparePartners()[e.index]; partner >= 0) {
+        const VerdictCategory c =
+            verdictCategory(session_->verdicts()[static_cast<std::size_t>(partner)]);
+        e.partnerCategory = static_cast<int>(c);
+        e.partnerName = verdictCategoryName(c);
+      }
+    }
     model_.graspList.push_back(e);
   }
   model_.grasps = session_->grasps().size();
@@ -302,6 +318,7 @@ void ViewerController::refreshModel() {
   if (dataset) model_.cameras = {"kinect", "realsense"};
   model_.hasBundle = bundle.has_value();
   model_.hasVerdicts = !session_->verdicts().empty();
+  model_.comparing = session_->comparedFrom() != std::string::npos;
 
   model_.points = cloud.size();
 }

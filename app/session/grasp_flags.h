@@ -23,10 +23,12 @@ struct CollisionFlags {
 /// The grasp inputs of a picture; how they are filtered and coloured are display settings
 /// (PictureFlags::display).
 struct GraspFlags {
-  std::string path;         ///< --grasps G.npy
-  std::string gripperPath;  ///< --gripper FILE.json (default: the embedded GraspNet gripper)
-  bool allowFar = false;    ///< --allow-far-grasps
-  std::string verdicts;     ///< --verdicts V.npy
+  std::string path;             ///< --grasps G.npy
+  std::string gripperPath;      ///< --gripper FILE.json (default: the embedded GraspNet gripper)
+  bool allowFar = false;        ///< --allow-far-grasps
+  std::string verdicts;         ///< --verdicts V.npy
+  std::string compare;          ///< --compare B (a second run's dump folder or file)
+  std::string compareVerdicts;  ///< --compare-verdicts (B's verdicts; else evaluated here)
 
   CollisionFlags collide;
 

@@ -1,6 +1,8 @@
 // graspscope: app/session/picture_composer.cpp
 #include "app/session/picture_composer.h"
 
+#include "engine/eval/grasp_matching.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,7 +31,7 @@ struct PictureComposer::Keys {
   // Grasps.
   std::optional<std::tuple<bool, bool, bool, std::size_t, std::size_t, std::optional<double>,
                            std::string, std::optional<ValueRange>, double, double, double, double,
-                           std::string, std::string>>
+                           std::string, std::string, std::string>>
       grasps;
   // Selection.
   std::optional<
@@ -79,10 +81,10 @@ PictureChanges PictureComposer::update(const PictureSettings& s, const ViewSpec&
     changes.visibility = true;
   }
   const auto& co = s.collisionOptions;
-  const auto graspKey =
-      std::make_tuple(s.nms, s.collision, s.showCollided, s.top, s.perObject, s.minScore,
-                      s.graspColormap, s.graspRange, s.collisionVoxel, co.approachDistance,
-                      co.collisionThreshold, co.emptyThreshold, s.graspColor, s.verdictFilter);
+  const auto graspKey = std::make_tuple(
+      s.nms, s.collision, s.showCollided, s.top, s.perObject, s.minScore, s.graspColormap,
+      s.graspRange, s.collisionVoxel, co.approachDistance, co.collisionThreshold, co.emptyThreshold,
+      s.graspColor, s.verdictFilter, s.compareRun);
   if (keys_->grasps != graspKey) {
     composeGrasps(s);
     keys_->grasps = graspKey;
@@ -154,7 +156,8 @@ void PictureComposer::composePoints(const PictureSettings& s, const ViewSpec& vi
   }
   // Verdict colours are a few saturated hues; under them the points go grey-ish and lighter,
   // so a purple "no contact" never sits on a viridis-purple table.
-  if (s.graspColor == "verdict" && !session_.grasps().empty()) ps.muted = 0.8f;
+  if ((s.graspColor == "verdict" || s.graspColor == "transition") && !session_.grasps().empty())
+    ps.muted = 0.8f;
   // Painted labels over the scene in grey (its RGB shaded), so the objects stay visible.
   ps.zeroAsContext = color == kAnnotationField && cloud.hasColors();
   p.points = resolvePointStyle(session_.cloud(), style, session_.input().source);
@@ -185,14 +188,25 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
   const std::vector<GraspEvalVerdict>& verdicts = session_.verdicts();
   const bool byVerdict = s.graspColor == "verdict";
   const bool byFriction = s.graspColor == "friction";
-  if (s.graspColor != "score" && !byVerdict && !byFriction)
-    throw Error("--grasp-color must be score, friction or verdict, not " + s.graspColor);
+  const bool byTransition = s.graspColor == "transition";
+  if (s.graspColor != "score" && !byVerdict && !byFriction && !byTransition)
+    throw Error("--grasp-color must be score, friction, verdict or transition, not " +
+                s.graspColor);
+  if (s.compareRun != "both" && s.compareRun != "a" && s.compareRun != "b")
+    throw Error("--compare-run must be a, b or both, not '" + s.compareRun + "'");
+  const std::size_t fromB = session_.comparedFrom();
+  const bool comparing = fromB != std::string::npos;
+  if ((byTransition || s.compareRun != "both") && !comparing)
+    throw Error(session_.input().source,
+                byTransition ? "--grasp-color transition needs --compare B (a second run's dump)"
+                             : "--compare-run needs --compare B (a second run's dump)");
   if ((byVerdict || !s.verdictFilter.empty()) && verdicts.empty())
     throw Error(session_.input().source,
                 "colouring or filtering grasps by verdict needs --verdicts V.npy (written by "
                 "graspscope eval)");
   // The verdict filter picks the candidates; the usual pipeline (NMS, collision, top-K) runs on
-  // them, so "evaluated" with the defaults shows exactly the frame's evaluated top-K.
+  // them, so "evaluated" with the defaults shows exactly the frame's evaluated top-K. With
+  // --compare it runs per run (A's rows, then B's), so each shows its own top-K.
   std::vector<std::size_t> candidates;
   std::optional<VerdictFilter> filter;
   if (!verdicts.empty()) {
@@ -203,8 +217,10 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
         all += (all.empty() ? "" : ", ") + n;
       throw Error("unknown verdict filter '" + s.verdictFilter + "' (one of " + all + ")");
     }
-    for (std::size_t i = 0; i < verdicts.size(); ++i)
+    for (std::size_t i = 0; i < verdicts.size(); ++i) {
+      if (comparing && s.compareRun == (i < fromB ? "b" : "a")) continue;
       if (filter->matches(verdicts[i])) candidates.push_back(i);
+    }
   }
   GraspSelectionOptions o;
   o.nms = s.nms;
@@ -217,10 +233,29 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
     const CollisionOptions co = s.collisionOptions;
     o.collisionCheck = [&d, co](const GraspGroup& grasps) { return d.detect(grasps, co); };
   }
-  if (filter) {
-    p.selection = selectGrasps(subset(session_.grasps(), candidates), o);
-    for (std::size_t& i : p.selection.indices)
-      i = candidates[i];
+  const auto selectAmong = [&](const std::vector<std::size_t>& rows) {
+    GraspSelection sel = selectGrasps(subset(session_.grasps(), rows), o);
+    for (std::size_t& i : sel.indices)
+      i = rows[i];
+    return sel;
+  };
+  if (filter && comparing) {  // each run its own top-K, A's then B's
+    std::vector<std::size_t> rowsA, rowsB;
+    for (std::size_t i : candidates)
+      (i < fromB ? rowsA : rowsB).push_back(i);
+    p.selection = selectAmong(rowsA);
+    const GraspSelection b = selectAmong(rowsB);
+    p.selection.indices.insert(p.selection.indices.end(), b.indices.begin(), b.indices.end());
+    p.selection.flagged.insert(p.selection.flagged.end(), b.flagged.begin(), b.flagged.end());
+    p.selection.collisions.insert(p.selection.collisions.end(), b.collisions.begin(),
+                                  b.collisions.end());
+    p.selection.input += b.input;
+    p.selection.afterNms += b.afterNms;
+    p.selection.afterCollision += b.afterCollision;
+    p.selection.afterMinScore += b.afterMinScore;
+    p.selection.afterPerObject += b.afterPerObject;
+  } else if (filter) {
+    p.selection = selectAmong(candidates);
   } else {
     p.selection = selectGrasps(session_.grasps(), o);
   }
@@ -230,6 +265,20 @@ void PictureComposer::composeGrasps(const PictureSettings& s) {
   gs.colormap = parseColormap(s.graspColormap);
   gs.range = s.graspRange;
   gs.autoRange = !s.graspRange;  // the scores present, stated in the legend
+  if (byTransition) {
+    gs.colormap = ColormapId::Transition;
+    gs.title = std::string("A -> B: what happened (") +
+               (s.compareRun == "both" ? "both runs"
+                                       : "run " + std::string(s.compareRun == "a" ? "A" : "B")) +
+               ")";
+    gs.categoryNames.push_back("holds no ranked position");
+    for (int c = 1; c <= 6; ++c)
+      gs.categoryNames.push_back(graspChangeName(static_cast<GraspChange>(c)));
+    for (std::size_t i : p.selection.indices)
+      p.graspValues.push_back(static_cast<float>(session_.graspChanges()[i]));
+    p.grasps = resolveGraspStyle(p.shownGrasps, p.flagged, gs, &p.graspValues);
+    return;
+  }
   if (byVerdict) {
     gs.colormap = ColormapId::Verdict;
     gs.title = "grasp verdict (" + filter->name + ")";

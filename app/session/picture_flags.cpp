@@ -15,8 +15,10 @@ PictureSettings PictureFlags::settings(const std::optional<ViewState>& state) co
     s.colormap = defaultColormapFor(s.color);
   // The overlay the README promises is the top 50 after grasp NMS, not 50 copies of one grasp;
   // grasps with verdicts are shown as the evaluator ranked them (a filter may show NMS's losers).
-  if (!display.has("nms") && !state) s.nms = grasps.verdicts.empty();
-  if (!display.has("grasp_color") && !grasps.verdicts.empty()) s.graspColor = "verdict";
+  const bool judged = !grasps.verdicts.empty() || !grasps.compare.empty();
+  if (!display.has("nms") && !state) s.nms = !judged;
+  if (!display.has("grasp_color") && judged)
+    s.graspColor = grasps.compare.empty() ? "verdict" : "transition";
   s.collisionVoxel = grasps.collide.voxel;
   s.collisionOptions = grasps.collide.options();
   return s;
@@ -39,6 +41,8 @@ SessionOptions PictureFlags::session(const InputFlags& input, const GivenFlags& 
   so.annotations = annotations;
   so.grasps = grasps.path;
   so.verdicts = grasps.verdicts;
+  so.compareGrasps = grasps.compare;
+  so.compareVerdicts = grasps.compareVerdicts;
   so.allowFarGrasps = grasps.allowFar;
 
   so.groundTruthGraspness = s.color == "graspness" || s.color == "error";

@@ -170,6 +170,11 @@ bool SceneSession::sameFrame(const FrameRef& f) const {
 }
 
 void SceneSession::loadGrasps() {
+  loadRunGrasps();
+  loadComparedRun();
+}
+
+void SceneSession::loadRunGrasps() {
   grasps_.clear();
   verdicts_.clear();
   graspsNotice_.clear();

@@ -17,6 +17,11 @@
 #include "io/dataset/input.h"
 #include "io/formats/prediction_bundle.h"
 
+namespace graspscope::io {
+class GraspNetLayout;
+class EvalSceneModels;
+}  // namespace graspscope::io
+
 namespace graspscope::app {
 
 struct SessionOptions {
@@ -30,6 +35,10 @@ struct SessionOptions {
   std::string grasps;
   /// --verdicts V.npy or a verdicts folder in the same layout: eval's verdicts of those grasps.
   std::string verdicts;
+  /// --compare B: a second run's dump (folder or file) to compare with `grasps` (run A), and
+  /// --compare-verdicts its verdicts. Verdicts either run lacks are evaluated here, on the
+  /// dataset frame's models, as `eval` would.
+  std::string compareGrasps, compareVerdicts;
   bool groundTruthGraspness = false;
   std::string annotations;  ///< --annotations FILE.json (for the first frame shown)
   /// True for a caller that edits and saves the sidecar (the window): a damaged sidecar's bytes
@@ -73,6 +82,14 @@ class SceneSession {
   const GraspGroup& grasps() const { return grasps_; }
   /// One evaluation verdict per grasp (empty without --verdicts).
   const std::vector<GraspEvalVerdict>& verdicts() const { return verdicts_; }
+  /// With --compare: grasps() holds run A's rows, then run B's from this row on (and verdicts()
+  /// both runs' verdicts); npos without --compare.
+  std::size_t comparedFrom() const { return comparedFrom_; }
+  /// With --compare, per row of grasps(): the GraspChange id of its ranked position (1–6), 0
+  /// for a grasp that holds no position of the top 50.
+  const std::vector<int>& graspChanges() const { return graspChanges_; }
+  /// With --compare, per row: the row of its matched grasp in the other run, or −1.
+  const std::vector<long>& comparePartners() const { return comparePartners_; }
   /// Why no grasps are shown although --grasps was given (another frame's file, a frame the
   /// dump folder lacks); empty when they are shown.
   const std::string& graspsNotice() const { return graspsNotice_; }
@@ -117,6 +134,11 @@ class SceneSession {
  private:
   void load();
   void loadGrasps();
+  void loadRunGrasps();
+  /// --compare: run B's grasps appended to run A's, both judged, matched, changes recorded.
+  void loadComparedRun();
+  /// The evaluator's verdicts of `grasps` on the frame shown (its scene's models, loaded once).
+  std::vector<GraspEvalVerdict> evaluateHere(const GraspGroup& grasps);
   /// Refuses (or, with allowFarGrasps, warns about) grasps that do not sit on the cloud, and
   /// warns about widths and scores no gripper or legend can show.
   void checkGraspsFitTheCloud(const std::string& graspFile) const;
@@ -136,6 +158,13 @@ class SceneSession {
   std::string annotationWarning_;
   GraspGroup grasps_;
   std::vector<GraspEvalVerdict> verdicts_;
+  std::size_t comparedFrom_ = std::string::npos;
+  std::vector<int> graspChanges_;
+  std::vector<long> comparePartners_;
+  std::shared_ptr<const io::GraspNetLayout> evalLayout_;
+  std::shared_ptr<const io::EvalSceneModels> evalModels_;
+  int evalScene_ = -1;
+  std::string evalCamera_;
   std::string graspsNotice_;
   FrameRef graspsFrame_;  ///< the frame a single --grasps file belongs to
   bool dataset_ = false;

@@ -110,6 +110,24 @@ const char* graspChangeName(GraspChange c) {
   return "unknown";
 }
 
+const char* graspChangeShortName(GraspChange c) {
+  switch (c) {
+    case GraspChange::Kept:
+      return "kept";
+    case GraspChange::Fixed:
+      return "fixed";
+    case GraspChange::Broken:
+      return "broken";
+    case GraspChange::Failing:
+      return "failing";
+    case GraspChange::Gone:
+      return "A only";
+    case GraspChange::New:
+      return "B only";
+  }
+  return "?";
+}
+
 GraspChange graspChange(const std::vector<RankedGrasp>& a, const std::vector<RankedGrasp>& b,
                         const GraspPair& p) {
   if (p.b < 0) return GraspChange::Gone;

@@ -60,6 +60,8 @@ std::vector<GraspPair> matchRankedGrasps(const std::vector<RankedGrasp>& a,
 enum class GraspChange : int { Kept = 1, Fixed = 2, Broken = 3, Failing = 4, Gone = 5, New = 6 };
 /// "success in both", "fixed", "broken", "failing in both", "only in A", "only in B".
 const char* graspChangeName(GraspChange change);
+/// "kept", "fixed", "broken", "failing", "A only", "B only" (narrow tables).
+const char* graspChangeShortName(GraspChange change);
 /// The change of a pair (a and b index the ranked lists, −1 for none).
 GraspChange graspChange(const std::vector<RankedGrasp>& a, const std::vector<RankedGrasp>& b,
                         const GraspPair& pair);

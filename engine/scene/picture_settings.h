@@ -33,10 +33,12 @@ struct PictureSettings {
   std::optional<double> minScore;
   std::string graspColormap = "graspnet";
   std::optional<ValueRange> graspRange;  ///< unset: the shown scores' range
-  /// "score", "friction" (ground truth's mu = 1.1 - score, lower is better) or "verdict"
-  /// (needs evaluation verdicts).
+  /// "score", "friction" (ground truth's mu = 1.1 - score, lower is better), "verdict"
+  /// (needs evaluation verdicts) or "transition" (what happened between two runs: --compare).
   std::string graspColor = "score";
   std::string verdictFilter;  ///< VerdictFilter name; empty: "evaluated" with verdicts
+  /// With --compare: which run's grasps are drawn, "both", "a" or "b".
+  std::string compareRun = "both";
 
   // Not display settings: the collision model's parameters, shared with `collide` and `detect`.
   double collisionVoxel = 0.01;
@@ -135,12 +137,14 @@ inline const std::vector<DisplaySetting>& displaySettings() {
        "(default auto: the shown grasps' min to max)"},
       {"grasp_color", "grasps", &S::graspColor,
        "score (through the grasp colormap), friction (ground truth: mu = 1.1 - score, the "
-       "smallest friction that closes the grasp; lower is better) or verdict (default with "
-       "verdicts)",
+       "smallest friction that closes the grasp; lower is better), verdict (default with "
+       "verdicts) or transition (with --compare: kept, fixed, broken, failing, only in A or B; "
+       "its default)",
        [](const S& s) -> std::string {
-         return s.graspColor == "score" || s.graspColor == "friction" || s.graspColor == "verdict"
+         return s.graspColor == "score" || s.graspColor == "friction" ||
+                        s.graspColor == "verdict" || s.graspColor == "transition"
                     ? ""
-                    : "must be score, friction or verdict, not '" + s.graspColor + "'";
+                    : "must be score, friction, verdict or transition, not '" + s.graspColor + "'";
        },
        // Verdict colours need the verdicts file, which a view state does not name.
        [](const S& s) { return s.graspColor == "friction"; }},
@@ -150,6 +154,15 @@ inline const std::vector<DisplaySetting>& displaySettings() {
        "top-k, width-clipped",
        // Not kept either: a view state does not name its verdicts file.
        nullptr, [](const S&) { return false; }},
+      {"compare_run", "grasps", &S::compareRun,
+       "With --compare: draw run A's grasps, run B's or both (a, b, both)",
+       [](const S& s) -> std::string {
+         return s.compareRun == "both" || s.compareRun == "a" || s.compareRun == "b"
+                    ? ""
+                    : "must be a, b or both, not '" + s.compareRun + "'";
+       },
+       // Not kept: a view state does not name the compared dump.
+       [](const S&) { return false; }},
       {"landscape_at", "selection", &S::landscapeAt,
        "The point whose view landscape is drawn (camera frame, m)", nullptr, nullptr, false},
       {"grasp", "selection", &S::inspectGrasp,

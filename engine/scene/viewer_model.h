@@ -47,6 +47,12 @@ struct GraspListEntry {
   GraspVerdict verdict = GraspVerdict::Unset;
   int evalCategory = -1;  ///< VerdictCategory of the evaluation, −1 without verdicts
   std::string evalName;   ///< its name
+  // With --compare: the run it belongs to, its row there, what happened, its partner's verdict.
+  char run = 0;  ///< 'A', 'B', or 0 without --compare
+  std::size_t runRow = 0;
+  int change = 0;  ///< GraspChange id, 0 for no ranked position
+  int partnerCategory = -1;
+  std::string partnerName;  ///< the matched grasp's verdict in the other run, empty for none
 };
 
 /// A 300-view graspness landscape as a sphere of view directions.
@@ -161,6 +167,7 @@ struct ViewerModel {
   std::size_t points = 0;
   bool hasBundle = false;
   bool hasVerdicts = false;  ///< evaluation verdicts loaded (--verdicts)
+  bool comparing = false;    ///< a second run loaded (--compare)
 
   std::string status;  ///< last message (error or what was written)
   float frameMs = 0;

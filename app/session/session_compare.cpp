@@ -1,0 +1,76 @@
+// graspscope: app/session/session_compare.cpp — `--compare B`: a second run's grasps beside the
+// first, both judged by the evaluator, their ranked grasps matched (engine/eval/grasp_matching).
+#include <filesystem>
+
+#include "app/session/scene_session.h"
+#include "engine/core/error.h"
+#include "engine/eval/grasp_matching.h"
+#include "io/dataset/eval_dataset.h"
+#include "io/dataset/eval_results.h"
+#include "io/dataset/graspnet_layout.h"
+#include "io/formats/grasp_files.h"
+
+namespace graspscope::app {
+namespace fs = std::filesystem;
+
+std::vector<GraspEvalVerdict> SceneSession::evaluateHere(const GraspGroup& grasps) {
+  if (grasps.empty()) return {};
+  const auto& in = options_.input;
+  if (!evalModels_ || evalScene_ != in.scene || evalCamera_ != in.camera) {
+    auto layout = std::make_shared<const io::GraspNetLayout>(in.input);
+    evalModels_ =
+        std::make_shared<const io::EvalSceneModels>(*layout, in.scene, in.camera, EvalOptions{});
+    evalLayout_ = std::move(layout);
+    evalScene_ = in.scene;
+    evalCamera_ = in.camera;
+  }
+  return evaluateFrame(grasps, evalModels_->frame(in.frame)).verdicts;
+}
+
+void SceneSession::loadComparedRun() {
+  comparedFrom_ = std::string::npos;
+  graspChanges_.clear();
+  comparePartners_.clear();
+  if (options_.compareGrasps.empty()) return;
+  if (!dataset_)
+    throw Error(options_.compareGrasps,
+                "--compare needs a dataset frame: the runs are compared by the evaluator's "
+                "verdicts on the frame's models");
+  GraspGroup b;
+  const std::string bFile = frameFile(options_.compareGrasps, "compared grasps");
+  if (!bFile.empty())
+    b = fs::is_directory(options_.compareGrasps) ? io::readDump(bFile) : io::readGraspGroup(bFile);
+  std::vector<GraspEvalVerdict> vb;
+  if (!options_.compareVerdicts.empty() && !b.empty()) {
+    const std::string vFile = frameFile(options_.compareVerdicts, "compared verdicts");
+    if (!vFile.empty()) vb = io::readVerdicts(vFile);
+    if (vb.size() != b.size())
+      throw Error(vFile, "holds " + std::to_string(vb.size()) + " verdicts but " + bFile + " has " +
+                             std::to_string(b.size()) +
+                             " grasps (verdicts of another frame or dump?)");
+  } else {
+    vb = evaluateHere(b);
+  }
+  if (verdicts_.empty()) verdicts_ = evaluateHere(grasps_);
+  const EvalOptions o;
+  const std::vector<RankedGrasp> ra = rankedGrasps(grasps_, verdicts_, o.topK);
+  const std::vector<RankedGrasp> rb = rankedGrasps(b, vb, o.topK);
+  const std::size_t nA = grasps_.size();
+  graspChanges_.assign(nA + b.size(), 0);
+  comparePartners_.assign(nA + b.size(), -1);
+  for (const GraspPair& p : matchRankedGrasps(ra, rb)) {
+    const int change = static_cast<int>(graspChange(ra, rb, p));
+    const long rowA = p.a >= 0 ? static_cast<long>(ra[static_cast<std::size_t>(p.a)].row) : -1;
+    const long rowB = p.b >= 0 ? static_cast<long>(nA + rb[static_cast<std::size_t>(p.b)].row) : -1;
+    for (const auto& [row, partner] : {std::pair{rowA, rowB}, std::pair{rowB, rowA}})
+      if (row >= 0) {
+        graspChanges_[static_cast<std::size_t>(row)] = change;
+        comparePartners_[static_cast<std::size_t>(row)] = partner;
+      }
+  }
+  grasps_.insert(grasps_.end(), b.begin(), b.end());
+  verdicts_.insert(verdicts_.end(), vb.begin(), vb.end());
+  comparedFrom_ = nA;
+}
+
+}  // namespace graspscope::app
