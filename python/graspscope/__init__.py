@@ -235,7 +235,7 @@ def _setting_text(name, value):
     return value  # checked in C++, with the keyword named
 
 
-_PATH_KEYWORDS = {"verdicts", "landscape_json", "landscape_closeup", "gripper", "model",
+_PATH_KEYWORDS = {"verdicts", "compare", "compare_verdicts", "landscape_json", "landscape_closeup", "gripper", "model",
                   "label", "save_view", "annotations"}
 
 

@@ -138,3 +138,18 @@ def test_evaluate_bad_inputs(tmp_path, dataset):
         graspscope.evaluate(dataset, {0: np.zeros((0, 17))})
     with pytest.raises(graspscope.Error, match="grasp array is"):
         graspscope.evaluate(dataset, {(0, 0): np.zeros((2, 3))})
+
+
+def test_render_compares_two_runs_like_the_cli(tmp_path):
+    from conftest import SHARED
+    parity = SHARED / "data" / "fixtures" / "eval_parity"
+    if not parity.exists():
+        pytest.skip("the eval_parity fixture is missing")
+    args = dict(grasps=str(parity / "dumps" / "gtu"), compare=str(parity / "dumps" / "pert"),
+                compare_run="b", width=320, height=180)
+    graspscope.render(str(parity / "dataset"), str(tmp_path / "py.png"), **args)
+    run_cli("render", parity / "dataset", "--grasps", args["grasps"], "--compare", args["compare"],
+            "--compare-run", "b", "--width", "320", "--height", "180", "-o", tmp_path / "cli.png")
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    with pytest.raises(graspscope.Error, match="compare_run= must be a, b or both"):
+        graspscope.render(str(parity / "dataset"), str(tmp_path / "x.png"), **{**args, "compare_run": "c"})
