@@ -49,61 +49,92 @@ std::string checkedDumpFile(const ExplainRequest& q, const io::GraspNetLayout& l
 
 }  // namespace
 
+struct SceneExplainer::Models {
+  io::GraspNetLayout layout;
+  io::EvalSceneModels models;
+  Models(const std::string& dataset, int scene, const std::string& camera, const EvalOptions& o)
+      : layout(dataset), models(layout, scene, camera, o) {}
+};
+
+SceneExplainer::SceneExplainer(const std::string& dataset, const std::string& camera, int scene,
+                               const EvalOptions& options)
+    : dataset_(dataset),
+      options_(options),
+      models_(std::make_unique<Models>(dataset, scene, camera, options)) {}
+
+SceneExplainer::~SceneExplainer() = default;
+
+std::vector<ExplainedGrasp> SceneExplainer::explain(int frameId, const std::string& dumpFile,
+                                                    const GraspGroup& grasps,
+                                                    const std::vector<std::size_t>& rows) const {
+  const EvalFrame frame = models_->models.frame(frameId);
+  const Clock::time_point t1 = Clock::now();
+  const FrameEvaluation e = evaluateFrame(grasps, frame, options_);
+  const double evaluated = secondsSince(t1);
+  const EvalSceneCloud scene = poseEvalScene(frame);
+  std::vector<ExplainedGrasp> out;
+  for (std::size_t row : rows) {
+    ExplainedGrasp x;
+    x.dumpFile = dumpFile;
+    x.rows = grasps.size();
+    const Clock::time_point t2 = Clock::now();
+    x.explanation = explainGrasp(grasps, frame, e, row, options_);
+    x.evaluateSeconds = evaluated + secondsSince(t2);
+    x.frameAp = e.ap;
+    for (const EvalModel* m : frame.objects) {
+      x.modelIds.push_back(m->modelId);
+      x.objectNames.push_back(io::labelName(dataset_, m->modelId + 1));
+    }
+    // What a picture draws: the evaluator's points around the grasp's object (or around the
+    // grasp when NMS removed it before it had one), and the object's mesh.
+    const int object = x.explanation.verdict.object;
+    if (object >= 0) {
+      for (std::size_t k :
+           cropAroundObject(scene, static_cast<std::size_t>(object), options_.cropMargin)) {
+        x.scenePoints.push_back(scene.points[k]);
+        x.sceneSource.push_back(scene.source[k]);
+      }
+      const std::string obj =
+          models_->layout.modelObjPath(x.modelIds[static_cast<std::size_t>(object)]);
+      if (fs::exists(obj)) {
+        x.objectMesh = io::readObj(obj);
+        const Eigen::Matrix4d& pose = frame.poses[static_cast<std::size_t>(object)];
+        x.objectMesh.transform(pose.block<3, 3>(0, 0).cast<float>(),
+                               pose.block<3, 1>(0, 3).cast<float>());
+      }
+    } else {
+      const Eigen::Vector3d c = x.explanation.evaluated.translation;
+      for (std::size_t k = 0; k < scene.points.size(); ++k)
+        if ((scene.points[k] - c).cwiseAbs().maxCoeff() < 0.12) {
+          x.scenePoints.push_back(scene.points[k]);
+          x.sceneSource.push_back(scene.source[k]);
+        }
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
 ExplainedGrasp explainDumpGrasp(const ExplainRequest& q) {
   const io::GraspNetLayout layout(q.dataset);
-  ExplainedGrasp out;
-  out.dumpFile = checkedDumpFile(q, layout);
-  const GraspGroup grasps = io::readDump(out.dumpFile);
-  out.rows = grasps.size();
+  const std::string dumpFile = checkedDumpFile(q, layout);
+  const GraspGroup grasps = io::readDump(dumpFile);
   if (static_cast<std::size_t>(q.row) >= grasps.size())
-    throw Error(out.dumpFile,
-                "--row " + std::to_string(q.row) + " is out of range: the frame has " +
-                    std::to_string(grasps.size()) + " grasps" +
-                    (grasps.empty() ? "" : " (rows 0–" + std::to_string(grasps.size() - 1) + ")"));
+    throw Error(dumpFile, "--row " + std::to_string(q.row) + " is out of range: the frame has " +
+                              std::to_string(grasps.size()) + " grasps" +
+                              (grasps.empty() ? "" : " (rows 0–" +
+                                                         std::to_string(grasps.size() - 1) + ")"));
   EvalOptions options;
   options.topK = q.top;
   options.maxWidth = q.maxWidth;
-
   const Clock::time_point t0 = Clock::now();
-  const io::EvalSceneModels models(layout, q.scene, q.camera, options);
-  const EvalFrame frame = models.frame(q.frame);
-  out.loadSeconds = secondsSince(t0);
-
-  const Clock::time_point t1 = Clock::now();
-  const FrameEvaluation e = evaluateFrame(grasps, frame, options);
-  out.explanation = explainGrasp(grasps, frame, e, static_cast<std::size_t>(q.row), options);
-  out.evaluateSeconds = secondsSince(t1);
-  out.frameAp = e.ap;
-
-  for (const EvalModel* m : frame.objects) {
-    out.modelIds.push_back(m->modelId);
-    out.objectNames.push_back(io::labelName(q.dataset, m->modelId + 1));
-  }
-  // What a picture draws: the evaluator's points around the grasp's object (or around the
-  // grasp when NMS removed it before it had one), and the object's mesh.
-  const EvalSceneCloud scene = poseEvalScene(frame);
-  const int object = out.explanation.verdict.object;
-  if (object >= 0) {
-    for (std::size_t k : cropAroundObject(scene, static_cast<std::size_t>(object), 0.05)) {
-      out.scenePoints.push_back(scene.points[k]);
-      out.sceneSource.push_back(scene.source[k]);
-    }
-    const std::string obj = layout.modelObjPath(out.modelIds[static_cast<std::size_t>(object)]);
-    if (fs::exists(obj)) {
-      out.objectMesh = io::readObj(obj);
-      const Eigen::Matrix4d& pose = frame.poses[static_cast<std::size_t>(object)];
-      out.objectMesh.transform(pose.block<3, 3>(0, 0).cast<float>(),
-                               pose.block<3, 1>(0, 3).cast<float>());
-    }
-  } else {
-    const Eigen::Vector3d c = out.explanation.evaluated.translation;
-    for (std::size_t k = 0; k < scene.points.size(); ++k)
-      if ((scene.points[k] - c).cwiseAbs().maxCoeff() < 0.12) {
-        out.scenePoints.push_back(scene.points[k]);
-        out.sceneSource.push_back(scene.source[k]);
-      }
-  }
-  return out;
+  const SceneExplainer explainer(q.dataset, q.camera, q.scene, options);
+  const double load = secondsSince(t0);
+  ExplainedGrasp x =
+      std::move(explainer.explain(q.frame, dumpFile, grasps, {static_cast<std::size_t>(q.row)})
+                    .front());
+  x.loadSeconds = load;
+  return x;
 }
 
 }  // namespace graspscope::app

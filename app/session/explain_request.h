@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,25 @@ struct ExplainedGrasp {
   std::vector<int> sceneSource;
   Mesh objectMesh;
   double loadSeconds = 0, evaluateSeconds = 0;
+};
+
+/// Explains grasps of one scene's frames with its models loaded once (the report's close-ups).
+class SceneExplainer {
+ public:
+  /// Loads the scene's models; throws graspscope::Error naming a missing or malformed file.
+  SceneExplainer(const std::string& dataset, const std::string& camera, int scene,
+                 const EvalOptions& options);
+  ~SceneExplainer();
+  /// Evaluates `grasps` (read from `dumpFile`) on `frame` and explains each of `rows`.
+  std::vector<ExplainedGrasp> explain(int frame, const std::string& dumpFile,
+                                      const GraspGroup& grasps,
+                                      const std::vector<std::size_t>& rows) const;
+
+ private:
+  struct Models;
+  std::string dataset_;
+  EvalOptions options_;
+  std::unique_ptr<Models> models_;
 };
 
 /// Loads the scene's models and the frame's dump, evaluates the frame and explains the row.

@@ -198,11 +198,77 @@ void writeEvalResults(const std::string& path, const EvalRun& run) {
 
 EvalRun readEvalResults(const std::string& path) {
   const auto bytes = readFileBytes(path);
-  return parseEvalResults(std::string(bytes.begin(), bytes.end()), path);
+  return parseEvalResults(
+      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
 }
 
-EvalRun parseEvalResults(const std::string& text, const std::string& path) {
-  const json j = parseJson(text, path);
+namespace {
+
+FrameScore frameScoreFromJson(const json& f) {
+  FrameScore fs;
+  const auto read3 = [](const json& e, double& ap, double& ap08, double& ap04) {
+    ap = e.at("ap").get<double>() / 100;
+    ap08 = e.at("ap_0.8").get<double>() / 100;
+    ap04 = e.at("ap_0.4").get<double>() / 100;
+  };
+  fs.frame = f.at("frame");
+  read3(f, fs.ap, fs.ap08, fs.ap04);
+  fs.input = f.at("grasps").at("input");
+  fs.afterNms = f.at("grasps").at("after_nms");
+  fs.afterCap = f.at("grasps").at("after_object_cap");
+  fs.evaluated = f.at("grasps").at("evaluated");
+  fs.accuracy = f.at("accuracy").get<std::vector<std::array<double, 6>>>();
+  fs.warning = f.value("warning", "");
+  if (f.contains("decomposition")) {
+    fs.shares = apShareFromJson(f.at("decomposition"));
+    fs.objectShares = objectSharesFromJson(f.at("objects"));
+    fs.widthClipped = f.at("attrition").at("width_clipped");
+    fs.farFromObjects = f.at("attrition").at("far_from_objects");
+  }
+  for (int k = 0; k < 5; ++k)
+    fs.outcomes[k] = f.at("outcomes").value(evalOutcomeName(static_cast<EvalOutcome>(k)), 0u);
+  return fs;
+}
+
+// Converts each scenes[i].frames[k] object into a FrameScore the moment it is parsed and drops
+// it from the DOM: the keys on the way down say where the parser is.
+struct FrameCollector {
+  std::string path;
+  std::vector<std::string> keys = std::vector<std::string>(8);
+  std::vector<std::vector<FrameScore>> scenes;
+  std::vector<FrameScore> current;
+
+  bool operator()(int depth, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::key && depth < 8) {
+      keys[static_cast<std::size_t>(depth)] = parsed.get<std::string>();
+      return true;
+    }
+    const bool inScenes = depth >= 2 && keys[1] == "scenes";
+    if (event == json::parse_event_t::object_end && inScenes && depth == 4 && keys[3] == "frames") {
+      try {
+        current.push_back(frameScoreFromJson(parsed));
+      } catch (const json::exception& e) {  // not a JSON syntax error: say what it is
+        throw Error(path, std::string("is not a readable eval results file: ") + e.what());
+      }
+      return false;
+    }
+    if (event == json::parse_event_t::object_end && inScenes && depth == 2) {
+      scenes.push_back(std::move(current));
+      current.clear();
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+EvalRun parseEvalResults(std::string_view text, const std::string& path) {
+  FrameCollector collected;
+  collected.path = path;
+  const json j =
+      parseJson(text, path, [&collected](int depth, json::parse_event_t event, json& parsed) {
+        return collected(depth, event, parsed);
+      });
   try {
     if (j.value("format", "") != "graspscope-eval")
       throw Error(path, "is not a graspscope eval results file");
@@ -231,30 +297,17 @@ EvalRun parseEvalResults(const std::string& text, const std::string& path) {
       if (run.decomposed) sp.shares = apShareFromJson(s.at("decomposition"));
       run.splits.push_back(sp);
     }
-    for (const json& s : j.at("scenes")) {
+    const json& scenes = j.at("scenes");
+    if (collected.scenes.size() != scenes.size())
+      throw Error(path, "is not a readable eval results file: its scenes hold " +
+                            std::to_string(collected.scenes.size()) + " frame lists for " +
+                            std::to_string(scenes.size()) + " scenes");
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      const json& s = scenes[i];
       SceneScore sc;
       sc.scene = s.at("scene");
       read3(s, sc.ap, sc.ap08, sc.ap04);
-      for (const json& f : s.at("frames")) {
-        FrameScore fs;
-        fs.frame = f.at("frame");
-        read3(f, fs.ap, fs.ap08, fs.ap04);
-        fs.input = f.at("grasps").at("input");
-        fs.afterNms = f.at("grasps").at("after_nms");
-        fs.afterCap = f.at("grasps").at("after_object_cap");
-        fs.evaluated = f.at("grasps").at("evaluated");
-        fs.accuracy = f.at("accuracy").get<std::vector<std::array<double, 6>>>();
-        fs.warning = f.value("warning", "");
-        if (run.decomposed) {
-          fs.shares = apShareFromJson(f.at("decomposition"));
-          fs.objectShares = objectSharesFromJson(f.at("objects"));
-          fs.widthClipped = f.at("attrition").at("width_clipped");
-          fs.farFromObjects = f.at("attrition").at("far_from_objects");
-        }
-        for (int k = 0; k < 5; ++k)
-          fs.outcomes[k] = f.at("outcomes").value(evalOutcomeName(static_cast<EvalOutcome>(k)), 0u);
-        sc.frames.push_back(fs);
-      }
+      sc.frames = std::move(collected.scenes[i]);
       if (s.contains("contact_models"))
         for (const auto& [id, name] : s.at("contact_models").items())
           sc.contactModels[std::stoi(id)] = name.get<std::string>();

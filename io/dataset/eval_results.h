@@ -18,6 +18,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/eval/ap_decomposition.h"
@@ -87,7 +88,9 @@ std::vector<double> evalAccuracyArray(const EvalRun& run, std::array<std::size_t
 void writeEvalResults(const std::string& path, const EvalRun& run);
 EvalRun readEvalResults(const std::string& path);
 /// The same from the JSON text of a results file (`source` names it in errors).
-EvalRun parseEvalResults(const std::string& text, const std::string& source);
+/// Frames are converted as they are parsed, so a full-benchmark file (23,040 frames, ~460 MB)
+/// never exists whole as a JSON DOM.
+EvalRun parseEvalResults(std::string_view text, const std::string& source);
 
 const std::vector<std::string>& verdictColumns();
 /// The rows of a verdict file, (N, verdictColumns().size()) row-major float64.

@@ -13,6 +13,15 @@ nlohmann::json parseJson(std::string_view text, const std::string& source) {
   }
 }
 
+nlohmann::json parseJson(std::string_view text, const std::string& source,
+                         const nlohmann::json::parser_callback_t& callback) {
+  try {
+    return nlohmann::json::parse(text.begin(), text.end(), callback);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(source, std::string("is not valid JSON: ") + e.what());
+  }
+}
+
 nlohmann::json readJsonFile(const std::string& path) {
   const auto bytes = readFileBytes(path);
   return parseJson(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),

@@ -14,6 +14,11 @@ namespace graspscope::io {
 /// Parses `text`; throws Error(source, "is not valid JSON: ...").
 nlohmann::json parseJson(std::string_view text, const std::string& source);
 
+/// The same, with nlohmann's parser callback (which may drop values as they are parsed, so a
+/// large document never exists whole as a DOM).
+nlohmann::json parseJson(std::string_view text, const std::string& source,
+                         const nlohmann::json::parser_callback_t& callback);
+
 /// Reads and parses the file at `path` (errors name it).
 nlohmann::json readJsonFile(const std::string& path);
 

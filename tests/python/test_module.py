@@ -76,7 +76,7 @@ def test_render_keywords_fill_a_typed_request(dataset, real_frame):
              ({"width": "wide"}, "width= must be a whole number, not 'wide'"),
              ({"zoom": 0}, "zoom= must be a positive distance scale"),
              ({"voxel": 0}, "voxel= must be > 0"),
-             ({"grasp_color": "nope"}, "grasp_color= must be score, friction or verdict"),
+             ({"grasp_color": "nope"}, "grasp_color= must be score, friction, verdict or transition"),
              ({"range": (1, 0)}, "range= expects MIN:MAX with MIN < MAX"),
              ({"background": (300, 0, 0)}, "background= expects R,G,B (0-255)")]
     for kw, start in cases:

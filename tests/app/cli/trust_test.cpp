@@ -244,7 +244,7 @@ TEST(Trust, TheDrawnTopKCanBeCappedPerObjectAndColouredByFriction) {
   EXPECT_EQ(bytesOf(dir / "a.png"), bytesOf(dir / "b.png"));
   expectUserError(
       runCli({"render", ds, "--grasps", g, "--grasp-color", "mu", "-o", (dir / "c.png").string()}),
-      "--grasp-color must be score, friction or verdict");
+      "--grasp-color must be score, friction, verdict or transition");
 }
 
 TEST(Trust, EveryBenchProgramAnswersHelpAndABadPathWithItsUsage) {
