@@ -6,7 +6,8 @@
 // ~5°, some outcomes changed and the ranking shuffled, so most grasps match and some change.
 //
 //   build/bin/bench_compare_inputs OUT_DIR [SCENES=90] [FRAMES=256] [GRASPS=128]
-// then: graspscope compare OUT_DIR/a.json OUT_DIR/b.json --json OUT_DIR/c.json (bench/compare_bench.sh)
+// then: graspscope compare OUT_DIR/a.json OUT_DIR/b.json --json OUT_DIR/c.json
+// (bench/compare_bench.sh)
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const EvalOutcome kOutcomes[] = {EvalOutcome::Success, EvalOutcome::Success,
+const EvalOutcome kOutcomes[] = {EvalOutcome::Success,   EvalOutcome::Success,
                                  EvalOutcome::Collision, EvalOutcome::Empty,
                                  EvalOutcome::NoContact, EvalOutcome::NoForceClosure};
 
@@ -47,8 +48,8 @@ FrameFiles makeFrame(std::mt19937_64& rng, std::size_t n, const FrameFiles* base
     if (base) {
       g = base->grasps[i];
       g.translation += Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
-      g.rotation = Eigen::AngleAxisd(0.087 * u(rng), Eigen::Vector3d::Random().normalized()) *
-                   g.rotation;
+      g.rotation =
+          Eigen::AngleAxisd(0.087 * u(rng), Eigen::Vector3d::Random().normalized()) * g.rotation;
     } else {
       const int object = static_cast<int>(i % 10);
       g.translation = Eigen::Vector3d(0.1 * (object % 5) - 0.2, 0.1 * (object / 5), 0.6) +
@@ -107,7 +108,8 @@ int main(int argc, char** argv) {
   const long graspsArg = argc > 4 ? std::atol(argv[4]) : 128;
   std::error_code ec;
   if (argc < 2 || argc > 5 || scenes < 1 || scenes > 1000 || frames < 1 || frames > 256 ||
-      graspsArg < 0 || graspsArg > 4096 || (fs::exists(argv[1], ec) && !fs::is_directory(argv[1], ec))) {
+      graspsArg < 0 || graspsArg > 4096 ||
+      (fs::exists(argv[1], ec) && !fs::is_directory(argv[1], ec))) {
     std::fprintf(stderr, usage, argv[0]);
     return 1;
   }
@@ -132,8 +134,8 @@ int main(int argc, char** argv) {
         const std::string dump = io::dumpPath(runs[k].dump, 100 + s, "kinect", f);
         fs::create_directories(fs::path(dump).parent_path());
         io::writeGraspGroup(dump, x.grasps);
-        const std::string v =
-            io::verdictPath((out / (k ? "b_verdicts" : "a_verdicts")).string(), 100 + s, "kinect", f);
+        const std::string v = io::verdictPath((out / (k ? "b_verdicts" : "a_verdicts")).string(),
+                                              100 + s, "kinect", f);
         fs::create_directories(fs::path(v).parent_path());
         io::writeVerdicts(v, x.e.verdicts);
       }

@@ -69,7 +69,8 @@ void mergeReport(const std::vector<io::ShardManifest>& set, const fs::path& dir)
   for (const io::SceneScore& s : run.scenes)
     for (const io::FrameScore& f : s.frames)
       frames.push_back({s.scene, f, reportFrameName(s.scene, run.camera, f.frame), {}});
-  io::attachWorstLostPositions(frames, (dir / "verdicts").string(), run.camera, run.topK);
+  io::attachWorstLostPositions(frames, (dir / "verdicts").string(), run.camera, run.topK, 5,
+                               dir.string());
   io::writeEvalResults(results, run);
   printRun(run);
   // The shards drew their pictures with these parameters (startEvalShard records them).

@@ -9,12 +9,15 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/verbs.h"
 #include "app/session/eval_flags.h"
+#include "app/session/explain_picture.h"
+#include "app/session/explain_request.h"
 #include "app/session/framed_picture.h"
 #include "app/session/picture_composer.h"
 #include "app/session/scene_session.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "engine/core/progress.h"
+#include "engine/eval/ap_decomposition.h"
 #include "io/dataset/eval_dataset.h"
 #include "io/dataset/report_page.h"
 #include "io/formats/atomic_file.h"
@@ -35,7 +38,35 @@ struct ReportOptions {
   EvalFlags eval;
   std::string output, show = "evaluated", color = "graspness";
   int width = 640;
+  std::size_t closeups = 5;  ///< per frame, the worst lost positions drawn as explain does
 };
+
+/// The close-ups of a frame's worst lost positions: explain's picture of each, 360 × 270 without
+/// legends, under the report's frames/ folder (reportCloseupName). The scene's models load once per
+/// scene.
+void renderCloseups(PictureRenderer& renderer, const ReportOptions& o, const io::EvalRequest& q,
+                    int scene, int frame, const fs::path& dir,
+                    std::unique_ptr<SceneExplainer>& explainer, int& explainerScene) {
+  if (o.closeups == 0) return;
+  const std::string verdicts = io::verdictPath(q.verdictDir, scene, q.camera, frame);
+  const std::string dump = io::dumpPath(q.dump, scene, q.camera, frame);
+  if (!fs::exists(verdicts) || !fs::exists(dump)) return;  // a frame scored zero without a file
+  const std::vector<LostPosition> worst =
+      worstLostPositions(io::readVerdicts(verdicts), q.options.topK, o.closeups);
+  if (worst.empty()) return;
+  if (!explainer || explainerScene != scene) {
+    explainer = std::make_unique<SceneExplainer>(q.dataset, q.camera, scene, q.options);
+    explainerScene = scene;
+  }
+  std::vector<std::size_t> rows;
+  for (const LostPosition& p : worst)
+    rows.push_back(p.row);
+  const std::vector<ExplainedGrasp> explained =
+      explainer->explain(frame, dump, io::readDump(dump), rows);
+  for (const ExplainedGrasp& x : explained)
+    io::writePng((dir / io::reportCloseupName(scene, q.camera, frame, x.explanation.row)).string(),
+                 renderExplanation(renderer, x, 360, 270, false));
+}
 
 std::string rectJson(const PixelRect& r) {
   char buf[128];
@@ -102,7 +133,10 @@ void renderFrame(PictureRenderer& renderer, const ReportOptions& o, const io::Ev
 
 // Every option that changes a picture: shards of one report must agree on them.
 std::map<std::string, std::string> pictureParameters(const ReportOptions& o) {
-  return {{"show", o.show}, {"color", o.color}, {"width", std::to_string(o.width)}};
+  return {{"show", o.show},
+          {"color", o.color},
+          {"width", std::to_string(o.width)},
+          {"closeups", std::to_string(o.closeups)}};
 }
 
 /// One picture per frame of `run` (in its order) under `dir`/frames.
@@ -116,10 +150,13 @@ std::vector<ReportFrame> renderFrames(const ReportOptions& o, const io::EvalRequ
   if (total == 0) return frames;  // an empty shard needs no GL context
   PictureRenderer renderer;
   Progress progress("report pictures", total);
+  std::unique_ptr<SceneExplainer> explainer;
+  int explainerScene = -1;
   for (const auto& s : run.scenes)
     for (const auto& f : s.frames) {
       const std::string name = reportFrameName(s.scene, q.camera, f.frame);
       renderFrame(renderer, o, q, s.scene, f.frame, (dir / name).string(), color);
+      renderCloseups(renderer, o, q, s.scene, f.frame, dir, explainer, explainerScene);
       frames.push_back({s.scene, f, name});
       progress.advance();
     }
@@ -131,6 +168,7 @@ void runReport(const ReportOptions& o) {
   io::EvalRequest q = o.eval.request();
   if (o.width < 64 || o.width > 4096) throw Error("--width must be between 64 and 4096");
   if (!VerdictFilter::parse(o.show)) throw Error("--show: unknown verdict filter " + o.show);
+  if (o.closeups > 5) throw Error("--closeups must be between 0 and 5 (the five listed per frame)");
   const fs::path dir(o.output);
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
@@ -157,7 +195,7 @@ void runReport(const ReportOptions& o) {
   printRun(run);
   std::string color = o.color;
   std::vector<ReportFrame> frames = renderFrames(o, q, run, dir, color);
-  io::attachWorstLostPositions(frames, q.verdictDir, q.camera, run.topK);
+  io::attachWorstLostPositions(frames, q.verdictDir, q.camera, run.topK, 5, dir.string());
   const std::string page = (dir / "index.html").string();
   const ReportPictures pictures{
       color, color == "graspness" ? std::string("viridis") : defaultColormapFor(color), o.show};
@@ -185,6 +223,10 @@ void addReportVerb(CLI::App& root) {
   verb->add_option("--width", o->width, "Picture width in pixels (height from the camera)")
       ->capture_default_str()
       ->check(positiveInteger());
+  verb->add_option("--closeups", o->closeups,
+                   "Per frame, draw this many (0-5) of the five ranked grasps that lost the most "
+                   "AP, as graspscope explain draws them (0: none)")
+      ->capture_default_str();
   verb->callback([o] { runReport(*o); });
 }
 

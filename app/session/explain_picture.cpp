@@ -206,7 +206,7 @@ ViewSpec sideView(const Grasp& g, int width, int height) {
 }  // namespace
 
 ImageRgba8 renderExplanation(PictureRenderer& renderer, const ExplainedGrasp& x, int width,
-                             int height) {
+                             int height, bool legends) {
   if (width < 64 || width > 4096 || height < 64 || height > 4096)
     throw Error("the picture must be 64–4096 pixels wide and high, not " + std::to_string(width) +
                 "×" + std::to_string(height));
@@ -248,6 +248,7 @@ ImageRgba8 renderExplanation(PictureRenderer& renderer, const ExplainedGrasp& x,
   gs.flaggedLabel = "suppressed it (row " + std::to_string(e.suppressedBy) + ")";
   for (int c = 0; c < kVerdictCategoryCount; ++c)
     gs.categoryNames.push_back(verdictCategoryName(static_cast<VerdictCategory>(c)));
+  gs.legend = legends;
   const ResolvedGraspStyle grasp = resolveGraspStyle(grasps, flagged, gs, &values);
 
   ResolvedPointStyle points;
@@ -256,7 +257,7 @@ ImageRgba8 renderExplanation(PictureRenderer& renderer, const ExplainedGrasp& x,
   ResolvedOverlayStyle overlay;
   overlay.colormap = ColormapId::Categorical;
   overlay.pointSize = 7.f;
-  overlay.legend = d.legend;
+  if (legends) overlay.legend = d.legend;
 
   PictureStyle style;
   style.legendPlacement = LegendPlacement::RightColumn;
@@ -265,10 +266,10 @@ ImageRgba8 renderExplanation(PictureRenderer& renderer, const ExplainedGrasp& x,
   renderer.setGrasps(grasps, flagged, thin, &values);
   renderer.setOverlay(d.points, {}, d.meshes);
   const ViewSpec camera = sideView(e.evaluated, width, height);
-  const std::vector<PixelRect> legends =
+  const std::vector<PixelRect> panels =
       renderer.layoutLegends(&points, style, camera, &grasp, &overlay);
   PixelRect area{0, 0, static_cast<float>(width), static_cast<float>(height)};
-  for (const PixelRect& r : legends)
+  for (const PixelRect& r : panels)
     area.x1 = std::min(area.x1, r.x0);
   const ViewSpec view = fitViewToContent(camera, d.content, area, 0.06);
   return renderer.render(&points, style, view, &grasp, &overlay);

@@ -16,8 +16,8 @@ namespace graspscope::app {
 /// Draws `explained` from the side of the gripper (looking along its height axis, tilted
 /// towards the camera that saw the frame), framed so that the gripper, its object's
 /// surroundings and the cones fill the picture beside the legends. Throws graspscope::Error for
-/// a size outside 64–4096.
+/// a size outside 64–4096. Without `legends` (a report's close-ups) the grasp fills the picture.
 ImageRgba8 renderExplanation(PictureRenderer& renderer, const ExplainedGrasp& explained,
-                             int width = 960, int height = 720);
+                             int width = 960, int height = 720, bool legends = true);
 
 }  // namespace graspscope::app

@@ -120,19 +120,18 @@ ExplainedGrasp explainDumpGrasp(const ExplainRequest& q) {
   const std::string dumpFile = checkedDumpFile(q, layout);
   const GraspGroup grasps = io::readDump(dumpFile);
   if (static_cast<std::size_t>(q.row) >= grasps.size())
-    throw Error(dumpFile, "--row " + std::to_string(q.row) + " is out of range: the frame has " +
-                              std::to_string(grasps.size()) + " grasps" +
-                              (grasps.empty() ? "" : " (rows 0–" +
-                                                         std::to_string(grasps.size() - 1) + ")"));
+    throw Error(dumpFile,
+                "--row " + std::to_string(q.row) + " is out of range: the frame has " +
+                    std::to_string(grasps.size()) + " grasps" +
+                    (grasps.empty() ? "" : " (rows 0–" + std::to_string(grasps.size() - 1) + ")"));
   EvalOptions options;
   options.topK = q.top;
   options.maxWidth = q.maxWidth;
   const Clock::time_point t0 = Clock::now();
   const SceneExplainer explainer(q.dataset, q.camera, q.scene, options);
   const double load = secondsSince(t0);
-  ExplainedGrasp x =
-      std::move(explainer.explain(q.frame, dumpFile, grasps, {static_cast<std::size_t>(q.row)})
-                    .front());
+  ExplainedGrasp x = std::move(
+      explainer.explain(q.frame, dumpFile, grasps, {static_cast<std::size_t>(q.row)}).front());
   x.loadSeconds = load;
   return x;
 }

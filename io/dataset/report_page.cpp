@@ -1,6 +1,8 @@
 // graspscope: io/dataset/report_page.cpp
 #include "io/dataset/report_page.h"
 
+#include <algorithm>
+
 #include <map>
 #include <set>
 
@@ -67,18 +69,33 @@ const char* kStyle =
     "border:1px solid #ddd;padding:8px}.frame img{display:block;max-width:640px}"
     ".sw{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;vertical-align:middle}"
     ".bar{display:inline-flex;height:14px;background:#f0f0f0;vertical-align:middle}"
-    ".bar span{display:block;height:14px}";
+    ".bar span{display:block;height:14px}img.closeup{width:240px;display:block}";
 
 }  // namespace
 
 void attachWorstLostPositions(std::vector<ReportFrame>& frames, const std::string& verdictDir,
-                              const std::string& camera, std::size_t topK, std::size_t count) {
+                              const std::string& camera, std::size_t topK, std::size_t count,
+                              const std::string& reportDir) {
   for (ReportFrame& f : frames) {
     const std::string path = verdictPath(verdictDir, f.scene, camera, f.score.frame);
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) continue;
     f.worst = worstLostPositions(readVerdicts(path), topK, count);
+    f.closeups.assign(f.worst.size(), "");
+    if (reportDir.empty()) continue;
+    for (std::size_t k = 0; k < f.worst.size(); ++k) {
+      const std::string name = reportCloseupName(f.scene, camera, f.score.frame, f.worst[k].row);
+      if (std::filesystem::exists(std::filesystem::path(reportDir) / name, ec))
+        f.closeups[k] = name;
+    }
   }
+}
+
+std::string reportCloseupName(int scene, const std::string& camera, int frame, std::size_t row) {
+  char name[128];
+  std::snprintf(name, sizeof name, "frames/scene_%04d_%s_%04d_row_%zu.png", scene, camera.c_str(),
+                frame, row);
+  return name;
 }
 
 namespace {
@@ -183,16 +200,37 @@ std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frame
     if (run.decomposed) h += frameDecompositionHtml(s);
     if (!f.worst.empty()) {
       // The grasps to look at first, by their row in the dump (the window's grasp list shows it).
+      const bool pictures = std::any_of(f.closeups.begin(), f.closeups.end(),
+                                        [](const std::string& c) { return !c.empty(); });
       h += "<table><tr><th>rank</th><th>row</th><th>model</th><th class=l>lost to</th>"
-           "<th>AP lost</th><th>closes at &mu;</th></tr>";
-      for (const LostPosition& p : f.worst) {
+           "<th>AP lost</th><th>closes at &mu;</th>" +
+           std::string(pictures
+                           ? "<th class=l>why (graspscope explain): the evaluator's boxes (green "
+                             "left finger, pink right "
+                             "finger, cyan palm), the points that hit them as balls, blue points "
+                             "between the fingers, contacts yellow, friction cones green where "
+                             "they close, red where no &mu; does</th>"
+                           : "") +
+           "</tr>";
+      for (std::size_t k = 0; k < f.worst.size(); ++k) {
+        const LostPosition& p = f.worst[k];
+        const std::string closeup = k < f.closeups.size() ? f.closeups[k] : "";
         char closes[16] = "never";
         if (p.closesAt > 0) std::snprintf(closes, sizeof closes, "%.1f", p.closesAt);
         char lost[16];
         std::snprintf(lost, sizeof lost, "%.2f", 100 * p.lost);
         h += "<tr><td>" + std::to_string(p.rank + 1) + "</td><td>" + std::to_string(p.row) +
              "</td><td>" + std::to_string(p.modelId) + "</td><td class=l>" + causeText(p.cause) +
-             "</td><td>" + lost + "</td><td>" + closes + "</td></tr>";
+             "</td><td>" + lost + "</td><td>" + closes + "</td>" +
+             (pictures ? "<td class=l>" +
+                             (closeup.empty()
+                                  ? std::string()
+                                  : "<a href=\"" + escape(closeup) +
+                                        "\"><img class=closeup src=\"" + escape(closeup) +
+                                        "\" alt=\"row " + std::to_string(p.row) + "\"></a>") +
+                             "</td>"
+                       : "") +
+             "</tr>";
       }
       h += "</table>";
     }

@@ -15,12 +15,19 @@ struct ReportFrame {
   FrameScore score;
   std::string image;                ///< relative to the page
   std::vector<LostPosition> worst;  ///< its grasps that lost the most AP (from its verdicts)
+  /// Per entry of `worst`: its close-up picture (relative to the page), or empty for none.
+  std::vector<std::string> closeups;
 };
 
 /// Fills each frame's `worst` (at most `count`) from its verdict file under `verdictDir`
-/// (frames without one keep an empty list).
+/// (frames without one keep an empty list), and with `reportDir` each one's close-up where
+/// reportCloseupName's file exists there.
 void attachWorstLostPositions(std::vector<ReportFrame>& frames, const std::string& verdictDir,
-                              const std::string& camera, std::size_t topK, std::size_t count = 5);
+                              const std::string& camera, std::size_t topK, std::size_t count = 5,
+                              const std::string& reportDir = "");
+
+/// "frames/scene_XXXX_<camera>_NNNN_row_R.png": the close-up of dump row R (explain's picture).
+std::string reportCloseupName(int scene, const std::string& camera, int frame, std::size_t row);
 
 /// `s` with <, >, & and " written as entities (text and attribute values of the page).
 std::string htmlEscape(const std::string& s);

@@ -14,6 +14,7 @@
 #include "io/dataset/eval_dataset.h"
 #include "io/dataset/eval_results.h"
 #include "io/dataset/eval_run.h"
+#include "io/dataset/report_page.h"
 #include "io/formats/atomic_file.h"
 #include "io/formats/grasp_files.h"
 #include "io/formats/view_spec_json.h"
@@ -241,6 +242,45 @@ TEST(Report, FramesEveryEvaluatedGripperWholeWithTheLegendsBesideThem) {
                     std::abs(image.pixels[i + 2] - purple.b) < 16;
     EXPECT_LT(purpleLike, image.pixels.size() / 4 / 1000) << "frame " << f;
   }
+}
+
+// Each frame's five worst lost positions come with explain's close-up: one picture per listed
+// row, named by its dump row, linked from the page; --closeups 2 draws two of the five and
+// --closeups 0 none.
+TEST(Report, DrawsACloseUpOfEachWorstLostPosition) {
+  const auto& d = test::evalTestDataset();
+  const fs::path root = test::freshOutputDir("report_closeups");
+  for (const std::string n : {"5", "2", "0"}) {
+    const fs::path dir = root / ("closeups_" + n);
+    const auto r = runCli({"report", d.root, "--dump", d.randomDump, "--width", "320", "--closeups",
+                           n, "-o", dir.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto html = io::readFileBytes((dir / "index.html").string());
+    const std::string page(html.begin(), html.end());
+    std::vector<io::ReportFrame> frames;
+    const io::EvalRun run = io::readEvalResults((dir / "results.json").string());
+    for (const auto& f : run.scenes[0].frames)
+      frames.push_back({0, f, "", {}, {}});
+    io::attachWorstLostPositions(frames, (dir / "verdicts").string(), "kinect", 50);
+    std::size_t drawn = 0;
+    for (const io::ReportFrame& f : frames) {
+      ASSERT_EQ(f.worst.size(), 5u);  // random grasps: more than five lose AP
+      for (std::size_t k = 0; k < f.worst.size(); ++k) {
+        const std::string name = io::reportCloseupName(0, "kinect", f.score.frame, f.worst[k].row);
+        const bool want = k < static_cast<std::size_t>(std::stoi(n));
+        EXPECT_EQ(fs::exists(dir / name), want) << name;
+        EXPECT_EQ(page.find("src=\"" + name + "\"") != std::string::npos, want) << name;
+        if (want) {
+          EXPECT_EQ(test::readPngRgba((dir / name).string()).width, 360);
+          ++drawn;
+        }
+      }
+    }
+    EXPECT_EQ(drawn, 2 * static_cast<std::size_t>(std::stoi(n)));
+  }
+  expectUserError(runCli({"report", d.root, "--dump", d.randomDump, "--closeups", "6", "-o",
+                          (root / "six").string()}),
+                  "--closeups must be between 0 and 5");
 }
 
 TEST(Report, RefusesABadWidthBeforeWriting) {
