@@ -1,13 +1,16 @@
 // graspscope: app/cli/compare_verb.cpp — `graspscope compare A.json B.json`: what changed between
 // two evaluations of one dataset, scene by scene and by cause, with a bootstrap interval and a
 // sign test over the scenes.
+#include <stdlib.h>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "app/cli/cli_support.h"
 #include "app/cli/verbs.h"
 #include "app/session/compare_pictures.h"
+#include "app/session/eval_flags.h"
 #include "app/session/request_parsing.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
@@ -24,6 +27,7 @@ namespace {
 
 struct CompareFlags {
   std::string a, b, json, output;
+  EvalFlags eval;  ///< for A or B given as a dump folder: evaluated first
   std::size_t framesShown = 8;
   int width = 560;
   std::size_t resamples = 10000;
@@ -97,7 +101,39 @@ void writeReport(const CompareFlags& o, const io::RunComparison& c, const io::Ru
   std::printf("wrote %s\n", (dir / "index.html").string().c_str());
 }
 
-void runCompare(const CompareFlags& o) {
+/// A temporary folder removed when it goes out of scope (runs evaluated for one comparison).
+struct TemporaryFolder {
+  std::filesystem::path path;
+  TemporaryFolder() {
+    namespace fs = std::filesystem;
+    std::string name = (fs::temp_directory_path() / "graspscope_compare_XXXXXX").string();
+    if (!::mkdtemp(name.data())) throw Error(name, "cannot create a temporary folder");
+    path = name;
+  }
+  ~TemporaryFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+/// A or B as a results file: a dump folder is evaluated first (its results and verdicts into
+/// `dir`/NAME.json, NAME_verdicts/), as `graspscope eval` would.
+std::string resultsOf(const CompareFlags& o, const std::string& input, const std::string& name,
+                      const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(input, ec)) return input;
+  if (o.eval.dataset.empty())
+    throw Error(input, "is a dump folder: --dataset names the dataset to evaluate it on");
+  EvalFlags flags = o.eval;
+  flags.dump = input;
+  const std::string out = (dir / (name + ".json")).string();
+  Log::info("compare: evaluating " + input + " into " + out);
+  runEvaluation(flags, out, false);
+  return out;
+}
+
+void runCompare(CompareFlags o) {
   if (!o.json.empty()) checkOutputPath(o.json, {o.a, o.b}, ".json");
   if (!o.output.empty()) {
     namespace fs = std::filesystem;
@@ -109,6 +145,16 @@ void runCompare(const CompareFlags& o) {
     if (o.width < 160 || o.width > 2048) throw Error("--width must be between 160 and 2048");
   }
   if (o.resamples < 100) throw Error("--resamples must be at least 100");
+  std::error_code ec;
+  std::optional<TemporaryFolder> scratch;
+  if (std::filesystem::is_directory(o.a, ec) || std::filesystem::is_directory(o.b, ec)) {
+    if (o.output.empty()) scratch.emplace();
+    const std::filesystem::path dir =
+        o.output.empty() ? scratch->path : std::filesystem::path(o.output);
+    std::filesystem::create_directories(dir);
+    o.a = resultsOf(o, o.a, "a", dir);
+    o.b = resultsOf(o, o.b, "b", dir);
+  }
   const io::EvalRun a = io::readEvalResults(o.a), b = io::readEvalResults(o.b);
   io::RunComparison c = io::compareRuns(a, b, o.a, o.b, o.resamples, o.seed);
   if (o.noGrasps) {
@@ -159,9 +205,11 @@ void addCompareVerb(CLI::App& root) {
       "Compare two eval results of one dataset: AP per scene, split, frame and object, the "
       "change split by cause, a paired bootstrap interval and a sign test over the scenes, and "
       "grasp by grasp what happened to the ranked grasps (success -> collision, new, gone, ...)");
-  verb->add_option("A", o->a, "results.json of graspscope eval (the baseline)")->required();
-  verb->add_option("B", o->b, "results.json of graspscope eval (the run compared with A)")
+  verb->add_option("A", o->a,
+                   "results.json of graspscope eval (the baseline), or a dump folder (with "
+                   "--dataset)")
       ->required();
+  verb->add_option("B", o->b, "results.json or dump folder of the run compared with A")->required();
   verb->add_option("--json", o->json, "Also write the comparison as JSON");
   verb->add_option("--resamples", o->resamples, "Bootstrap resamples of the scenes")
       ->capture_default_str();
@@ -178,6 +226,14 @@ void addCompareVerb(CLI::App& root) {
       ->capture_default_str();
   verb->add_flag("--no-grasps", o->noGrasps,
                  "Skip the grasp-by-grasp matching (it reads both runs' dumps and verdicts)");
+  verb->add_option("--dataset", o->eval.dataset,
+                   "With A or B a dump folder: the dataset to evaluate it on first (its results "
+                   "and verdicts go into -o DIR, else a temporary folder)");
+  verb->add_option("--camera", o->eval.camera, "With dump folders: the camera evaluated")
+      ->capture_default_str();
+  verb->add_option("--scenes", o->eval.scenes, "With dump folders: scenes to evaluate (A:B)");
+  verb->add_option("--frames", o->eval.frames, "With dump folders: frames to evaluate (A:B)");
+  verb->add_option("--top", o->eval.top, "With dump folders: K of AP@K")->capture_default_str();
   verb->callback([o] { runCompare(*o); });
 }
 

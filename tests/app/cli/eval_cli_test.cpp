@@ -282,6 +282,26 @@ TEST(EvalCli, CompareMatchesTheRankedGraspsOfBothRuns) {
   }
   EXPECT_GT(g.at("overall").at("changed").get<int>(), 0);  // 5 mm and 5° move some verdicts
 
+  // The two dump folders themselves, evaluated first: the same comparison; a dump folder
+  // without --dataset says what is missing.
+  const std::string fromDumps = (dir / "from_dumps.json").string();
+  const auto d =
+      runCli({"compare", (parity / "dumps/gtu").string(), (parity / "dumps/pert").string(),
+              "--dataset", (parity / "dataset").string(), "--json", fromDumps});
+  ASSERT_EQ(d.exitCode, 0) << d.output;
+  const auto dumpBytes = io::readFileBytes(fromDumps);
+  const auto dj = nlohmann::json::parse(dumpBytes.begin(), dumpBytes.end());
+  EXPECT_EQ(dj.at("grasps"), g);
+  {
+    const auto resultBytes = io::readFileBytes((dir / "gtu_pert_cmp.json").string());
+    const auto rj = nlohmann::json::parse(resultBytes.begin(), resultBytes.end());
+    EXPECT_EQ(dj.at("frames"), rj.at("frames"));
+    EXPECT_EQ(dj.at("overall"), rj.at("overall"));
+  }
+  expectUserError(
+      runCli({"compare", (parity / "dumps/gtu").string(), (parity / "dumps/pert").string()}),
+      "is a dump folder: --dataset names the dataset to evaluate it on");
+
   // The report: the page, the JSON beside it (the same as --json), both runs' pictures of the
   // frame that changed most, its pairs; a report folder that is a file is refused.
   const fs::path report = dir / "report";
