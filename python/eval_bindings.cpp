@@ -4,6 +4,11 @@
 #include <mutex>
 
 #include "app/session/eval_flags.h"
+#include "app/session/explain_picture.h"
+#include "app/session/explain_request.h"
+#include "app/session/request_parsing.h"
+#include "io/formats/png_io.h"
+#include "viewer/picture_renderer.h"
 #include "app/session/grasp_requests.h"
 #include "engine/core/error.h"
 #include "io/dataset/eval_results.h"
@@ -110,6 +115,32 @@ values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is wri
       py::arg("seed"), py::arg("files"), py::arg("grasps"),
       "compare() on two results JSON texts (`files`: the names are their paths): the "
       "comparison's JSON text.");
+  m.def(
+      "_explain",
+      [](const std::string& dataset, const std::string& dump, const std::string& camera,
+         int scene, int frame, long row, std::size_t top, double maxWidth,
+         const std::string& output, int width, int height) {
+        app::ExplainRequest q;
+        q.dataset = dataset;
+        q.dump = dump;
+        q.camera = camera;
+        q.scene = scene;
+        q.frame = frame;
+        q.row = row;
+        q.top = top;
+        q.maxWidth = maxWidth;
+        if (!output.empty()) app::checkOutputPath(output, {dataset, dump}, ".png");
+        py::gil_scoped_release release;
+        const app::ExplainedGrasp x = app::explainDumpGrasp(q);
+        if (!output.empty()) {
+          PictureRenderer renderer;
+          io::writePng(output, app::renderExplanation(renderer, x, width, height));
+        }
+        return app::explanationJson(x);
+      },
+      py::arg("dataset"), py::arg("dump"), py::arg("camera"), py::arg("scene"), py::arg("frame"),
+      py::arg("row"), py::arg("top"), py::arg("max_width"), py::arg("output"), py::arg("width"),
+      py::arg("height"), "explain(): the explanation's JSON text (and the picture).");
   m.def("_evaluate", &evaluate, py::arg("dataset"), py::arg("dump"), py::arg("camera"),
         py::arg("scenes"), py::arg("frames"), py::arg("top"), py::arg("max_width"),
         py::arg("missing_as_empty"), py::arg("output"), py::arg("no_verdicts"),

@@ -51,7 +51,7 @@ Error.__module__ = __name__  # tracebacks say graspscope.Error
 __version__ = _c.__version__
 
 __all__ = ["Error", "Frame", "load_frame", "cloud", "render", "read_png", "write_png", "nms",
-           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "detect",
+           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "explain", "detect",
            "set_log_level",
            "render_flags", "__version__"]
 
@@ -536,6 +536,26 @@ def compare(a, b, *, resamples=10000, seed=0, grasps=True):
     return out
 
 
+def explain(dataset, dump, *, scene, frame, row, camera="kinect", top=50, max_width=0.1,
+            output=None, width=960, height=720):
+    """Why one grasp of a dump scored what it did (`graspscope explain`).
+
+    dataset  a GraspNet-layout root; dump: a dump folder or the frame's .npy.
+    scene, frame, row: the grasp (row of the frame's dump file).
+    output   also draw it in 3D into this PNG (width x height).
+    Returns the CLI's --json dict: "rank", "object", "stage", "outcome", "nms"
+    (suppressed_by), "collision" (counts and hits), "inner_points", "contacts" and "normals"
+    (2 x 3), "friction" (per mu), "min_mu" (None when no mu closes it), "ap_contribution",
+    "ap_lost", "loss_cause", ...; the evaluator's values bit for bit.
+    """
+    with _Call(None, {"scene", "frame", "row", "camera", "top", "max_width", "output", "width",
+                      "height"}):
+        return _json.loads(_c._explain(_path(dataset, "dataset"), _path(dump, "dump"), camera,
+                                       int(scene), int(frame), int(row), int(top),
+                                       float(max_width), _optional_path(output, "output"),
+                                       int(width), int(height)))
+
+
 def detect(input, model="default", *, points=15000, seed=0, collision=False, as_sampled=False,
            uniform_seeds=False, scene=0, frame=0, camera="kinect", threads=None):
     """GSNet on an input (`graspscope detect`, LibTorch on the CPU).
@@ -559,5 +579,5 @@ def detect(input, model="default", *, points=15000, seed=0, collision=False, as_
 
 
 for _f in (set_log_level, load_frame, cloud, read_png, write_png, render_flags, render, nms,
-           collide, labels_to_grasps, graspness, evaluate, compare, detect):
+           collide, labels_to_grasps, graspness, evaluate, compare, explain, detect):
     _f.__module__ = __name__

@@ -70,6 +70,9 @@ def evaluate(dataset: PathLike,
              threads: Optional[int] = ...) -> Dict[str, Any]: ...
 def compare(a: Union[PathLike, Mapping[str, Any]], b: Union[PathLike, Mapping[str, Any]], *,
             resamples: int = ..., seed: int = ..., grasps: bool = ...) -> Dict[str, Any]: ...
+def explain(dataset: PathLike, dump: PathLike, *, scene: int, frame: int, row: int,
+            camera: str = ..., top: int = ..., max_width: float = ...,
+            output: Optional[PathLike] = ..., width: int = ..., height: int = ...) -> Dict[str, Any]: ...
 def detect(input: Input, model: PathLike = ..., *, points: int = ..., seed: int = ...,
            collision: bool = ..., as_sampled: bool = ..., uniform_seeds: bool = ...,
            scene: int = ..., frame: int = ..., camera: str = ...,

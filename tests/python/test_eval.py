@@ -153,3 +153,23 @@ def test_render_compares_two_runs_like_the_cli(tmp_path):
     assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
     with pytest.raises(graspscope.Error, match="compare_run= must be a, b or both"):
         graspscope.render(str(parity / "dataset"), str(tmp_path / "x.png"), **{**args, "compare_run": "c"})
+
+
+def test_explain_matches_the_cli(tmp_path):
+    from conftest import SHARED
+    parity = SHARED / "data" / "fixtures" / "eval_parity"
+    if not parity.exists():
+        pytest.skip("the eval_parity fixture is missing")
+    ds, dump = parity / "dataset", parity / "dumps" / "pert"
+    x = graspscope.explain(ds, dump, scene=0, frame=0, row=436, output=tmp_path / "py.png",
+                           width=320, height=240)
+    run_cli("explain", ds, "--dump", dump, "--scene", "0", "--frame", "0", "--row", "436",
+            "--json", tmp_path / "cli.json", "-o", tmp_path / "cli.png", "--width", "320",
+            "--height", "240")
+    cli = json.loads((tmp_path / "cli.json").read_text())
+    x.pop("seconds"), cli.pop("seconds")
+    assert x == cli
+    assert x["min_mu"] == 0.6 and x["rank"] == 0 and len(x["contacts"]) == 2
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    with pytest.raises(graspscope.Error, match=r"row= 600 is out of range: the frame has 600"):
+        graspscope.explain(ds, dump, scene=0, frame=0, row=600)
