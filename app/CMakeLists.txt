@@ -21,7 +21,7 @@ add_library(graspscope_session STATIC
   session/render_request.cpp
   session/request_parsing.cpp
   session/scene_session.cpp
-  session/session_compare.cpp
+  session/session_evaluation.cpp
   session/session_annotations.cpp
 )
 target_link_libraries(graspscope_session PUBLIC graspscope_io graspscope_io_annotation

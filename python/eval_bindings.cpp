@@ -6,14 +6,14 @@
 #include "app/session/eval_flags.h"
 #include "app/session/explain_picture.h"
 #include "app/session/explain_request.h"
-#include "app/session/request_parsing.h"
-#include "io/formats/png_io.h"
-#include "viewer/picture_renderer.h"
 #include "app/session/grasp_requests.h"
+#include "app/session/request_parsing.h"
 #include "engine/core/error.h"
 #include "io/dataset/eval_results.h"
 #include "io/dataset/run_comparison.h"
+#include "io/formats/png_io.h"
 #include "python/bindings.h"
+#include "viewer/picture_renderer.h"
 
 namespace graspscope::python {
 namespace {
@@ -117,9 +117,9 @@ values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is wri
       "comparison's JSON text.");
   m.def(
       "_explain",
-      [](const std::string& dataset, const std::string& dump, const std::string& camera,
-         int scene, int frame, long row, std::size_t top, double maxWidth,
-         const std::string& output, int width, int height) {
+      [](const std::string& dataset, const std::string& dump, const std::string& camera, int scene,
+         int frame, long row, std::size_t top, double maxWidth, const std::string& output,
+         int width, int height) {
         app::ExplainRequest q;
         q.dataset = dataset;
         q.dump = dump;

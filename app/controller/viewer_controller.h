@@ -93,6 +93,8 @@ class ViewerController final : public ViewerClient {
   /// Writes the panels' and named buttons' rectangles as JSON (replay "save_layout").
   void saveLayout(const std::string& path);
   void inspectPoint(std::size_t index);
+  /// The inspector's "explain" lines for `row` (session's explainGrasp).
+  void addExplanation(std::size_t row);
   void inspectGraspRow(std::size_t row);
   void chooseView(int view);
   void paintAt(const Eigen::Vector2d& pixel);

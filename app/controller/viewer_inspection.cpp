@@ -111,6 +111,45 @@ void ViewerController::chooseView(int view) {
   }
 }
 
+void ViewerController::addExplanation(std::size_t row) {
+  std::optional<GraspExplanation> x;
+  try {
+    x = session_->explainGrasp(row);
+  } catch (const Error& e) {  // no models to explain with: the verdict lines stand alone
+    model_.grasp->verdicts.emplace_back("explain", std::string("unavailable: ") + e.what());
+    return;
+  }
+  if (!x) return;
+  char line[200];
+  const auto add = [&](const std::string& text) {
+    model_.grasp->verdicts.emplace_back("explain", text);
+  };
+  if (x->suppressedBy >= 0) {
+    std::snprintf(line, sizeof line, "suppressed by row %ld, %.1f mm and %.1f deg away",
+                  x->suppressedBy, 1000 * x->suppressorDistance,
+                  x->suppressorAngle * 180 / 3.14159265358979323846);
+    add(line);
+    return;
+  }
+  if (x->objectPlace >= 0) {
+    std::snprintf(line, sizeof line, "place %d of %zu in its object's list (the cap keeps 10)",
+                  x->objectPlace + 1, x->objectCandidates);
+    add(line);
+  }
+  if (x->verdict.stage == EvalStage::RemovedByTopK) {
+    std::snprintf(line, sizeof line, "score %.4g below the 50th best, %.4g", x->evaluated.score,
+                  x->topKScore);
+    add(line);
+  }
+  if (x->rankWeight > 0) {
+    std::snprintf(line, sizeof line, "rank %d (weight %.4f): earned %.3f, lost %.3f AP%s%s",
+                  x->verdict.rank + 1, x->rankWeight, 100 * x->apContribution, 100 * x->apLost,
+                  x->lossCause ? " to " : "", x->lossCause ? lossCauseName(*x->lossCause) : "");
+    add(line);
+  }
+  if (!x->hits.empty()) add(std::to_string(x->hits.size()) + " scene points inside the boxes");
+}
+
 void ViewerController::inspectGraspRow(std::size_t row) {
   if (row >= session_->grasps().size()) return fail("there is no grasp " + std::to_string(row));
   model_.settings.landscapeAt.reset();
@@ -124,6 +163,7 @@ void ViewerController::inspectGraspRow(std::size_t row) {
     for (const std::string& line : describeVerdict(session_->verdicts()[row]))
       model_.grasp->verdicts.emplace_back("evaluation", line);
   }
+  addExplanation(row);
   if (const std::size_t fromB = session_->comparedFrom(); fromB != std::string::npos) {
     const auto name = [fromB](std::size_t r) {
       return r < fromB ? "A row " + std::to_string(r) : "B row " + std::to_string(r - fromB);

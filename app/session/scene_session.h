@@ -11,6 +11,7 @@
 #include "app/session/request_parsing.h"
 #include "engine/annotation/annotations.h"
 #include "engine/eval/grasp_evaluation.h"
+#include "engine/eval/grasp_explanation.h"
 
 #include "engine/grasp/grasp.h"
 #include "engine/scene/view_state.h"
@@ -90,6 +91,10 @@ class SceneSession {
   const std::vector<int>& graspChanges() const { return graspChanges_; }
   /// With --compare, per row: the row of its matched grasp in the other run, or −1.
   const std::vector<long>& comparePartners() const { return comparePartners_; }
+  /// Why grasp `row` scored what it did: its run (A's rows or B's) evaluated on the dataset
+  /// frame's models, as eval does. nullopt without verdicts or for an input that is no dataset
+  /// frame; throws graspscope::Error when the scene's models cannot be read.
+  std::optional<GraspExplanation> explainGrasp(std::size_t row);
   /// Why no grasps are shown although --grasps was given (another frame's file, a frame the
   /// dump folder lacks); empty when they are shown.
   const std::string& graspsNotice() const { return graspsNotice_; }
@@ -137,6 +142,8 @@ class SceneSession {
   void loadRunGrasps();
   /// --compare: run B's grasps appended to run A's, both judged, matched, changes recorded.
   void loadComparedRun();
+  /// The scene's evaluation models, loaded on first use (and again for another scene or camera).
+  const io::EvalSceneModels& evalModels();
   /// The evaluator's verdicts of `grasps` on the frame shown (its scene's models, loaded once).
   std::vector<GraspEvalVerdict> evaluateHere(const GraspGroup& grasps);
   /// Refuses (or, with allowFarGrasps, warns about) grasps that do not sit on the cloud, and

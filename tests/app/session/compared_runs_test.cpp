@@ -113,3 +113,33 @@ TEST(ComparedRuns, TransitionsNeedASecondRun) {
 
 }  // namespace
 }  // namespace graspscope
+
+namespace graspscope {
+namespace {
+
+// The inspector's explanation: each row explained within its own run, as `explain` would.
+TEST(ComparedRuns, ExplainsAGraspOfEitherRunAsExplainWould) {
+  GRASPSCOPE_REQUIRE_FIXTURES();
+  app::SceneSession s(compared(0));
+  const GraspGroup b = io::readDump(io::dumpPath(parity("dumps/pert"), 0, "kinect", 0));
+  const io::GraspNetLayout layout(parity("dataset"));
+  const io::EvalSceneModels models(layout, 0, "kinect", EvalOptions{});
+  const EvalFrame frame = models.frame(0);
+  const FrameEvaluation eb = evaluateFrame(b, frame);
+  for (std::size_t row : {436u, 288u, 5u}) {
+    const auto x = s.explainGrasp(s.comparedFrom() + row);
+    ASSERT_TRUE(x) << row;
+    const GraspExplanation want = explainGrasp(b, frame, eb, row);
+    EXPECT_EQ(x->row, row);
+    EXPECT_EQ(x->verdict.rank, want.verdict.rank);
+    EXPECT_EQ(x->suppressedBy, want.suppressedBy);
+    EXPECT_EQ(x->apContribution, want.apContribution);
+    EXPECT_EQ(x->hits.size(), want.hits.size());
+  }
+  const auto a = s.explainGrasp(3);  // a row of A
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->row, 3u);
+}
+
+}  // namespace
+}  // namespace graspscope

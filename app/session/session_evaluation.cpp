@@ -1,9 +1,11 @@
-// graspscope: app/session/session_compare.cpp — `--compare B`: a second run's grasps beside the
-// first, both judged by the evaluator, their ranked grasps matched (engine/eval/grasp_matching).
+// graspscope: app/session/session_evaluation.cpp — the evaluator inside a session: `--compare B`
+// (a second run's grasps beside the first, both judged, their ranked grasps matched) and the
+// inspector's explanation of one grasp (engine/eval/grasp_explanation.h).
 #include <filesystem>
 
 #include "app/session/scene_session.h"
 #include "engine/core/error.h"
+#include "engine/eval/grasp_explanation.h"
 #include "engine/eval/grasp_matching.h"
 #include "io/dataset/eval_dataset.h"
 #include "io/dataset/eval_results.h"
@@ -13,8 +15,7 @@
 namespace graspscope::app {
 namespace fs = std::filesystem;
 
-std::vector<GraspEvalVerdict> SceneSession::evaluateHere(const GraspGroup& grasps) {
-  if (grasps.empty()) return {};
+const io::EvalSceneModels& SceneSession::evalModels() {
   const auto& in = options_.input;
   if (!evalModels_ || evalScene_ != in.scene || evalCamera_ != in.camera) {
     auto layout = std::make_shared<const io::GraspNetLayout>(in.input);
@@ -24,7 +25,24 @@ std::vector<GraspEvalVerdict> SceneSession::evaluateHere(const GraspGroup& grasp
     evalScene_ = in.scene;
     evalCamera_ = in.camera;
   }
-  return evaluateFrame(grasps, evalModels_->frame(in.frame)).verdicts;
+  return *evalModels_;
+}
+
+std::vector<GraspEvalVerdict> SceneSession::evaluateHere(const GraspGroup& grasps) {
+  if (grasps.empty()) return {};
+  return evaluateFrame(grasps, evalModels().frame(options_.input.frame)).verdicts;
+}
+
+std::optional<GraspExplanation> SceneSession::explainGrasp(std::size_t row) {
+  if (!dataset_ || row >= grasps_.size() || verdicts_.empty()) return std::nullopt;
+  // The run the row belongs to, evaluated alone, as eval evaluated it.
+  const std::size_t begin = row < comparedFrom_ ? 0 : comparedFrom_;
+  const std::size_t end =
+      row < comparedFrom_ ? std::min(comparedFrom_, grasps_.size()) : grasps_.size();
+  const GraspGroup run(grasps_.begin() + static_cast<long>(begin),
+                       grasps_.begin() + static_cast<long>(end));
+  const EvalFrame frame = evalModels().frame(options_.input.frame);
+  return graspscope::explainGrasp(run, frame, evaluateFrame(run, frame), row - begin);
 }
 
 void SceneSession::loadComparedRun() {
