@@ -11,9 +11,7 @@
 #include "engine/core/error.h"
 #include "io/dataset/eval_results.h"
 #include "io/dataset/run_comparison.h"
-#include "io/formats/png_io.h"
 #include "python/bindings.h"
-#include "viewer/picture_renderer.h"
 
 namespace graspscope::python {
 namespace {
@@ -132,10 +130,7 @@ values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is wri
         if (!output.empty()) app::checkOutputPath(output, {dataset, dump}, ".png");
         py::gil_scoped_release release;
         const app::ExplainedGrasp x = app::explainDumpGrasp(q);
-        if (!output.empty()) {
-          PictureRenderer renderer;
-          io::writePng(output, app::renderExplanation(renderer, x, width, height));
-        }
+        if (!output.empty()) app::writeExplanationPicture(x, output, width, height);
         return app::explanationJson(x);
       },
       py::arg("dataset"), py::arg("dump"), py::arg("camera"), py::arg("scene"), py::arg("frame"),

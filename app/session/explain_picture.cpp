@@ -13,6 +13,7 @@
 #include "engine/scene/grasp_style.h"
 #include "engine/scene/overlay_style.h"
 #include "io/formats/grasp_files.h"
+#include "io/formats/png_io.h"
 #include "viewer/picture_renderer.h"
 
 namespace graspscope::app {
@@ -273,6 +274,12 @@ ImageRgba8 renderExplanation(PictureRenderer& renderer, const ExplainedGrasp& x,
     area.x1 = std::min(area.x1, r.x0);
   const ViewSpec view = fitViewToContent(camera, d.content, area, 0.06);
   return renderer.render(&points, style, view, &grasp, &overlay);
+}
+
+void writeExplanationPicture(const ExplainedGrasp& explained, const std::string& png, int width,
+                             int height) {
+  PictureRenderer renderer;
+  io::writePng(png, renderExplanation(renderer, explained, width, height));
 }
 
 }  // namespace graspscope::app

@@ -4,7 +4,9 @@
 // the line along which the jaws close.
 #pragma once
 
+#include <string>
 #include "app/session/explain_request.h"
+
 #include "engine/image/image.h"
 
 namespace graspscope {
@@ -19,5 +21,10 @@ namespace graspscope::app {
 /// a size outside 64–4096. Without `legends` (a report's close-ups) the grasp fills the picture.
 ImageRgba8 renderExplanation(PictureRenderer& renderer, const ExplainedGrasp& explained,
                              int width = 960, int height = 720, bool legends = true);
+
+/// renderExplanation with a renderer of its own (EGL, headless), written to `png`: for callers
+/// that hold no PictureRenderer (Python).
+void writeExplanationPicture(const ExplainedGrasp& explained, const std::string& png,
+                             int width = 960, int height = 720);
 
 }  // namespace graspscope::app

@@ -25,9 +25,14 @@ std::string checkedDumpFile(const ExplainRequest& q, const io::GraspNetLayout& l
   requireCamera(q.camera);
   if (!io::GraspNetLayout::looksLikeDataset(q.dataset))
     throw Error(q.dataset, "is not a dataset root in the GraspNet layout (scenes/, models/)");
-  if (q.scene < 0) throw Error("--scene is needed: the scene of the grasp to explain");
-  if (q.frame < 0) throw Error("--frame is needed: the frame of the grasp to explain");
-  if (q.row < 0) throw Error("--row is needed: the grasp's row in the frame's dump file");
+  // The defaults (−1) mean "not given"; CLI11 requires the flags, Python its keywords.
+  if (q.scene < 0)
+    throw Error("--scene must be a scene id (0 or more), not " + std::to_string(q.scene));
+  if (q.frame < 0)
+    throw Error("--frame must be a frame id (0 or more), not " + std::to_string(q.frame));
+  if (q.row < 0)
+    throw Error("--row must be a row of the frame's dump file (0 or more), not " +
+                std::to_string(q.row));
   if (!fs::is_directory(layout.sceneDir(q.scene)))
     throw Error(layout.sceneDir(q.scene), "is missing: --scene " + std::to_string(q.scene) +
                                               " is not a scene of this dataset");

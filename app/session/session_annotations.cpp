@@ -122,9 +122,8 @@ AnnotationDocument SceneSession::bindAnnotations(AnnotationDocument doc,
 std::vector<std::string> SceneSession::inputFiles() const {
   std::vector<std::string> in = input_.files;
   const auto& o = options_;
-  for (const std::string& f :
-       {o.input.input, o.bundle, o.grasps, o.verdicts, o.compareGrasps, o.compareVerdicts, o.model,
-        o.input.label})
+  for (const std::string& f : {o.input.input, o.bundle, o.grasps, o.verdicts, o.compareGrasps,
+                               o.compareVerdicts, o.model, o.input.label})
     if (!f.empty() && f.rfind("builtin:", 0) != 0 && f != "default") in.push_back(f);
   for (const std::string& field : o.input.fields) {
     const auto eq = field.find('=');

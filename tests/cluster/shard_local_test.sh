@@ -82,6 +82,9 @@ shards report "$T/ds" --dump "$T/dump" --camera kinect --width 160 -o "$T/report
 [[ ! -e $T/report_sharded/index.html ]] || fail "a report shard wrote index.html"
 "$GS" -q merge "$T/report_sharded" >/dev/null
 same "$T/report_full" "$T/report_sharded"
-[[ $(ls "$T/report_sharded/frames"/*.png | wc -l) == 6 ]] || fail "expected 6 report pictures"
+[[ $(ls "$T/report_sharded/frames"/*.png | grep -vc _row_) == 6 ]] || fail "expected 6 report pictures"
+# Each frame's worst lost positions have their close-ups, drawn by the shards, linked by merge.
+[[ $(ls "$T/report_sharded/frames"/*_row_*.png | wc -l) -ge 6 ]] || fail "expected close-ups"
+grep -q '_row_' "$T/report_sharded/index.html" || fail "merge did not link the close-ups"
 
 echo "PASS"

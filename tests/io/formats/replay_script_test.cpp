@@ -99,6 +99,7 @@ TEST(ViewStateJson, RoundTripsEverySection) {
   s.display.set(&PictureSettings::graspRange, ValueRange{0.f, 1.f});
   s.display.set(&PictureSettings::graspColor, "friction");
   s.display.set(&PictureSettings::verdictFilter, "collision");
+  s.display.set(&PictureSettings::compareRun, "b");
   ASSERT_EQ(s.display.keys().size(), displaySettings().size()) << "a row this test leaves out";
   s.frame = FrameRef{3, 17, "realsense"};
   EXPECT_EQ(io::viewStateFromJson(io::viewStateToJson(s), "s.json"), s);
