@@ -13,6 +13,7 @@ add_library(graspscope_session STATIC
   session/explanation_text.cpp
   session/framed_picture.cpp
   session/grasp_flags.cpp
+  session/label_object_request.cpp
   session/grasp_requests.cpp
   session/gsnet_plugin.cpp
   session/landscape_picture.cpp
@@ -41,6 +42,7 @@ add_library(graspscope_cli STATIC
   cli/cli_support.cpp
   cli/compare_verb.cpp
   cli/explain_verb.cpp
+  cli/label_object_verb.cpp
   cli/detect_verb.cpp
   cli/eval_verb.cpp
   cli/grasp_verbs.cpp

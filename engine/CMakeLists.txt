@@ -24,6 +24,7 @@ add_library(graspscope_engine STATIC
   scene/procedural_scene.cpp
   geometry/voxel_grid.cpp
   geometry/mesh.cpp
+  geometry/mesh_repair.cpp
   geometry/ray_caster.cpp
   geometry/sdf_builder.cpp
   geometry/mesh_sampling.cpp

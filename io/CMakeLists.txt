@@ -13,6 +13,7 @@ add_library(graspscope_io STATIC
   formats/install_layout.cpp
   formats/mat_file.cpp
   formats/mesh_files.cpp
+  formats/mesh_readers.cpp
   formats/npy.cpp
   formats/npy_cloud.cpp
   formats/npy_stream.cpp
@@ -34,6 +35,7 @@ add_library(graspscope_io STATIC
   dataset/run_comparison.cpp
   dataset/grasp_transitions.cpp
   dataset/compare_report.cpp
+  dataset/object_labels.cpp
   dataset/eval_run.cpp
   dataset/graspness_files.cpp
   dataset/graspnet_layout.cpp

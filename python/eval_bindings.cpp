@@ -7,6 +7,7 @@
 #include "app/session/explain_picture.h"
 #include "app/session/explain_request.h"
 #include "app/session/grasp_requests.h"
+#include "app/session/label_object_request.h"
 #include "app/session/request_parsing.h"
 #include "engine/core/error.h"
 #include "io/dataset/eval_results.h"
@@ -136,6 +137,31 @@ values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is wri
       py::arg("dataset"), py::arg("dump"), py::arg("camera"), py::arg("scene"), py::arg("frame"),
       py::arg("row"), py::arg("top"), py::arg("max_width"), py::arg("output"), py::arg("width"),
       py::arg("height"), "explain(): the explanation's JSON text (and the picture).");
+  m.def(
+      "_label_object",
+      [](const std::string& mesh, const std::string& dataset, int id, double scale, float spacing,
+         int sdfDim, const std::string& name) {
+        app::LabelObjectRequest q{mesh, dataset, id, scale, spacing, sdfDim, name};
+        app::LabelObjectResult r;
+        {
+          py::gil_scoped_release release;
+          r = app::labelObject(q);
+        }
+        py::dict d;
+        d["triangles"] = r.triangles;
+        d["label_points"] = r.labelPoints;
+        d["extent"] = py::make_tuple(r.extent.x(), r.extent.y(), r.extent.z());
+        d["labelled"] = r.labelled;
+        d["seconds"] = r.seconds;
+        d["repair"] = py::dict(
+            py::arg("degenerate") = r.repair.degenerate,
+            py::arg("duplicates") = r.repair.duplicates, py::arg("welded") = r.repair.welded,
+            py::arg("unused") = r.repair.unused, py::arg("components") = r.repair.components,
+            py::arg("watertight") = r.repair.watertight);
+        return d;
+      },
+      py::arg("mesh"), py::arg("dataset"), py::arg("id"), py::arg("scale"), py::arg("spacing"),
+      py::arg("sdf_dim"), py::arg("name"), "label_object(): what labelObject did.");
   m.def("_evaluate", &evaluate, py::arg("dataset"), py::arg("dump"), py::arg("camera"),
         py::arg("scenes"), py::arg("frames"), py::arg("top"), py::arg("max_width"),
         py::arg("missing_as_empty"), py::arg("output"), py::arg("no_verdicts"),

@@ -86,6 +86,9 @@ set(GRASPSCOPE_SYNTH_TEST_SOURCES
     engine/synth/object_library_test.cpp
     engine/synth/shapes_test.cpp
     io/dataset/rs_wrt_kn_test.cpp
+    io/dataset/object_labels_test.cpp
+    io/formats/mesh_readers_test.cpp
+    engine/geometry/mesh_repair_test.cpp
     io/dataset/synthetic_dataset_test.cpp)
 add_executable(graspscope_synth_tests ${GRASPSCOPE_SYNTH_TEST_SOURCES})
 target_link_libraries(graspscope_synth_tests PRIVATE graspscope_test_support graspscope_synth GTest::gtest_main)
@@ -129,6 +132,7 @@ set(GRASPSCOPE_eval_TEST_SOURCES
     engine/eval/grasp_matching_test.cpp
     app/cli/eval_cli_test.cpp
     app/cli/explain_cli_test.cpp
+    app/cli/label_object_cli_test.cpp
     app/cli/report_cli_test.cpp
     engine/eval/eval_outcomes_test.cpp
     engine/eval/eval_stages_test.cpp

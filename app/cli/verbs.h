@@ -19,5 +19,6 @@ void addTrainVerb(CLI::App& root);
 void addMergeVerb(CLI::App& root);
 void addCompareVerb(CLI::App& root);
 void addExplainVerb(CLI::App& root);
+void addLabelObjectVerb(CLI::App& root);
 
 }  // namespace graspscope::app

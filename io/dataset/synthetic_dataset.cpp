@@ -15,6 +15,7 @@
 #include "engine/synth/scene_layout.h"
 #include "io/dataset/dataset_frames.h"
 #include "io/dataset/graspnet_layout.h"
+#include "io/dataset/object_labels.h"
 #include "io/formats/annotation_xml.h"
 #include "io/formats/atomic_file.h"
 #include "io/formats/grasp_files.h"
@@ -41,19 +42,16 @@ std::vector<Eigen::Vector3f> pointsOf(const std::vector<SurfaceSample>& s) {
   return p;
 }
 
-// Whether `path` holds a complete SDF of the grid that `options` lay over `mesh`: an
-// interrupted or older run may have left none, a torn one cannot exist (atomic writes), but a
-// different --sdf-dim or a hand-edited file must be rebuilt, not reused for labels.
-bool sdfIsCurrent(const std::string& path, const Mesh& mesh, const SdfBuildOptions& options) {
-  if (!fs::exists(path)) return false;
-  try {
-    const SdfGrid want = sdfLayout(mesh, options), have = readSdf(path);
-    return have.dims == want.dims && have.origin == want.origin &&
-           have.resolution == want.resolution;
-  } catch (const Error& e) {
-    Log::warn(std::string(e.what()) + "; rebuilding it");
-    return false;
-  }
+ObjectLabelOptions objectOptions(const SynthOptions& o, int id) {
+  ObjectLabelOptions x;
+  x.labelSpacing = o.labelSpacing;
+  x.modelPointSpacing = o.modelPointSpacing;
+  x.sdf = o.sdf;
+  x.labels = o.labels;
+  x.modelPointSeed = mix(o.seed, 1, static_cast<std::uint64_t>(id));
+  x.labelPointSeed = mix(o.seed, 2, static_cast<std::uint64_t>(id));
+  x.collisionPointSeed = mix(o.seed, 3, static_cast<std::uint64_t>(id));
+  return x;
 }
 
 void writeModels(const GraspNetLayout& layout, const std::vector<ObjectModel>& library,
@@ -61,69 +59,19 @@ void writeModels(const GraspNetLayout& layout, const std::vector<ObjectModel>& l
   Progress progress("models (mesh, points, SDF)", ids.size());
   for (int id : ids) {
     const ObjectModel& m = library[static_cast<std::size_t>(id)];
-    if (!fs::exists(layout.modelPlyPath(m.id)) || !fs::exists(layout.modelObjPath(m.id))) {
-      const auto samples = sampleSurfaceEven(m.mesh, o.modelPointSpacing,
-                                             mix(o.seed, 1, static_cast<std::uint64_t>(m.id)));
-      std::vector<Eigen::Vector3f> pts, normals;
-      for (const auto& s : samples) {
-        pts.push_back(s.point);
-        normals.push_back(s.normal);
-      }
-      writeObj(layout.modelObjPath(m.id), m.mesh, m.name + " (graspscope synthetic model)");
-      writeModelPly(layout.modelPlyPath(m.id), pts, normals);
-      ++summary.modelsWritten;
-    }
-    // The SDF is built from the mesh as textured.obj stores it (7 significant digits), so
-    // `graspscope sdf textured.obj` reproduces the dataset's file byte for byte.
-    const std::string sdfPath = layout.modelSdfPath(m.id);
-    const Mesh stored = readObj(layout.modelObjPath(m.id));
-    if (!sdfIsCurrent(sdfPath, stored, o.sdf)) {
-      // Labels are graded on this SDF: a label file from before it (an older dataset, another
-      // --sdf-dim) would disagree with the evaluation, so it goes first and is labelled anew.
-      const std::string labels = layout.graspLabelPath(m.id);
-      if (fs::exists(labels)) {
-        Log::info(labels + ": removed, its model's SDF is rebuilt; it will be labelled again");
-        fs::remove(labels);
-      }
-      writeSdf(sdfPath, buildSdf(stored, o.sdf));
-      ++summary.sdfsWritten;
-    }
+    const int missing = (fs::exists(layout.modelPlyPath(m.id)) ? 0 : 1) +
+                        (fs::exists(layout.modelObjPath(m.id)) ? 0 : 1);
+    const int written = writeModelFiles(
+        layout, m.id, m.mesh, m.name + " (graspscope synthetic model)", objectOptions(o, m.id));
+    if (missing) ++summary.modelsWritten;
+    if (written > missing) ++summary.sdfsWritten;
     progress.advance();
   }
 }
 
-// The object labels of one model, streamed point batch by batch.
+// The object labels of one model, graded on its SDF as written.
 void writeGraspLabels(const GraspNetLayout& layout, const ObjectModel& m, const SynthOptions& o) {
-  const auto labelPoints = pointsOf(
-      sampleSurfaceEven(m.mesh, o.labelSpacing, mix(o.seed, 2, static_cast<std::uint64_t>(m.id))));
-  const auto collisionPoints = pointsOf(sampleSurfaceEven(
-      m.mesh, o.labels.collisionPointSpacing, mix(o.seed, 3, static_cast<std::uint64_t>(m.id))));
-  // Graded on the SDF as written to textured.sdf and read back: exactly the evaluator's grid.
-  const auto sdf = std::make_shared<const SdfGrid>(readSdf(layout.modelSdfPath(m.id)));
-  const GraspLabeler labeler(m.mesh, sdf, collisionPoints, o.labels);
-  GraspLabelWriter writer(layout.graspLabelPath(m.id), labelPoints);
-  Progress progress(
-      "grasp labels of " + m.name + " (" + std::to_string(labelPoints.size()) + " points x 14400)",
-      labelPoints.size());
-  const std::size_t batch = 32;
-  std::vector<float> offsets(batch * kGraspsPerPoint * 3), scores(batch * kGraspsPerPoint);
-  std::vector<std::uint8_t> collision(batch * kGraspsPerPoint);
-  for (std::size_t b = 0; b < labelPoints.size(); b += batch) {
-    const std::size_t n = std::min(batch, labelPoints.size() - b);
-    parallelFor(
-        n,
-        [&](std::size_t i0, std::size_t i1) {
-          for (std::size_t i = i0; i < i1; ++i) {
-            labeler.label(labelPoints[b + i], {scores.data() + i * kGraspsPerPoint,
-                                               offsets.data() + i * kGraspsPerPoint * 3,
-                                               collision.data() + i * kGraspsPerPoint});
-            progress.advance();
-          }
-        },
-        1);
-    writer.append(n, offsets.data(), collision.data(), scores.data());
-  }
-  writer.finish();
+  writeObjectGraspLabels(layout, m.id, m.mesh, m.name, objectOptions(o, m.id));
 }
 
 void writeCollisionLabels(const GraspNetLayout& layout, int scene,

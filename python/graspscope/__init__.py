@@ -51,7 +51,7 @@ Error.__module__ = __name__  # tracebacks say graspscope.Error
 __version__ = _c.__version__
 
 __all__ = ["Error", "Frame", "load_frame", "cloud", "render", "read_png", "write_png", "nms",
-           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "explain", "detect",
+           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "explain", "label_object", "detect",
            "set_log_level",
            "render_flags", "__version__"]
 
@@ -556,6 +556,24 @@ def explain(dataset, dump, *, scene, frame, row, camera="kinect", top=50, max_wi
                                        int(width), int(height)))
 
 
+def label_object(mesh, dataset, id, *, scale=1.0, spacing=0.005, sdf_dim=100, name=None):
+    """Your own mesh as a GraspNet-1Billion model (`graspscope label-object`).
+
+    mesh     .obj, .ply or .stl, in metres (scale=0.001 for millimetres).
+    dataset  root to write models/NNN/ and grasp_label/NNN_labels.npz into (created).
+    id       the model id NNN, 0-999.
+    Writes textured.obj, nontextured.ply, textured.sdf and the grasp labels, graded by dex-net's
+    force closure on the written SDF (as graspnetAPI's evaluator grades); resumes an interrupted
+    run. Returns {"triangles", "label_points", "extent" (m), "labelled" (False: already there),
+    "seconds", "repair": {"degenerate", "duplicates", "welded", "unused", "components",
+    "watertight"}}.
+    """
+    with _Call(None, {"id", "scale", "spacing", "sdf_dim", "name"}):
+        return _c._label_object(_path(mesh, "mesh"), _path(dataset, "dataset"), int(id),
+                                float(scale), float(spacing), int(sdf_dim),
+                                "" if name is None else str(name))
+
+
 def detect(input, model="default", *, points=15000, seed=0, collision=False, as_sampled=False,
            uniform_seeds=False, scene=0, frame=0, camera="kinect", threads=None):
     """GSNet on an input (`graspscope detect`, LibTorch on the CPU).
@@ -579,5 +597,6 @@ def detect(input, model="default", *, points=15000, seed=0, collision=False, as_
 
 
 for _f in (set_log_level, load_frame, cloud, read_png, write_png, render_flags, render, nms,
-           collide, labels_to_grasps, graspness, evaluate, compare, explain, detect):
+           collide, labels_to_grasps, graspness, evaluate, compare, explain, label_object,
+           detect):
     _f.__module__ = __name__

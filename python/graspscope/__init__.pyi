@@ -73,6 +73,8 @@ def compare(a: Union[PathLike, Mapping[str, Any]], b: Union[PathLike, Mapping[st
 def explain(dataset: PathLike, dump: PathLike, *, scene: int, frame: int, row: int,
             camera: str = ..., top: int = ..., max_width: float = ...,
             output: Optional[PathLike] = ..., width: int = ..., height: int = ...) -> Dict[str, Any]: ...
+def label_object(mesh: PathLike, dataset: PathLike, id: int, *, scale: float = ...,
+                 spacing: float = ..., sdf_dim: int = ..., name: Optional[str] = ...) -> Dict[str, Any]: ...
 def detect(input: Input, model: PathLike = ..., *, points: int = ..., seed: int = ...,
            collision: bool = ..., as_sampled: bool = ..., uniform_seeds: bool = ...,
            scene: int = ..., frame: int = ..., camera: str = ...,

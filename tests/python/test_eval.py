@@ -1,5 +1,6 @@
 """graspness and evaluate against `graspscope graspness` and `graspscope eval`."""
 import json
+import pathlib
 
 import numpy as np
 import pytest
@@ -173,3 +174,17 @@ def test_explain_matches_the_cli(tmp_path):
     assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
     with pytest.raises(graspscope.Error, match=r"row= 600 is out of range: the frame has 600"):
         graspscope.explain(ds, dump, scene=0, frame=0, row=600)
+
+
+def test_label_object_writes_a_model_the_cli_reads(tmp_path, dataset):
+    mesh = pathlib.Path(dataset) / "models" / "000" / "textured.obj"
+    r = graspscope.label_object(mesh, tmp_path / "ds", 4, spacing=0.03, sdf_dim=40)
+    assert r["labelled"] and r["label_points"] > 0 and r["repair"]["watertight"]
+    for f in ("models/004/textured.obj", "models/004/nontextured.ply", "models/004/textured.sdf",
+              "grasp_label/004_labels.npz"):
+        assert (tmp_path / "ds" / f).exists(), f
+    z = np.load(tmp_path / "ds" / "grasp_label" / "004_labels.npz")
+    assert z["scores"].shape == (r["label_points"], 300, 12, 4) and z["collision"].dtype == bool
+    assert not graspscope.label_object(mesh, tmp_path / "ds", 4, spacing=0.03, sdf_dim=40)["labelled"]
+    with pytest.raises(graspscope.Error, match="id= must be a model id 0-999"):
+        graspscope.label_object(mesh, tmp_path / "ds", -2)

@@ -1,0 +1,159 @@
+// graspscope: io/dataset/object_labels.cpp
+#include "io/dataset/object_labels.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "engine/core/parallel.h"
+#include "engine/core/progress.h"
+#include "engine/geometry/mesh_sampling.h"
+#include "io/formats/grasp_label_files.h"
+#include "io/formats/mesh_files.h"
+#include "io/formats/sdf_file.h"
+
+namespace graspscope::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::size_t kBlockPoints = 64;
+
+std::vector<Eigen::Vector3f> pointsOf(const std::vector<SurfaceSample>& s) {
+  std::vector<Eigen::Vector3f> p;
+  p.reserve(s.size());
+  for (const auto& x : s)
+    p.push_back(x.point);
+  return p;
+}
+
+// Whether `path` holds a complete SDF of the grid that `options` lay over `mesh`: an older run
+// with another --sdf-dim or a hand-edited file is rebuilt, not reused for labels.
+bool sdfIsCurrent(const std::string& path, const Mesh& mesh, const SdfBuildOptions& options) {
+  if (!fs::exists(path)) return false;
+  try {
+    const SdfGrid want = sdfLayout(mesh, options), have = readSdf(path);
+    return have.dims == want.dims && have.origin == want.origin &&
+           have.resolution == want.resolution;
+  } catch (const Error& e) {
+    Log::warn(std::string(e.what()) + "; rebuilding it");
+    return false;
+  }
+}
+
+std::string blockPath(const std::string& parts, std::size_t block) {
+  char name[32];
+  std::snprintf(name, sizeof name, "block_%05zu.npz", block);
+  return (fs::path(parts) / name).string();
+}
+
+}  // namespace
+
+int writeModelFiles(const GraspNetLayout& layout, int id, const Mesh& mesh, const std::string& name,
+                    const ObjectLabelOptions& o) {
+  int written = 0;
+  fs::create_directories(layout.modelDir(id));
+  // Each file only where it is missing: an existing textured.obj may be the very mesh given.
+  if (!fs::exists(layout.modelObjPath(id))) {
+    writeObj(layout.modelObjPath(id), mesh, name);
+    ++written;
+  }
+  if (!fs::exists(layout.modelPlyPath(id))) {
+    const auto samples = sampleSurfaceEven(mesh, o.modelPointSpacing, o.modelPointSeed);
+    std::vector<Eigen::Vector3f> pts, normals;
+    for (const auto& s : samples) {
+      pts.push_back(s.point);
+      normals.push_back(s.normal);
+    }
+    writeModelPly(layout.modelPlyPath(id), pts, normals);
+    ++written;
+  }
+  // The SDF is built from the mesh as textured.obj stores it (7 significant digits), so
+  // `graspscope sdf textured.obj` reproduces the dataset's file byte for byte.
+  const std::string sdfPath = layout.modelSdfPath(id);
+  const Mesh stored = readObj(layout.modelObjPath(id));
+  if (!sdfIsCurrent(sdfPath, stored, o.sdf)) {
+    // Labels are graded on this SDF: a label file from before it would disagree with the
+    // evaluation, so it goes first and is labelled anew.
+    const std::string labels = layout.graspLabelPath(id);
+    if (fs::exists(labels)) {
+      Log::info(labels + ": removed, its model's SDF is rebuilt; it will be labelled again");
+      fs::remove(labels);
+    }
+    fs::remove_all(labels + ".parts");
+    writeSdf(sdfPath, buildSdf(stored, o.sdf));
+    ++written;
+  }
+  return written;
+}
+
+void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& mesh,
+                            const std::string& name, const ObjectLabelOptions& o) {
+  const auto labelPoints = pointsOf(sampleSurfaceEven(mesh, o.labelSpacing, o.labelPointSeed));
+  if (labelPoints.empty())
+    throw Error(layout.modelObjPath(id), "has no surface to put label points on");
+  const auto collisionPoints =
+      pointsOf(sampleSurfaceEven(mesh, o.labels.collisionPointSpacing, o.collisionPointSeed));
+  // Graded on the SDF as written to textured.sdf and read back: exactly the evaluator's grid.
+  const auto sdf = std::make_shared<const SdfGrid>(readSdf(layout.modelSdfPath(id)));
+  const GraspLabeler labeler(mesh, sdf, collisionPoints, o.labels);
+  const std::string target = layout.graspLabelPath(id), parts = target + ".parts";
+  fs::create_directories(parts);
+  const std::size_t blocks = (labelPoints.size() + kBlockPoints - 1) / kBlockPoints;
+  std::size_t resumed = 0;
+  for (std::size_t b = 0; b < blocks; ++b)
+    resumed += fs::exists(blockPath(parts, b)) ? 1 : 0;
+  if (resumed)
+    Log::info(target + ": resuming, " + std::to_string(resumed) + " of " + std::to_string(blocks) +
+              " blocks of label points already done");
+  Progress progress(
+      "grasp labels of " + name + " (" + std::to_string(labelPoints.size()) + " points x 14400)",
+      labelPoints.size());
+  std::vector<float> offsets(kBlockPoints * kGraspsPerPoint * 3),
+      scores(kBlockPoints * kGraspsPerPoint);
+  std::vector<std::uint8_t> collision(kBlockPoints * kGraspsPerPoint);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t first = b * kBlockPoints;
+    const std::size_t n = std::min(kBlockPoints, labelPoints.size() - first);
+    if (fs::exists(blockPath(parts, b))) {
+      progress.advance(n);
+      continue;
+    }
+    parallelFor(
+        n,
+        [&](std::size_t i0, std::size_t i1) {
+          for (std::size_t i = i0; i < i1; ++i) {
+            labeler.label(labelPoints[first + i], {scores.data() + i * kGraspsPerPoint,
+                                                   offsets.data() + i * kGraspsPerPoint * 3,
+                                                   collision.data() + i * kGraspsPerPoint});
+            progress.advance();
+          }
+        },
+        1);
+    // Each block is a small labels file of its own, written atomically.
+    GraspLabelWriter block(
+        blockPath(parts, b),
+        std::vector<Eigen::Vector3f>(labelPoints.begin() + static_cast<long>(first),
+                                     labelPoints.begin() + static_cast<long>(first + n)));
+    block.append(n, offsets.data(), collision.data(), scores.data());
+    block.finish();
+  }
+  progress.finish();
+  // The blocks in order into the published file, then the blocks go.
+  GraspLabelWriter writer(target, labelPoints);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    GraspLabelReader block(blockPath(parts, b));
+    std::vector<float> off, sc;
+    std::vector<std::uint8_t> col;
+    while (block.next(kBlockPoints, off, sc, col)) {
+      const std::size_t n = sc.size() / kGraspsPerPoint;
+      writer.append(n, off.data(), col.data(), sc.data());
+    }
+  }
+  writer.finish();
+  fs::remove_all(parts);
+}
+
+}  // namespace graspscope::io

@@ -1,0 +1,97 @@
+// graspscope: tests/io/dataset/object_labels_test.cpp — one object's labels written in blocks:
+// an interrupted run resumes from the blocks it finished (and uses them, not a recomputation),
+// and the published file is the same whether a run was interrupted or not.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "engine/synth/object_library.h"
+#include "io/dataset/object_labels.h"
+#include "io/formats/atomic_file.h"
+#include "io/formats/grasp_files.h"
+#include "io/formats/grasp_label_files.h"
+#include "io/formats/npz.h"
+#include "tests/support/test_paths.h"
+
+namespace graspscope {
+namespace {
+namespace fs = std::filesystem;
+
+io::ObjectLabelOptions quick() {
+  io::ObjectLabelOptions o;
+  o.labelSpacing = 0.02f;  // ~100 points on the first library model: two blocks of 64
+  o.sdf.dim = 40;
+  o.labels.gripper = io::defaultGripperSpec().evaluation;
+  return o;
+}
+
+TEST(ObjectLabels, AnInterruptedRunResumesFromItsFinishedBlocks) {
+  const Mesh mesh = makeObjectLibrary(1, 1).front().mesh;
+  const fs::path dir = test::freshOutputDir("object_labels_resume");
+  const io::GraspNetLayout whole((dir / "whole").string()), resumed((dir / "resumed").string());
+  for (const auto* l : {&whole, &resumed}) {
+    io::writeModelFiles(*l, 7, mesh, "test object", quick());
+    fs::create_directories(fs::path(l->graspLabelPath(7)).parent_path());
+  }
+  io::writeObjectGraspLabels(whole, 7, mesh, "test object", quick());
+  const auto published = io::readFileBytes(whole.graspLabelPath(7));
+  {
+    // graspnetAPI's layout (reference §1.5): the four arrays under their names, dtypes, shapes.
+    const io::NpzReader z(whole.graspLabelPath(7));
+    const auto points = z.read("points"), offsets = z.read("offsets"),
+               collision = z.read("collision"), scores = z.read("scores");
+    const std::size_t n = points.shape.at(0);
+    EXPECT_EQ(points.describe(), "(" + std::to_string(n) + ", 3) float32");
+    EXPECT_EQ(offsets.describe(), "(" + std::to_string(n) + ", 300, 12, 4, 3) float32");
+    EXPECT_EQ(collision.describe(), "(" + std::to_string(n) + ", 300, 12, 4) bool");
+    EXPECT_EQ(scores.describe(), "(" + std::to_string(n) + ", 300, 12, 4) float32");
+  }
+  io::GraspLabelReader all(whole.graspLabelPath(7));
+  ASSERT_GT(all.points().size(), 64u);
+
+  // What an interrupted run leaves: its first block of 64 points, with its scores marked so
+  // that the resumed run can be seen to take them instead of labelling those points again.
+  std::vector<float> offsets, scores;
+  std::vector<std::uint8_t> collision;
+  ASSERT_TRUE(all.next(64, offsets, scores, collision));
+  for (float& s : scores)
+    s = -1.f;
+  const std::string parts = resumed.graspLabelPath(7) + ".parts";
+  fs::create_directories(parts);
+  {
+    io::GraspLabelWriter block(parts + "/block_00000.npz",
+                               {all.points().begin(), all.points().begin() + 64});
+    block.append(64, offsets.data(), collision.data(), scores.data());
+    block.finish();
+  }
+  io::writeObjectGraspLabels(resumed, 7, mesh, "test object", quick());
+  EXPECT_FALSE(fs::exists(parts));  // the blocks go once the file is published
+  io::GraspLabelReader back(resumed.graspLabelPath(7));
+  ASSERT_EQ(back.points().size(), all.points().size());
+  std::vector<float> o2, s2;
+  std::vector<std::uint8_t> c2;
+  ASSERT_TRUE(back.next(64, o2, s2, c2));
+  EXPECT_EQ(s2, scores);  // the block's own (marked) scores
+  ASSERT_TRUE(back.next(1000, o2, s2, c2));
+  std::vector<float> restOffsets, restScores;
+  std::vector<std::uint8_t> restCollision;
+  ASSERT_TRUE(all.next(1000, restOffsets, restScores, restCollision));
+  EXPECT_EQ(s2, restScores);  // the points after it labelled as an uninterrupted run does
+
+  // Without the mark, a resumed run publishes the uninterrupted run's bytes.
+  fs::remove(resumed.graspLabelPath(7));
+  fs::create_directories(parts);
+  io::GraspLabelReader again(whole.graspLabelPath(7));
+  ASSERT_TRUE(again.next(64, offsets, scores, collision));
+  {
+    io::GraspLabelWriter block(parts + "/block_00000.npz",
+                               {again.points().begin(), again.points().begin() + 64});
+    block.append(64, offsets.data(), collision.data(), scores.data());
+    block.finish();
+  }
+  io::writeObjectGraspLabels(resumed, 7, mesh, "test object", quick());
+  EXPECT_EQ(io::readFileBytes(resumed.graspLabelPath(7)), published);
+}
+
+}  // namespace
+}  // namespace graspscope
