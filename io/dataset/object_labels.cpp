@@ -49,6 +49,9 @@ std::string blockPath(const std::string& parts, std::size_t block) {
   return (fs::path(parts) / name).string();
 }
 
+void labelInBlocks(const GraspLabeler& labeler, const std::vector<Eigen::Vector3f>& labelPoints,
+                   const std::string& name, const std::string& target, const std::string& parts);
+
 }  // namespace
 
 int writeModelFiles(const GraspNetLayout& layout, int id, const Mesh& mesh, const std::string& name,
@@ -100,6 +103,20 @@ void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& me
   const auto sdf = std::make_shared<const SdfGrid>(readSdf(layout.modelSdfPath(id)));
   const GraspLabeler labeler(mesh, sdf, collisionPoints, o.labels);
   const std::string target = layout.graspLabelPath(id), parts = target + ".parts";
+  // Shards of one synth job may label the same model at once: the labels are deterministic, so
+  // whichever publishes first wins, and the other stops (its blocks may vanish under it).
+  try {
+    labelInBlocks(labeler, labelPoints, name, target, parts);
+  } catch (const std::exception&) {  // Error, or a filesystem_error on a vanished block
+    std::error_code ec;
+    if (!fs::exists(target, ec)) throw;
+  }
+}
+
+namespace {
+
+void labelInBlocks(const GraspLabeler& labeler, const std::vector<Eigen::Vector3f>& labelPoints,
+                   const std::string& name, const std::string& target, const std::string& parts) {
   fs::create_directories(parts);
   const std::size_t blocks = (labelPoints.size() + kBlockPoints - 1) / kBlockPoints;
   std::size_t resumed = 0;
@@ -117,6 +134,7 @@ void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& me
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t first = b * kBlockPoints;
     const std::size_t n = std::min(kBlockPoints, labelPoints.size() - first);
+    if (fs::exists(target)) return;  // published meanwhile by another process
     if (fs::exists(blockPath(parts, b))) {
       progress.advance(n);
       continue;
@@ -153,7 +171,10 @@ void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& me
     }
   }
   writer.finish();
-  fs::remove_all(parts);
+  std::error_code ec;
+  fs::remove_all(parts, ec);
 }
+
+}  // namespace
 
 }  // namespace graspscope::io
