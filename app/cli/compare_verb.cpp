@@ -148,12 +148,29 @@ void runCompare(CompareFlags o) {
   std::error_code ec;
   std::optional<TemporaryFolder> scratch;
   if (std::filesystem::is_directory(o.a, ec) || std::filesystem::is_directory(o.b, ec)) {
+    // What can be checked before hours of evaluation: both inputs are there, and a results
+    // file given beside a dump folder was evaluated as this one will be.
+    for (const std::string& in : {o.a, o.b}) {
+      if (!std::filesystem::exists(in, ec)) throw Error(in, "does not exist");
+      if (std::filesystem::is_directory(in, ec)) continue;
+      const io::EvalRun other = io::readEvalResults(in);
+      if (other.camera != o.eval.camera)
+        throw Error(in, "was evaluated on " + other.camera + ", the dump folder would be on " +
+                            o.eval.camera + " (--camera)");
+      if (other.topK != static_cast<std::size_t>(o.eval.top))
+        throw Error(in, "was evaluated with top-" + std::to_string(other.topK) +
+                            ", the dump folder would be with top-" + std::to_string(o.eval.top) +
+                            " (--top)");
+    }
     if (o.output.empty()) scratch.emplace();
     const std::filesystem::path dir =
         o.output.empty() ? scratch->path : std::filesystem::path(o.output);
     std::filesystem::create_directories(dir);
     o.a = resultsOf(o, o.a, "a", dir);
     o.b = resultsOf(o, o.b, "b", dir);
+    if (scratch)
+      Log::info("compare: the evaluations went into " + dir.string() +
+                ", removed when compare ends (-o DIR keeps them)");
   }
   const io::EvalRun a = io::readEvalResults(o.a), b = io::readEvalResults(o.b);
   io::RunComparison c = io::compareRuns(a, b, o.a, o.b, o.resamples, o.seed);

@@ -68,7 +68,7 @@ void mergeReport(const std::vector<io::ShardManifest>& set, const fs::path& dir)
   std::vector<ReportFrame> frames;
   for (const io::SceneScore& s : run.scenes)
     for (const io::FrameScore& f : s.frames)
-      frames.push_back({s.scene, f, reportFrameName(s.scene, run.camera, f.frame), {}});
+      frames.push_back({s.scene, f, reportFrameName(s.scene, run.camera, f.frame), {}, {}});
   io::attachWorstLostPositions(frames, (dir / "verdicts").string(), run.camera, run.topK, 5,
                                dir.string());
   io::writeEvalResults(results, run);

@@ -47,6 +47,13 @@ struct ReportOptions {
 void renderCloseups(PictureRenderer& renderer, const ReportOptions& o, const io::EvalRequest& q,
                     int scene, int frame, const fs::path& dir,
                     std::unique_ptr<SceneExplainer>& explainer, int& explainerScene) {
+  // Close-ups of an earlier report into the same folder would be linked as this one's.
+  const std::string stem = fs::path(io::reportFrameName(scene, q.camera, frame)).stem().string();
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir / "frames", ec))
+    if (const std::string name = entry.path().filename().string();
+        name.rfind(stem + "_row_", 0) == 0)
+      fs::remove(entry.path(), ec);
   if (o.closeups == 0) return;
   const std::string verdicts = io::verdictPath(q.verdictDir, scene, q.camera, frame);
   const std::string dump = io::dumpPath(q.dump, scene, q.camera, frame);
@@ -157,7 +164,7 @@ std::vector<ReportFrame> renderFrames(const ReportOptions& o, const io::EvalRequ
       const std::string name = reportFrameName(s.scene, q.camera, f.frame);
       renderFrame(renderer, o, q, s.scene, f.frame, (dir / name).string(), color);
       renderCloseups(renderer, o, q, s.scene, f.frame, dir, explainer, explainerScene);
-      frames.push_back({s.scene, f, name});
+      frames.push_back({s.scene, f, name, {}, {}});
       progress.advance();
     }
   progress.finish();

@@ -120,6 +120,17 @@ void ViewerController::addExplanation(std::size_t row) {
     return;
   }
   if (!x) return;
+  // Explained with eval's defaults (top 50, widths to 0.1 m): verdicts loaded from a run with
+  // other options would be contradicted, so say so instead.
+  const GraspEvalVerdict& loaded = session_->verdicts()[row];
+  if (loaded.stage != x->verdict.stage || loaded.rank != x->verdict.rank ||
+      loaded.score != x->verdict.score) {
+    model_.grasp->verdicts.emplace_back(
+        "explain",
+        "not shown: evaluated again with eval's defaults (--top 50, --max-width "
+        "0.1), this grasp's verdict differs from the loaded one (another --top?)");
+    return;
+  }
   char line[200];
   const auto add = [&](const std::string& text) {
     model_.grasp->verdicts.emplace_back("explain", text);

@@ -204,8 +204,11 @@ std::string explanationText(const ExplainedGrasp& x) {
       t += fmt(": score %.6g below the K-th best, %.6g", e.evaluated.score, e.topKScore);
     return t + "\n  AP          none: it never reached the ranking\n";
   }
+  const bool ranked = e.rankWeight > 0;
   t += "  rank        " + std::to_string(v.rank + 1) +
-       fmt(" (position weight %.5f)\n", e.rankWeight);
+       (ranked ? fmt(" (position weight %.5f)\n", e.rankWeight)
+               : std::string(": evaluated, but beyond the top K (a tie with the K-th score kept "
+                             "it), so it holds no position and no AP\n"));
   t += "  collision   " + std::string(v.outcome == EvalOutcome::Collision ? "yes" : "no") + ": " +
        std::to_string(v.leftPoints) + " scene points in the left finger, " +
        std::to_string(v.rightPoints) + " in the right, " + std::to_string(v.bottomPoints) +
@@ -213,8 +216,9 @@ std::string explanationText(const ExplainedGrasp& x) {
        std::to_string(v.ownObjectPoints) + " own object, " + std::to_string(v.otherObjectPoints) +
        " other objects)\n";
   if (v.outcome == EvalOutcome::Collision)
-    return t + "  AP          " +
-           fmt("lost %.5f (%.3f AP points) to collision\n", e.apLost, e.apLost * 100);
+    return t + (ranked ? "  AP          " + fmt("lost %.5f (%.3f AP points) to collision\n",
+                                                e.apLost, e.apLost * 100)
+                       : std::string());
   t += "  empty       " + std::string(v.outcome == EvalOutcome::Empty ? "yes" : "no") + ": " +
        std::to_string(v.innerPoints) + " points between the fingers (empty below 10)\n";
   if (v.outcome != EvalOutcome::Empty) {
@@ -228,6 +232,7 @@ std::string explanationText(const ExplainedGrasp& x) {
                  : std::string("no mu up to 1.2 closes it");
     t += "\n";
   }
+  if (!ranked) return t;
   t += "  AP          " + fmt("earned %.5f, lost %.5f", e.apContribution, e.apLost);
   if (e.lossCause) t += std::string(" to ") + lossCauseName(*e.lossCause);
   t += fmt(" (frame AP %.4f)\n", x.frameAp * 100);

@@ -59,9 +59,11 @@ void SceneSession::loadComparedRun() {
   if (!bFile.empty())
     b = fs::is_directory(options_.compareGrasps) ? io::readDump(bFile) : io::readGraspGroup(bFile);
   std::vector<GraspEvalVerdict> vb;
-  if (!options_.compareVerdicts.empty() && !b.empty()) {
-    const std::string vFile = frameFile(options_.compareVerdicts, "compared verdicts");
-    if (!vFile.empty()) vb = io::readVerdicts(vFile);
+  const std::string vFile = options_.compareVerdicts.empty() || b.empty()
+                                ? std::string()
+                                : frameFile(options_.compareVerdicts, "compared verdicts");
+  if (!vFile.empty()) {
+    vb = io::readVerdicts(vFile);
     if (vb.size() != b.size())
       throw Error(vFile, "holds " + std::to_string(vb.size()) + " verdicts but " + bFile + " has " +
                              std::to_string(b.size()) +

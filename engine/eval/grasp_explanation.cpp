@@ -40,8 +40,8 @@ void explainCut(const GraspGroup& g, const std::vector<std::size_t>& kept, const
     if (same[order[k]] == x.row) x.objectPlace = static_cast<int>(k);
   x.objectCandidates = same.size();
   std::sort(scores.begin(), scores.end(), std::greater<>());
-  x.topKScore =
-      scores.size() >= o.topK ? scores[o.topK - 1] : std::numeric_limits<double>::quiet_NaN();
+  x.topKScore = o.topK > 0 && scores.size() >= o.topK ? scores[o.topK - 1]
+                                                      : std::numeric_limits<double>::quiet_NaN();
 }
 
 void explainPosition(const FrameEvaluation& e, GraspExplanation& x) {

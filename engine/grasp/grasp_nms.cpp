@@ -72,7 +72,7 @@ class FastPairTest {
       const double d = a.translation[k] - b.translation[k];
       d2 += d * d;
     }
-    if (d2 >= t2hi_) return false;
+    if (!(d2 < t2hi_)) return false;  // also a NaN distance, as suppresses() decides it
     if (d2 > t2lo_ && !(std::sqrt(d2) < t_.translation)) return false;
     double trace = 0.0;
     for (int i = 0; i < 3; ++i) {

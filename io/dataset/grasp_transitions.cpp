@@ -34,6 +34,8 @@ namespace {
 std::vector<RankedGrasp> rankedOf(const RunFiles& f, int scene, int frame, std::size_t topK) {
   const std::string dump = dumpPath(f.dump, scene, f.camera, frame);
   const std::string verdicts = verdictPath(f.verdicts, scene, f.camera, frame);
+  // A frame scored zero (--missing-as-empty, an empty dump) has no rows and ranks nothing.
+  if (fs::exists(verdicts) && readVerdicts(verdicts).empty()) return {};
   if (!fs::exists(dump))
     throw Error(dump, "is missing: " + f.results +
                           " was evaluated from it (the grasps are "

@@ -10,6 +10,7 @@
 #include "engine/core/parallel.h"
 #include "engine/core/progress.h"
 #include "engine/geometry/mesh_sampling.h"
+#include "io/formats/atomic_file.h"
 #include "io/formats/grasp_label_files.h"
 #include "io/formats/mesh_files.h"
 #include "io/formats/sdf_file.h"
@@ -50,7 +51,32 @@ std::string blockPath(const std::string& parts, std::size_t block) {
 }
 
 void labelInBlocks(const GraspLabeler& labeler, const std::vector<Eigen::Vector3f>& labelPoints,
-                   const std::string& name, const std::string& target, const std::string& parts);
+                   const std::string& name, const std::string& target, const std::string& parts,
+                   const std::string& fingerprint);
+
+}  // namespace
+
+std::string labelOptionsFingerprint(const GraspLabelOptions& o) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "gripper %.9g %.9g %.9g; max width %.9g; margin %.9g; "
+                "collision spacing %.9g; crease %.9g; ladder",
+                o.gripper.height, o.gripper.fingerWidth, o.gripper.depthBase, o.maxWidth,
+                o.widthMargin, double(o.collisionPointSpacing), double(o.creaseAngleDeg));
+  std::string s = buf;
+  for (double mu : o.frictionLadder) {
+    std::snprintf(buf, sizeof buf, " %.9g", mu);
+    s += buf;
+  }
+  return s + "\n";
+}
+
+namespace {
+
+std::string readText(const std::string& path) {
+  const auto bytes = readFileBytes(path);
+  return std::string(bytes.begin(), bytes.end());
+}
 
 }  // namespace
 
@@ -106,7 +132,7 @@ void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& me
   // Shards of one synth job may label the same model at once: the labels are deterministic, so
   // whichever publishes first wins, and the other stops (its blocks may vanish under it).
   try {
-    labelInBlocks(labeler, labelPoints, name, target, parts);
+    labelInBlocks(labeler, labelPoints, name, target, parts, labelOptionsFingerprint(o.labels));
   } catch (const std::exception&) {  // Error, or a filesystem_error on a vanished block
     std::error_code ec;
     if (!fs::exists(target, ec)) throw;
@@ -116,12 +142,37 @@ void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& me
 namespace {
 
 void labelInBlocks(const GraspLabeler& labeler, const std::vector<Eigen::Vector3f>& labelPoints,
-                   const std::string& name, const std::string& target, const std::string& parts) {
+                   const std::string& name, const std::string& target, const std::string& parts,
+                   const std::string& fingerprint) {
+  // Blocks of another run (other options: other points, another gripper or ladder) must not
+  // be reused: the folder carries the options it was made with, and each block its points.
+  const std::string stamp = (fs::path(parts) / "options.txt").string();
+  if (fs::exists(parts) && (!fs::exists(stamp) || readText(stamp) != fingerprint)) {
+    Log::info(parts + ": made with other options; labelling from the start");
+    fs::remove_all(parts);
+  }
   fs::create_directories(parts);
+  if (!fs::exists(stamp)) writeFileAtomic(stamp, fingerprint);
   const std::size_t blocks = (labelPoints.size() + kBlockPoints - 1) / kBlockPoints;
   std::size_t resumed = 0;
-  for (std::size_t b = 0; b < blocks; ++b)
-    resumed += fs::exists(blockPath(parts, b)) ? 1 : 0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::string path = blockPath(parts, b);
+    if (!fs::exists(path)) continue;
+    const std::size_t first = b * kBlockPoints;
+    const std::size_t n = std::min(kBlockPoints, labelPoints.size() - first);
+    const std::vector<Eigen::Vector3f> want(labelPoints.begin() + static_cast<long>(first),
+                                            labelPoints.begin() + static_cast<long>(first + n));
+    bool same = false;
+    try {
+      same = GraspLabelReader(path).points() == want;
+    } catch (const Error&) {  // unreadable: labelled again
+    }
+    if (same) {
+      ++resumed;
+    } else {
+      fs::remove(path);
+    }
+  }
   if (resumed)
     Log::info(target + ": resuming, " + std::to_string(resumed) + " of " + std::to_string(blocks) +
               " blocks of label points already done");
@@ -134,7 +185,11 @@ void labelInBlocks(const GraspLabeler& labeler, const std::vector<Eigen::Vector3
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t first = b * kBlockPoints;
     const std::size_t n = std::min(kBlockPoints, labelPoints.size() - first);
-    if (fs::exists(target)) return;  // published meanwhile by another process
+    if (fs::exists(target)) {  // published meanwhile by another process
+      std::error_code ec;
+      fs::remove_all(parts, ec);
+      return;
+    }
     if (fs::exists(blockPath(parts, b))) {
       progress.advance(n);
       continue;

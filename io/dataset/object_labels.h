@@ -34,4 +34,9 @@ int writeModelFiles(const GraspNetLayout& layout, int id, const Mesh& mesh, cons
 void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& mesh,
                             const std::string& name, const ObjectLabelOptions& options);
 
+/// What decides an object's labels besides its points and its SDF (gripper, width margin,
+/// collision sampling, μ ladder), as NNN_labels.npz.parts/options.txt records it: blocks made
+/// with other options are not reused.
+std::string labelOptionsFingerprint(const GraspLabelOptions& options);
+
 }  // namespace graspscope::io

@@ -132,6 +132,24 @@ Mesh readPlyMesh(const std::string& path) {
     }
   }
   const bool ascii = format == "ascii";
+  // Counts a file cannot hold are refused before anything is allocated: every record takes at
+  // least its scalars' bytes (binary) or one character per value plus a separator (ASCII).
+  std::size_t needed = 0;
+  for (const PlyElement& e : elements) {
+    if (e.count > 0 && e.properties.empty())
+      throw Error(path, "PLY element '" + e.name + "' has " + std::to_string(e.count) +
+                            " records but no properties");
+    std::size_t record = 0;
+    for (const PlyProperty& p : e.properties)
+      record += ascii ? 2 : static_cast<std::size_t>(plySize(p.list() ? p.countType : p.type));
+    if (e.count > (bytes.size() + 1) / std::max<std::size_t>(record, 1))
+      throw Error(path, "PLY element '" + e.name + "' claims " + std::to_string(e.count) +
+                            " records, more than the file's " + std::to_string(bytes.size()) +
+                            " bytes can hold");
+    needed += e.count * record;
+  }
+  if (needed > bytes.size() + 1)
+    throw Error(path, "its PLY elements need more bytes than the file has (truncated PLY)");
   if (!ascii && format != "binary_little_endian" && format != "binary_big_endian")
     throw Error(path, "has an unknown PLY format '" + format + "'");
   const auto face = std::find_if(elements.begin(), elements.end(),
@@ -224,6 +242,10 @@ Mesh readStl(const std::string& path) {
       throw Error(path, "has " + std::to_string(corners.size()) +
                             " vertices, not three per facet (truncated STL?)");
   }
+  for (std::size_t i = 0; i < corners.size(); ++i)  // before welding: NaN breaks the map
+    if (!corners[i].allFinite())
+      throw Error(path,
+                  "facet " + std::to_string(i / 3) + " has a coordinate that is not a number");
   // Weld identical corners so the facets share vertices (edges, watertightness, SDF sign).
   Mesh m;
   std::map<std::tuple<float, float, float>, int> index;

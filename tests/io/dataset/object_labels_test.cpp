@@ -57,7 +57,11 @@ TEST(ObjectLabels, AnInterruptedRunResumesFromItsFinishedBlocks) {
   for (float& s : scores)
     s = -1.f;
   const std::string parts = resumed.graspLabelPath(7) + ".parts";
-  fs::create_directories(parts);
+  const auto leaveParts = [&] {
+    fs::create_directories(parts);
+    io::writeFileAtomic(parts + "/options.txt", io::labelOptionsFingerprint(quick().labels));
+  };
+  leaveParts();
   {
     io::GraspLabelWriter block(parts + "/block_00000.npz",
                                {all.points().begin(), all.points().begin() + 64});
@@ -80,13 +84,40 @@ TEST(ObjectLabels, AnInterruptedRunResumesFromItsFinishedBlocks) {
 
   // Without the mark, a resumed run publishes the uninterrupted run's bytes.
   fs::remove(resumed.graspLabelPath(7));
-  fs::create_directories(parts);
+  leaveParts();
   io::GraspLabelReader again(whole.graspLabelPath(7));
   ASSERT_TRUE(again.next(64, offsets, scores, collision));
   {
     io::GraspLabelWriter block(parts + "/block_00000.npz",
                                {again.points().begin(), again.points().begin() + 64});
     block.append(64, offsets.data(), collision.data(), scores.data());
+    block.finish();
+  }
+  io::writeObjectGraspLabels(resumed, 7, mesh, "test object", quick());
+  EXPECT_EQ(io::readFileBytes(resumed.graspLabelPath(7)), published);
+
+  // Blocks of another run are not taken: other points (another spacing), or other options.
+  fs::remove(resumed.graspLabelPath(7));
+  leaveParts();
+  {
+    std::vector<Eigen::Vector3f> moved(again.points().begin(), again.points().begin() + 64);
+    for (auto& p : moved)
+      p.x() += 0.001f;
+    io::GraspLabelWriter block(parts + "/block_00000.npz", moved);
+    std::vector<float> marked(scores.size(), -1.f);
+    block.append(64, offsets.data(), collision.data(), marked.data());
+    block.finish();
+  }
+  io::writeObjectGraspLabels(resumed, 7, mesh, "test object", quick());
+  EXPECT_EQ(io::readFileBytes(resumed.graspLabelPath(7)), published);
+  fs::remove(resumed.graspLabelPath(7));
+  leaveParts();
+  io::writeFileAtomic(parts + "/options.txt", "another gripper\n");
+  {
+    io::GraspLabelWriter block(parts + "/block_00000.npz",
+                               {again.points().begin(), again.points().begin() + 64});
+    std::vector<float> marked(scores.size(), -1.f);
+    block.append(64, offsets.data(), collision.data(), marked.data());
     block.finish();
   }
   io::writeObjectGraspLabels(resumed, 7, mesh, "test object", quick());
