@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -123,6 +124,19 @@ TEST(MeshReaders, RefuseBrokenFilesNamingTheProblem) {
           "not three per facet");
   refuses("noise.stl", std::string(100, 'x'), "neither an ASCII STL");
   refuses("mesh.off", "OFF\n", "not a mesh graspscope reads");
+  // Counts no file of this size can hold are refused before anything is allocated.
+  refuses("huge.ply", plyHeader("binary_little_endian", 3000000000u, 1) + "x", "claims 3000000000");
+  refuses("empty_element.ply",
+          "ply\nformat ascii 1.0\nelement junk 1000000000000\nelement face 1\n"
+          "property list uchar int vertex_indices\nend_header\n3 0 1 2\n",
+          "has 1000000000000 records but no properties");
+  std::string nanStl(80, ' ');
+  nanStl += raw<std::uint32_t>(1) + std::string(12, '\0');
+  const float bad[9] = {std::nanf(""), 0, 0, 1, 0, 0, 0, 1, 0};
+  for (float v : bad)
+    nanStl += raw(v);
+  nanStl += raw<std::uint16_t>(0);
+  refuses("nan.stl", nanStl, "facet 0 has a coordinate that is not a number");
 }
 
 }  // namespace
