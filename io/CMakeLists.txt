@@ -5,6 +5,7 @@
 add_library(graspscope_io STATIC
   formats/annotation_xml.cpp
   formats/atomic_file.cpp
+  formats/folder_lock.cpp
   formats/cloud_files.cpp
   formats/cloud_headers.cpp
   formats/frame_loader.cpp

@@ -11,6 +11,7 @@
 #include "engine/core/progress.h"
 #include "engine/geometry/mesh_sampling.h"
 #include "io/formats/atomic_file.h"
+#include "io/formats/folder_lock.h"
 #include "io/formats/grasp_label_files.h"
 #include "io/formats/mesh_files.h"
 #include "io/formats/sdf_file.h"
@@ -83,7 +84,9 @@ std::string readText(const std::string& path) {
 int writeModelFiles(const GraspNetLayout& layout, int id, const Mesh& mesh, const std::string& name,
                     const ObjectLabelOptions& o) {
   int written = 0;
-  fs::create_directories(layout.modelDir(id));
+  // Shards of one synth job write a shared model at once: they take turns, so that one's stale
+  // SDF check never removes labels another is writing.
+  const FolderLock lock(layout.modelDir(id));
   // Each file only where it is missing: an existing textured.obj may be the very mesh given.
   if (!fs::exists(layout.modelObjPath(id))) {
     writeObj(layout.modelObjPath(id), mesh, name);
@@ -120,6 +123,19 @@ int writeModelFiles(const GraspNetLayout& layout, int id, const Mesh& mesh, cons
 
 void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& mesh,
                             const std::string& name, const ObjectLabelOptions& o) {
+  const std::string target = layout.graspLabelPath(id), parts = target + ".parts";
+  // One labeller of a model at a time: a second process (another shard) waits, then finds the
+  // labels published. Without locks (NFS) both label, and the first to publish wins (below).
+  const FolderLock lock(layout.modelDir(id));
+  if (!lock.locked())
+    Log::warn(layout.modelDir(id) +
+              ": cannot be locked (a file system without locks): another shard labelling this "
+              "model at once may stop with an error, and a rerun resumes it");
+  if (fs::exists(target)) {
+    std::error_code ec;
+    fs::remove_all(parts, ec);
+    return;
+  }
   const auto labelPoints = pointsOf(sampleSurfaceEven(mesh, o.labelSpacing, o.labelPointSeed));
   if (labelPoints.empty())
     throw Error(layout.modelObjPath(id), "has no surface to put label points on");
@@ -128,15 +144,19 @@ void writeObjectGraspLabels(const GraspNetLayout& layout, int id, const Mesh& me
   // Graded on the SDF as written to textured.sdf and read back: exactly the evaluator's grid.
   const auto sdf = std::make_shared<const SdfGrid>(readSdf(layout.modelSdfPath(id)));
   const GraspLabeler labeler(mesh, sdf, collisionPoints, o.labels);
-  const std::string target = layout.graspLabelPath(id), parts = target + ".parts";
-  // Shards of one synth job may label the same model at once: the labels are deterministic, so
-  // whichever publishes first wins, and the other stops (its blocks may vanish under it).
+  // Unlocked, shards may label one model at once: the labels are deterministic, so whichever
+  // publishes first wins, and the other stops (its blocks may vanish under it).
   try {
     labelInBlocks(labeler, labelPoints, name, target, parts, labelOptionsFingerprint(o.labels));
   } catch (const std::exception&) {  // Error, or a filesystem_error on a vanished block
     std::error_code ec;
     if (!fs::exists(target, ec)) throw;
   }
+  // A block written after the winner removed the folder re-creates it (the writer makes its
+  // parent): every process's last act, once the labels exist, is to clear the folder, so none
+  // is left after the last one stops.
+  std::error_code ec;
+  if (fs::exists(target, ec)) fs::remove_all(parts, ec);
 }
 
 namespace {

@@ -1,9 +1,12 @@
 // graspscope: tests/io/dataset/object_labels_test.cpp — one object's labels written in blocks:
 // an interrupted run resumes from the blocks it finished (and uses them, not a recomputation),
-// and the published file is the same whether a run was interrupted or not.
+// and the published file is the same whether a run was interrupted or not; two processes
+// labelling one model at once publish those bytes and leave no blocks behind.
 #include <gtest/gtest.h>
 
+#include <exception>
 #include <filesystem>
+#include <thread>
 
 #include "engine/synth/object_library.h"
 #include "io/dataset/object_labels.h"
@@ -122,6 +125,42 @@ TEST(ObjectLabels, AnInterruptedRunResumesFromItsFinishedBlocks) {
   }
   io::writeObjectGraspLabels(resumed, 7, mesh, "test object", quick());
   EXPECT_EQ(io::readFileBytes(resumed.graspLabelPath(7)), published);
+}
+
+// Shards of one synth job label a shared model at once. The loser may write a block after the
+// winner cleared the folder (the block writer re-creates it); the folder must still be gone once
+// both stop. The race is not forced, so several rounds give it room to happen.
+TEST(ObjectLabels, TwoRunsAtOnceLeaveTheLabelsAndNoBlocks) {
+  const Mesh mesh = makeObjectLibrary(1, 1).front().mesh;
+  const fs::path dir = test::freshOutputDir("object_labels_race");
+  const io::GraspNetLayout alone((dir / "alone").string()), shared((dir / "shared").string());
+  for (const auto* l : {&alone, &shared}) {
+    io::writeModelFiles(*l, 7, mesh, "test object", quick());
+    fs::create_directories(fs::path(l->graspLabelPath(7)).parent_path());
+  }
+  io::writeObjectGraspLabels(alone, 7, mesh, "test object", quick());
+  const auto published = io::readFileBytes(alone.graspLabelPath(7));
+  const std::string target = shared.graspLabelPath(7);
+  for (int round = 0; round < 4; ++round) {
+    std::exception_ptr failed[2];
+    std::thread runs[2];
+    for (int i = 0; i < 2; ++i)
+      runs[i] = std::thread([&, i] {
+        try {
+          io::writeObjectGraspLabels(shared, 7, mesh, "test object", quick());
+        } catch (...) {
+          failed[i] = std::current_exception();
+        }
+      });
+    for (auto& t : runs)
+      t.join();
+    for (const auto& f : failed)
+      EXPECT_FALSE(f) << "round " << round << ": a run failed";
+    EXPECT_FALSE(fs::exists(target + ".parts")) << "round " << round;
+    ASSERT_TRUE(fs::exists(target)) << "round " << round;
+    EXPECT_EQ(io::readFileBytes(target), published) << "round " << round;
+    fs::remove(target);
+  }
 }
 
 }  // namespace
