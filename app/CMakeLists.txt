@@ -14,6 +14,7 @@ add_library(graspscope_session STATIC
   session/framed_picture.cpp
   session/grasp_flags.cpp
   session/label_object_request.cpp
+  session/import_capture_request.cpp
   session/grasp_requests.cpp
   session/gsnet_plugin.cpp
   session/landscape_picture.cpp
@@ -43,6 +44,7 @@ add_library(graspscope_cli STATIC
   cli/compare_verb.cpp
   cli/explain_verb.cpp
   cli/label_object_verb.cpp
+  cli/import_capture_verb.cpp
   cli/detect_verb.cpp
   cli/eval_verb.cpp
   cli/grasp_verbs.cpp

@@ -11,6 +11,7 @@ add_library(graspscope_engine STATIC
   camera/view_spec.cpp
   camera/view_fit.cpp
   frame/back_projection.cpp
+  frame/capture_workspace.cpp
   color/colormap.cpp
   image/line_plot.cpp
   scene/point_style.cpp

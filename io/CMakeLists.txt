@@ -6,6 +6,7 @@ add_library(graspscope_io STATIC
   formats/annotation_xml.cpp
   formats/atomic_file.cpp
   formats/folder_lock.cpp
+  formats/intrinsics_file.cpp
   formats/cloud_files.cpp
   formats/cloud_headers.cpp
   formats/frame_loader.cpp
@@ -28,6 +29,7 @@ add_library(graspscope_io STATIC
   formats/view_spec_json.cpp
   formats/json_text.cpp
   dataset/dataset_frames.cpp
+  dataset/capture_import.cpp
   dataset/dataset_grasps.cpp
   dataset/eval_dataset.cpp
   dataset/eval_results.cpp

@@ -7,6 +7,7 @@
 #include "app/session/explain_picture.h"
 #include "app/session/explain_request.h"
 #include "app/session/grasp_requests.h"
+#include "app/session/import_capture_request.h"
 #include "app/session/label_object_request.h"
 #include "app/session/request_parsing.h"
 #include "engine/core/error.h"
@@ -162,6 +163,51 @@ values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is wri
       },
       py::arg("mesh"), py::arg("dataset"), py::arg("id"), py::arg("scale"), py::arg("spacing"),
       py::arg("sdf_dim"), py::arg("name"), "label_object(): what labelObject did.");
+  m.def(
+      "_import_capture",
+      [](const std::vector<std::string>& colors, const std::vector<std::string>& depths,
+         const std::string& intrinsics, std::optional<double> depthScale,
+         const std::string& dataset, int scene, const std::string& camera,
+         const std::string& cameraPoses, float workspaceHeight) {
+        app::ImportCaptureRequest q;
+        q.colors = colors;
+        q.depths = depths;
+        q.intrinsics = intrinsics;
+        q.depthScale = depthScale;
+        q.dataset = dataset;
+        q.scene = scene;
+        q.camera = camera;
+        q.cameraPoses = cameraPoses;
+        q.workspace.above = workspaceHeight;
+        app::ImportCaptureResult r;
+        {
+          py::gil_scoped_release release;
+          r = app::importCapture(q);
+        }
+        const auto& ws = r.firstFrame;
+        py::dict d;
+        d["camera_dir"] = r.cameraDir;
+        d["frames"] = r.frames;
+        d["size"] = py::make_tuple(r.width, r.height);
+        d["intrinsics"] =
+            py::dict(py::arg("fx") = r.intrinsics.fx, py::arg("fy") = r.intrinsics.fy,
+                     py::arg("cx") = r.intrinsics.cx, py::arg("cy") = r.intrinsics.cy);
+        d["depth_scale"] = r.depthScale;
+        d["camera_height"] = ws.cameraHeight;
+        d["plane_normal"] =
+            py::make_tuple(ws.plane.normal.x(), ws.plane.normal.y(), ws.plane.normal.z());
+        d["plane_inliers"] = ws.planeInliers;
+        d["table_extent"] = py::make_tuple(ws.boundsMax.x() - ws.boundsMin.x(),
+                                           ws.boundsMax.y() - ws.boundsMin.y());
+        d["mask_fraction"] = r.meanMaskFraction;
+        d["out_of_range"] = r.outOfRange;
+        d["warnings"] = r.warnings;
+        d["seconds"] = r.seconds;
+        return d;
+      },
+      py::arg("colors"), py::arg("depths"), py::arg("intrinsics"), py::arg("depth_scale"),
+      py::arg("dataset"), py::arg("scene"), py::arg("camera"), py::arg("camera_poses"),
+      py::arg("workspace_height"), "import_capture(): what importCapture did.");
   m.def("_evaluate", &evaluate, py::arg("dataset"), py::arg("dump"), py::arg("camera"),
         py::arg("scenes"), py::arg("frames"), py::arg("top"), py::arg("max_width"),
         py::arg("missing_as_empty"), py::arg("output"), py::arg("no_verdicts"),

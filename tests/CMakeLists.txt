@@ -89,7 +89,8 @@ set(GRASPSCOPE_SYNTH_TEST_SOURCES
     io/dataset/object_labels_test.cpp
     io/formats/mesh_readers_test.cpp
     engine/geometry/mesh_repair_test.cpp
-    io/dataset/synthetic_dataset_test.cpp)
+    io/dataset/synthetic_dataset_test.cpp
+    engine/frame/capture_workspace_test.cpp)
 add_executable(graspscope_synth_tests ${GRASPSCOPE_SYNTH_TEST_SOURCES})
 target_link_libraries(graspscope_synth_tests PRIVATE graspscope_test_support graspscope_synth GTest::gtest_main)
 gtest_discover_tests(graspscope_synth_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
@@ -133,6 +134,7 @@ set(GRASPSCOPE_eval_TEST_SOURCES
     app/cli/eval_cli_test.cpp
     app/cli/explain_cli_test.cpp
     app/cli/label_object_cli_test.cpp
+    app/cli/import_capture_cli_test.cpp
     app/cli/report_cli_test.cpp
     engine/eval/eval_outcomes_test.cpp
     engine/eval/eval_stages_test.cpp

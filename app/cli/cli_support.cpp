@@ -67,7 +67,9 @@ void InputFlags::add(CLI::App& verb) {
       ->required();
   verb.add_option("--label", label,
                   "Label image of a frame folder (0 = background, v = model id + 1)");
-  verb.add_flag("--no-mask", noMask, "Ignore the frame folder's workspace_mask.png");
+  verb.add_flag("--no-mask", noMask,
+                "Ignore the workspace mask (a frame folder's workspace_mask.png, an imported "
+                "capture's workspace_mask/)");
   verb.add_flag("--drop-nan", dropNan,
                 "Remove NaN/inf points of a cloud file instead of refusing it");
   verb.add_option("--field", fields,

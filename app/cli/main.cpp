@@ -119,6 +119,7 @@ int main(int argc, char** argv) {
   app::addCompareVerb(root);
   app::addExplainVerb(root);
   app::addLabelObjectVerb(root);
+  app::addImportCaptureVerb(root);
 
   // Verb help lists only the verb's flags; say that the global ones work there too.
   for (CLI::App* sub : root.get_subcommands([](const CLI::App*) { return true; })) {

@@ -20,5 +20,6 @@ void addMergeVerb(CLI::App& root);
 void addCompareVerb(CLI::App& root);
 void addExplainVerb(CLI::App& root);
 void addLabelObjectVerb(CLI::App& root);
+void addImportCaptureVerb(CLI::App& root);
 
 }  // namespace graspscope::app

@@ -67,8 +67,10 @@ std::string resolveModelPath(const std::string& path) {
 
 std::vector<Eigen::Vector3f> networkInput(const io::LoadedInput& input, const InputFlags& flags) {
   const PointCloud& cloud = input.cloud;
+  // An imported capture not yet annotated has no label image: its cloud was already cut to its
+  // workspace_mask/ (the demo's mask), which stands in for GraspNet's label-based one.
   if (!io::GraspNetLayout::looksLikeDataset(flags.input) || !input.frame ||
-      input.pixelIndex.size() != cloud.size())
+      input.frame->label.empty() || input.pixelIndex.size() != cloud.size())
     return cloud.positions;
   const io::GraspNetLayout layout(flags.input);
   const std::vector<std::uint8_t> mask = graspnetFrameMask(

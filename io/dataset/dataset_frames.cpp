@@ -10,7 +10,7 @@
 namespace graspscope::io {
 
 RgbdFrame loadDatasetFrame(const GraspNetLayout& layout, int scene, const std::string& camera,
-                           int frame) {
+                           int frame, bool useWorkspaceMask) {
   FrameFiles f;
   f.color = layout.rgbPath(scene, camera, frame);
   f.depth = layout.depthPath(scene, camera, frame);
@@ -23,6 +23,8 @@ RgbdFrame loadDatasetFrame(const GraspNetLayout& layout, int scene, const std::s
       throw Error(*p, "no such file (frame " + std::to_string(frame) + ")");
   if (!std::filesystem::exists(f.color)) f.color.clear();
   if (!std::filesystem::exists(f.label)) f.label.clear();
+  if (useWorkspaceMask && std::filesystem::exists(layout.workspaceMaskPath(scene, camera, frame)))
+    f.mask = layout.workspaceMaskPath(scene, camera, frame);
   return loadFrame(f);
 }
 

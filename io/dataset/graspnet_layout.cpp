@@ -43,6 +43,9 @@ std::string GraspNetLayout::metaPath(int s, const std::string& c, int f) const {
 std::string GraspNetLayout::annotationPath(int s, const std::string& c, int f) const {
   return cameraDir(s, c) + "/annotations/" + pad(f, 4) + ".xml";
 }
+std::string GraspNetLayout::workspaceMaskPath(int s, const std::string& c, int f) const {
+  return cameraDir(s, c) + "/workspace_mask/" + pad(f, 4) + ".png";
+}
 std::string GraspNetLayout::cameraPosesPath(int s, const std::string& c) const {
   return cameraDir(s, c) + "/camera_poses.npy";
 }

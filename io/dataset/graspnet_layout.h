@@ -24,6 +24,9 @@ class GraspNetLayout {
   std::string labelPath(int scene, const std::string& camera, int frame) const;
   std::string metaPath(int scene, const std::string& camera, int frame) const;
   std::string annotationPath(int scene, const std::string& camera, int frame) const;
+  /// .../workspace_mask/NNNN.png: not in the published dataset; `import-capture` writes one
+  /// per frame of a user's capture (its table and what stands on it).
+  std::string workspaceMaskPath(int scene, const std::string& camera, int frame) const;
   std::string cameraPosesPath(int scene, const std::string& camera) const;
   std::string cam0WrtTablePath(int scene, const std::string& camera) const;
   std::string camKPath(int scene, const std::string& camera) const;

@@ -57,7 +57,8 @@ LoadedInput loadInput(const std::string& path, const InputOptions& options) {
       frame = std::move(g.frame);
       graspness = std::move(g.values);
     } else {
-      frame = loadDatasetFrame(layout, options.scene, options.camera, options.frame);
+      frame = loadDatasetFrame(layout, options.scene, options.camera, options.frame,
+                               options.useWorkspaceMask);
     }
 
     if (!options.labelPath.empty())
@@ -71,9 +72,10 @@ LoadedInput loadInput(const std::string& path, const InputOptions& options) {
         layout.cameraDir(options.scene, options.camera) + " frame " + std::to_string(options.frame);
     const int s = options.scene, f = options.frame;
     const std::string& c = options.camera;
-    in.files = {layout.rgbPath(s, c, f),        layout.depthPath(s, c, f),
-                layout.labelPath(s, c, f),      layout.metaPath(s, c, f),
-                layout.annotationPath(s, c, f), layout.graspnessPath(s, c, f)};
+    in.files = {layout.rgbPath(s, c, f),          layout.depthPath(s, c, f),
+                layout.labelPath(s, c, f),        layout.metaPath(s, c, f),
+                layout.annotationPath(s, c, f),   layout.graspnessPath(s, c, f),
+                layout.workspaceMaskPath(s, c, f)};
     if (!graspness.empty())
       in.cloud.setField(
           {"graspness", std::vector<float>(graspness.begin(), graspness.end()), false});

@@ -48,24 +48,6 @@ void readDepth(const std::string& path, RgbdFrame& frame) {
   frame.depth = std::move(png.data16);
 }
 
-void readColor(const std::string& path, RgbdFrame& frame) {
-  const PngImage png = readPng(path);
-  if (png.width != frame.width || png.height != frame.height) {
-    throw Error(path, "colour image is " + size(png.width, png.height) +
-                          " but the depth image is " + size(frame.width, frame.height));
-  }
-  const std::size_t n = frame.pixelCount();
-  frame.color.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto sample = [&](int c) -> std::uint8_t {
-      const int ch = png.channels >= 3 ? c : 0;  // grey images replicate their one channel
-      const std::size_t k = i * png.channels + ch;
-      return png.bitDepth == 16 ? static_cast<std::uint8_t>(png.data16[k] >> 8) : png.data8[k];
-    };
-    frame.color[i] = {sample(0), sample(1), sample(2)};
-  }
-}
-
 template <class Out>
 void readSingleChannel(const std::string& path, const RgbdFrame& frame, const char* what,
                        std::vector<Out>& out) {
@@ -87,6 +69,24 @@ void readSingleChannel(const std::string& path, const RgbdFrame& frame, const ch
 }
 
 }  // namespace
+
+void readColor(const std::string& path, RgbdFrame& frame) {
+  const PngImage png = readPng(path);
+  if (png.width != frame.width || png.height != frame.height) {
+    throw Error(path, "colour image is " + size(png.width, png.height) +
+                          " but the depth image is " + size(frame.width, frame.height));
+  }
+  const std::size_t n = frame.pixelCount();
+  frame.color.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto sample = [&](int c) -> std::uint8_t {
+      const int ch = png.channels >= 3 ? c : 0;  // grey images replicate their one channel
+      const std::size_t k = i * png.channels + ch;
+      return png.bitDepth == 16 ? static_cast<std::uint8_t>(png.data16[k] >> 8) : png.data8[k];
+    };
+    frame.color[i] = {sample(0), sample(1), sample(2)};
+  }
+}
 
 void readMeta(const std::string& path, RgbdFrame& frame) {
   const MatFile mat(path);

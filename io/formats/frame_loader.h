@@ -28,6 +28,10 @@ FrameFiles frameFolderFiles(const std::string& folder, bool useWorkspaceMask = t
 /// True when `folder` looks like a frame folder (has depth and meta files).
 bool isFrameFolder(const std::string& folder);
 
+/// Reads an 8-bit RGB(A) or grey PNG (16-bit keeps its high bytes) into frame.color; throws
+/// graspscope::Error naming it when its size is not frame.width × frame.height.
+void readColor(const std::string& path, RgbdFrame& frame);
+
 /// Reads a GraspNet meta .mat into `frame` (intrinsics, factor_depth, cls_indexes, poses).
 void readMeta(const std::string& path, RgbdFrame& frame);
 

@@ -51,7 +51,7 @@ Error.__module__ = __name__  # tracebacks say graspscope.Error
 __version__ = _c.__version__
 
 __all__ = ["Error", "Frame", "load_frame", "cloud", "render", "read_png", "write_png", "nms",
-           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "explain", "label_object", "detect",
+           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "explain", "label_object", "import_capture", "detect",
            "set_log_level",
            "render_flags", "__version__"]
 
@@ -147,7 +147,8 @@ def load_frame(path, *, scene=0, frame=0, camera="kinect", label=None, no_mask=F
     path       a frame folder (color.png, depth.png, meta.mat[, workspace_mask.png]), a dataset
                root in the GraspNet layout (scene, frame, camera pick the frame), a .ply/.pcd/
                .npy cloud or 'builtin:tabletop'.
-    label      a label image for a frame folder; no_mask: ignore workspace_mask.png.
+    label      a label image for a frame folder; no_mask: ignore the workspace mask (a frame
+               folder's workspace_mask.png, an imported capture's workspace_mask/).
     drop_nan   drop NaN/inf points of a cloud file instead of refusing the file.
     fields     {name: FILE.npy or (N,) array} extra per-point fields.
     graspness  a dataset frame's GraspNet-masked cloud with its ground-truth field 'graspness'.
@@ -574,6 +575,37 @@ def label_object(mesh, dataset, id, *, scale=1.0, spacing=0.005, sdf_dim=100, na
                                 "" if name is None else str(name))
 
 
+def import_capture(color, depth, intrinsics, dataset, scene, *, depth_scale=None,
+                   camera="realsense", camera_poses=None, workspace_height=0.4):
+    """Your own RGB-D capture as one camera of a GraspNet scene (`graspscope import-capture`).
+
+    color, depth  one path each, or lists of paths (a sequence), in the same order: 8-bit
+                  colour PNGs; 16-bit depth PNGs or (H, W) .npy arrays.
+    intrinsics    .json (fx, fy, cx, cy, or a 3x3 "K"), a GraspNet meta .mat or a camK .npy.
+    depth_scale   depth units per metre (1000: millimetres); None: the intrinsics file's
+                  factor_depth, else 1000.
+    camera_poses  an (N, 4, 4) .npy of camera-to-world poses, needed for N > 1 frames.
+    Writes scenes/scene_NNNN/<camera>/ whole or not at all: rgb/, depth/ (uint16 mm), meta/,
+    workspace_mask/, camK.npy, camera_poses.npy, cam0_wrt_table.npy (the support plane's table
+    frame). Returns {"camera_dir", "frames", "size", "intrinsics", "depth_scale",
+    "camera_height", "plane_normal", "plane_inliers", "table_extent", "mask_fraction",
+    "out_of_range", "warnings", "seconds"}.
+    """
+    def paths(value, keyword):
+        if isinstance(value, (str, _os.PathLike)):
+            return [_path(value, keyword)]
+        return [_path(v, keyword) for v in value]
+
+    with _Call(None, {"color", "depth", "intrinsics", "dataset", "scene", "depth_scale", "camera",
+                      "camera_poses", "workspace_height"}):
+        return _c._import_capture(paths(color, "color"), paths(depth, "depth"),
+                                  _path(intrinsics, "intrinsics"),
+                                  None if depth_scale is None else float(depth_scale),
+                                  _path(dataset, "dataset"), int(scene), str(camera),
+                                  _optional_path(camera_poses, "camera_poses"),
+                                  float(workspace_height))
+
+
 def detect(input, model="default", *, points=15000, seed=0, collision=False, as_sampled=False,
            uniform_seeds=False, scene=0, frame=0, camera="kinect", threads=None):
     """GSNet on an input (`graspscope detect`, LibTorch on the CPU).
@@ -597,6 +629,6 @@ def detect(input, model="default", *, points=15000, seed=0, collision=False, as_
 
 
 for _f in (set_log_level, load_frame, cloud, read_png, write_png, render_flags, render, nms,
-           collide, labels_to_grasps, graspness, evaluate, compare, explain, label_object,
+           collide, labels_to_grasps, graspness, evaluate, compare, explain, label_object, import_capture,
            detect):
     _f.__module__ = __name__

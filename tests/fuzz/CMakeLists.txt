@@ -39,7 +39,7 @@ endfunction()
 
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 set(GRASPSCOPE_FUZZ_HARNESSES npy npz grasp_group mat png ply pcd view_json annotation replay
-    bundle sdf gripper_spec obj)
+    bundle sdf gripper_spec obj intrinsics)
 foreach(name ${GRASPSCOPE_FUZZ_HARNESSES})
   graspscope_fuzz_harness(${name} ${name}_fuzz.cpp graspscope_io graspscope_io_annotation)
 endforeach()

@@ -16,6 +16,7 @@
 #include "io/formats/cloud_files.h"
 #include "io/formats/frame_loader.h"
 #include "io/formats/grasp_files.h"
+#include "io/formats/intrinsics_file.h"
 #include "io/formats/mat_file.h"
 #include "io/formats/npy.h"
 #include "io/formats/npy_stream.h"
@@ -61,6 +62,8 @@ const std::map<std::string, Reader>& readers() {
                     const std::string&) { io::parseReplayScript(b, s); }},
       {"gripper_spec", [](const std::string& b, const std::string& s,
                           const std::string&) { io::parseGripperSpec(b, s); }},
+      {"intrinsics", [](const std::string& b, const std::string& s,
+                        const std::string&) { (void)io::parseIntrinsicsJson(b, s); }},
       {"sdf", [](const std::string&, const std::string&,
                  const std::string& path) { (void)io::readSdf(path); }},
       {"pcd", [](const std::string&, const std::string&,

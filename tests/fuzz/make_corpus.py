@@ -143,6 +143,12 @@ def main():
     # dex-net SDF: dims, origin, cell size, then x-fastest values.
     vals = "\n".join("%.4f" % (0.01 * ((i % 3) - 1)) for i in range(27))
     put("sdf", "grid3.sdf", "3 3 3\n-0.01 -0.01 -0.01\n0.01\n" + vals + "\n")
+    # Camera intrinsics (import-capture): fx/fy/cx/cy, a K of rows, OpenCV's matrix object.
+    put("intrinsics", "fx_fy.json", '{"fx": 631.5, "fy": 631.2, "cx": 638.4, "cy": 366.5, '
+        '"width": 1280, "height": 720, "depth_scale": 1000}\n')
+    put("intrinsics", "k_rows.json", '{"K": [[631.5, 0, 638.4], [0, 631.2, 366.5], [0, 0, 1]]}\n')
+    put("intrinsics", "opencv.json", '{"camera_matrix": {"rows": 3, "cols": 3, "data": '
+        '[600, 0, 320, 0, 600, 240, 0, 0, 1]}}\n')
     # Gripper specs and OBJ meshes.
     with open(os.path.join(HERE, "..", "..", "assets", "grippers", "graspnet.json")) as f:
         put("gripper_spec", "graspnet.json", f.read())

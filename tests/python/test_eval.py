@@ -188,3 +188,25 @@ def test_label_object_writes_a_model_the_cli_reads(tmp_path, dataset):
     assert not graspscope.label_object(mesh, tmp_path / "ds", 4, spacing=0.03, sdf_dim=40)["labelled"]
     with pytest.raises(graspscope.Error, match="id= must be a model id 0-999"):
         graspscope.label_object(mesh, tmp_path / "ds", -2)
+
+
+def test_import_capture_writes_a_scene_and_names_keywords_in_errors(tmp_path, real_frame):
+    frame = pathlib.Path(real_frame)
+    r = graspscope.import_capture(frame / "color.png", frame / "depth.png", frame / "meta.mat",
+                                  tmp_path / "ds", 2, camera="kinect")
+    assert r["frames"] == 1 and r["size"] == (1280, 720) and r["depth_scale"] == 1000
+    assert 0.4 < r["camera_height"] < 0.5 and 0.5 < r["mask_fraction"] < 0.9
+    cam = tmp_path / "ds" / "scenes" / "scene_0002" / "kinect"
+    assert np.allclose(np.load(cam / "camera_poses.npy"), np.eye(4)[None])
+    table = np.load(cam / "cam0_wrt_table.npy")
+    assert np.allclose(table[:3, :3] @ table[:3, :3].T, np.eye(3))
+    f = graspscope.load_frame(tmp_path / "ds", scene=2, camera="kinect")
+    whole = graspscope.load_frame(tmp_path / "ds", scene=2, camera="kinect", no_mask=True)
+    assert 100000 < len(f.points) < len(whole.points)  # the workspace mask cuts the cloud
+    with pytest.raises(graspscope.Error, match="depth_scale= 0: must be a positive"):
+        graspscope.import_capture(frame / "color.png", frame / "depth.png", frame / "meta.mat",
+                                  tmp_path / "other", 0, camera="kinect", depth_scale=0)
+    assert not (tmp_path / "other" / "scenes").exists()
+    with pytest.raises(graspscope.Error, match="exists already"):
+        graspscope.import_capture(frame / "color.png", frame / "depth.png", frame / "meta.mat",
+                                  tmp_path / "ds", 2, camera="kinect")
