@@ -12,6 +12,7 @@ add_library(graspscope_engine STATIC
   camera/view_fit.cpp
   frame/back_projection.cpp
   frame/capture_workspace.cpp
+  frame/depth_normals.cpp
   color/colormap.cpp
   image/line_plot.cpp
   scene/point_style.cpp
@@ -30,6 +31,7 @@ add_library(graspscope_engine STATIC
   geometry/sdf_builder.cpp
   geometry/mesh_sampling.cpp
   geometry/kd_tree.cpp
+  geometry/icp_registration.cpp
   geometry/cloud_distance.cpp
 
 

@@ -90,7 +90,8 @@ set(GRASPSCOPE_SYNTH_TEST_SOURCES
     io/formats/mesh_readers_test.cpp
     engine/geometry/mesh_repair_test.cpp
     io/dataset/synthetic_dataset_test.cpp
-    engine/frame/capture_workspace_test.cpp)
+    engine/frame/capture_workspace_test.cpp
+    engine/geometry/icp_registration_test.cpp)
 add_executable(graspscope_synth_tests ${GRASPSCOPE_SYNTH_TEST_SOURCES})
 target_link_libraries(graspscope_synth_tests PRIVATE graspscope_test_support graspscope_synth GTest::gtest_main)
 gtest_discover_tests(graspscope_synth_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
