@@ -15,6 +15,8 @@ add_library(graspscope_session STATIC
   session/grasp_flags.cpp
   session/label_object_request.cpp
   session/import_capture_request.cpp
+  session/scene_annotation.cpp
+  session/scene_annotation_script.cpp
   session/grasp_requests.cpp
   session/gsnet_plugin.cpp
   session/landscape_picture.cpp
@@ -45,6 +47,7 @@ add_library(graspscope_cli STATIC
   cli/explain_verb.cpp
   cli/label_object_verb.cpp
   cli/import_capture_verb.cpp
+  cli/annotate_scene_verb.cpp
   cli/detect_verb.cpp
   cli/eval_verb.cpp
   cli/grasp_verbs.cpp

@@ -48,6 +48,9 @@ add_library(graspscope_io STATIC
   dataset/model_names.cpp
   dataset/shard_manifest.cpp
   dataset/synthetic_dataset.cpp
+  dataset/scene_collision_labels.cpp
+  dataset/scene_pose_file.cpp
+  dataset/annotated_scene.cpp
   dataset/view_landscape.cpp
 )
 

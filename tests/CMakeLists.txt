@@ -136,6 +136,7 @@ set(GRASPSCOPE_eval_TEST_SOURCES
     app/cli/explain_cli_test.cpp
     app/cli/label_object_cli_test.cpp
     app/cli/import_capture_cli_test.cpp
+    app/cli/annotate_scene_cli_test.cpp
     app/cli/report_cli_test.cpp
     engine/eval/eval_outcomes_test.cpp
     engine/eval/eval_stages_test.cpp

@@ -21,5 +21,6 @@ void addCompareVerb(CLI::App& root);
 void addExplainVerb(CLI::App& root);
 void addLabelObjectVerb(CLI::App& root);
 void addImportCaptureVerb(CLI::App& root);
+void addAnnotateSceneVerb(CLI::App& root);
 
 }  // namespace graspscope::app

@@ -16,6 +16,7 @@
 #include "io/dataset/dataset_frames.h"
 #include "io/dataset/graspnet_layout.h"
 #include "io/dataset/object_labels.h"
+#include "io/dataset/scene_collision_labels.h"
 #include "io/formats/annotation_xml.h"
 #include "io/formats/atomic_file.h"
 #include "io/formats/grasp_files.h"
@@ -77,7 +78,7 @@ void writeGraspLabels(const GraspNetLayout& layout, const ObjectModel& m, const 
 void writeCollisionLabels(const GraspNetLayout& layout, int scene,
                           const std::vector<ObjectModel>& library,
                           const std::vector<PlacedObject>& objects, const SynthOptions& o) {
-  std::vector<std::vector<Eigen::Vector3f>> posed;
+  std::vector<CollisionSceneObject> posed;
   for (const auto& obj : objects) {
     const ObjectModel& m = library[static_cast<std::size_t>(obj.modelId)];
     auto pts = pointsOf(sampleSurfaceEven(m.mesh, o.labels.collisionPointSpacing,
@@ -86,37 +87,9 @@ void writeCollisionLabels(const GraspNetLayout& layout, int scene,
       p = (obj.objectToTable.topLeftCorner<3, 3>() * p.cast<double>() +
            obj.objectToTable.topRightCorner<3, 1>())
               .cast<float>();
-    posed.push_back(std::move(pts));
+    posed.push_back({obj.modelId, obj.objectToTable, std::move(pts)});
   }
-  const SceneCollisionLabeler labeler(posed, o.labels.gripper, o.labels.maxWidth);
-  CollisionLabelWriter writer(layout.collisionLabelPath(scene));
-  for (std::size_t k = 0; k < objects.size(); ++k) {
-    GraspLabelReader labels(layout.graspLabelPath(objects[k].modelId));
-    writer.beginObject(k, labels.points().size());
-    Progress progress(
-        "collision labels, scene " + std::to_string(scene) + " object " + std::to_string(k),
-        labels.points().size());
-    std::vector<float> offsets, scores;
-    std::vector<std::uint8_t> self, out;
-    std::size_t done = 0;
-    while (labels.next(32, offsets, scores, self)) {
-      const std::size_t n = scores.size() / kGraspsPerPoint;
-      out.assign(n * kGraspsPerPoint, 0);
-      parallelFor(
-          n,
-          [&](std::size_t i0, std::size_t i1) {
-            for (std::size_t i = i0; i < i1; ++i)
-              labeler.label(static_cast<int>(k), objects[k].objectToTable,
-                            labels.points()[done + i], offsets.data() + i * kGraspsPerPoint * 3,
-                            self.data() + i * kGraspsPerPoint, out.data() + i * kGraspsPerPoint);
-          },
-          1);
-      writer.append(n, out.data());
-      done += n;
-      progress.advance(n);
-    }
-  }
-  writer.finish();
+  writeSceneCollisionLabels(layout, scene, posed, o.labels.gripper, o.labels.maxWidth);
 }
 
 void writeFrames(const GraspNetLayout& layout, int scene, const std::string& camera,
