@@ -17,6 +17,7 @@ add_library(graspscope_session STATIC
   session/import_capture_request.cpp
   session/scene_annotation.cpp
   session/scene_annotation_script.cpp
+  session/annotation_picture.cpp
   session/grasp_requests.cpp
   session/gsnet_plugin.cpp
   session/landscape_picture.cpp

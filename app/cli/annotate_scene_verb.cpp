@@ -5,6 +5,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/verbs.h"
+#include "app/session/annotation_picture.h"
 #include "app/session/scene_annotation_script.h"
 #include "engine/core/error.h"
 
@@ -12,7 +13,8 @@ namespace graspscope::app {
 
 void addAnnotateSceneVerb(CLI::App& root) {
   auto q = std::make_shared<AnnotateSceneRequest>();
-  auto script = std::make_shared<std::string>();
+  auto script = std::make_shared<std::string>(), picture = std::make_shared<std::string>();
+  auto width = std::make_shared<int>(1280);
   CLI::App* verb = root.add_subcommand(
       "annotate-scene",
       "Pose objects from models/ on a captured scene (graspscope import-capture): drop each "
@@ -27,11 +29,16 @@ void addAnnotateSceneVerb(CLI::App& root) {
                    "Run the actions of this script ({\"version\": 1, \"actions\": [...]}: add, "
                    "select, slide, turn, move, set_pose, snap, frame, refine_frame, remove, "
                    "undo, redo, write_scene) without a window");
-  verb->callback([q, script] {
+  verb->add_option("--picture", *picture,
+                   "After the script, draw the current frame as the tool shows it (the models "
+                   "over the capture, red where the camera saw through a mesh) into this PNG");
+  verb->add_option("--width", *width, "Width of --picture in pixels")->capture_default_str();
+  verb->callback([q, script, picture, width] {
     if (script->empty())
       throw Error(
           "annotate-scene: the annotation window is not built yet; give --script "
           "S.json (see --help for its actions)");
+    if (!picture->empty()) checkAnnotationPicturePath(q->dataset, *picture);
     const auto actions = readSceneScript(*script);  // every action checked before any runs
     SceneAnnotation annotation(*q);
     std::printf("%s: scene %d, %s, %d frame(s), %zu object(s) posed so far\n", q->dataset.c_str(),
@@ -43,6 +50,10 @@ void addAnnotateSceneVerb(CLI::App& root) {
       } catch (const Error& e) {
         throw Error(*script, "action " + std::to_string(i) + ": " + e.what());
       }
+    }
+    if (!picture->empty()) {
+      writeSceneAnnotationPicture(annotation, *picture, *width);
+      std::printf("wrote %s\n", picture->c_str());
     }
     for (const auto& issue : annotation.issues())
       std::printf("flagged: object %zu (model %03d): %s\n", issue.object,

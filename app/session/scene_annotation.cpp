@@ -47,7 +47,8 @@ void SceneAnnotation::setFrame(int f) {
   if (f < 0 || f >= camera_.frames)
     throw Error("frame " + std::to_string(f) + ": the scene has frames 0-" +
                 std::to_string(camera_.frames - 1));
-  capture_ = io::loadDatasetFrame(layout_, request_.scene, request_.camera, f);
+  // With an imported capture's workspace mask: the tool shows (and snaps onto) its table.
+  capture_ = io::loadDatasetFrame(layout_, request_.scene, request_.camera, f, true);
   frame_ = f;
   target_.reset();
 }
@@ -91,6 +92,10 @@ const Mesh& SceneAnnotation::mesh(int id) const {
     throw Error(path, "missing: model " + std::to_string(id) +
                           " is not in the dataset (graspscope label-object adds it)");
   return meshes_.emplace(id, io::readObj(path)).first->second;
+}
+
+std::string SceneAnnotation::modelName(int id) const {
+  return io::labelName(layout_.root(), id + 1);
 }
 
 const std::vector<Eigen::Vector3f>& SceneAnnotation::samples(int id, bool normals) const {

@@ -53,6 +53,8 @@ class SceneAnnotation {
   /// models/ as listed (ids ascending), optionally those whose name or id contains `filter`.
   std::vector<SceneModel> models(const std::string& filter = "") const;
   const Mesh& mesh(int modelId) const;
+  /// The name textured.obj's header gives ("box_003"), else "model 003".
+  std::string modelName(int modelId) const;
 
   /// Drops model `modelId` where pixel (u, v) of the current frame meets the table, upright as
   /// its file stores it; selects it. Throws when the model is missing or the ray misses the table.

@@ -34,9 +34,12 @@ Eigen::Matrix4d matrix(const nlohmann::json& v, const std::string& what) {
   for (int i = 0; i < 16; ++i)
     m(i / 4, i % 4) = n[static_cast<std::size_t>(i)];
   const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
-  if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-5 ||
+  // Poses copied from files with a few digits (an XML quaternion) are nearly orthonormal: they
+  // are taken as the nearest rotation; anything further off is refused.
+  if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-3 ||
       r.determinant() < 0 || (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 0)
     throw Error(what + " is not a rigid transform (row by row, last row 0 0 0 1)");
+  m.topLeftCorner<3, 3>() = Eigen::Quaterniond(r).normalized().toRotationMatrix();
   return m;
 }
 

@@ -78,9 +78,12 @@ IcpResult registerPointToPlane(const std::vector<Eigen::Vector3f>& modelPoints,
     Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
     std::size_t used = 0;
+    // Turns are taken about the model's centre, not the camera's: a sphere (or a cylinder about
+    // its axis) leaves a turn undetermined, and about the centre that turn moves nothing.
+    const Eigen::Vector3d c = r.pose.topRightCorner<3, 1>();
     match(limit, [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n) {
       Eigen::Matrix<double, 6, 1> row;
-      row.head<3>() = p.cross(n);
+      row.head<3>() = (p - c).cross(n);
       row.tail<3>() = n;
       const double residual = n.dot(p - q);
       ata += row * row.transpose();
@@ -89,9 +92,14 @@ IcpResult registerPointToPlane(const std::vector<Eigen::Vector3f>& modelPoints,
     });
     r.iterations = it + 1;
     if (used < 6) break;
+    // A little damping keeps the undetermined turns at zero instead of wherever LDLT lands.
+    ata.diagonal().array() += 1e-9 * ata.trace() + 1e-12;
     const Eigen::Matrix<double, 6, 1> x = ata.ldlt().solve(atb);
     if (!x.allFinite()) break;
-    r.pose = twist(x) * r.pose;
+    Eigen::Matrix4d toCentre = Eigen::Matrix4d::Identity(), back = Eigen::Matrix4d::Identity();
+    toCentre.topRightCorner<3, 1>() = -c;
+    back.topRightCorner<3, 1>() = c;
+    r.pose = back * twist(x) * toCentre * r.pose;
     if (x.norm() < o.convergence && a >= 1) break;
   }
   double sum = 0;
