@@ -38,6 +38,7 @@ add_library(graspscope_controller STATIC
   controller/viewer_controller.cpp
   controller/viewer_inspection.cpp
   controller/viewer_requests.cpp
+  controller/scene_annotation_controller.cpp
 )
 target_link_libraries(graspscope_controller PUBLIC graspscope_session)
 graspscope_warnings(graspscope_controller)

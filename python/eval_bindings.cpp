@@ -10,6 +10,7 @@
 #include "app/session/import_capture_request.h"
 #include "app/session/label_object_request.h"
 #include "app/session/request_parsing.h"
+#include "app/session/scene_annotation_script.h"
 #include "engine/core/error.h"
 #include "io/dataset/eval_results.h"
 #include "io/dataset/run_comparison.h"
@@ -208,6 +209,27 @@ values the verb writes to graspness/scene_XXXX/<camera>/NNNN.npy; nothing is wri
       py::arg("colors"), py::arg("depths"), py::arg("intrinsics"), py::arg("depth_scale"),
       py::arg("dataset"), py::arg("scene"), py::arg("camera"), py::arg("camera_poses"),
       py::arg("workspace_height"), "import_capture(): what importCapture did.");
+  m.def(
+      "_annotate_scene",
+      [](const std::string& dataset, int scene, const std::string& camera,
+         const std::string& actionsJson) {
+        const nlohmann::json actions = nlohmann::json::parse(actionsJson);
+        for (std::size_t i = 0; i < actions.size(); ++i)
+          app::checkSceneAction(actions[i], "actions=", i);
+        std::vector<std::string> lines;
+        py::gil_scoped_release release;
+        app::SceneAnnotation annotation({dataset, scene, camera});
+        for (std::size_t i = 0; i < actions.size(); ++i) {
+          try {
+            lines.push_back(app::runSceneAction(annotation, actions[i]));
+          } catch (const Error& e) {
+            throw Error("actions=", "action " + std::to_string(i) + ": " + e.what());
+          }
+        }
+        return lines;
+      },
+      py::arg("dataset"), py::arg("scene"), py::arg("camera"), py::arg("actions"),
+      "annotate_scene(): one line per action.");
   m.def("_evaluate", &evaluate, py::arg("dataset"), py::arg("dump"), py::arg("camera"),
         py::arg("scenes"), py::arg("frames"), py::arg("top"), py::arg("max_width"),
         py::arg("missing_as_empty"), py::arg("output"), py::arg("no_verdicts"),

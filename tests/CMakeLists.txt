@@ -70,6 +70,7 @@ endif()
 # app tier: build/bin/graspscope end to end on real files.
 add_executable(graspscope_app_tests app/cli/cli_test.cpp app/cli/grasp_cli_test.cpp viewer/window/view_window_test.cpp
                viewer/window/view_window_input_test.cpp viewer/window/window_layout_test.cpp
+               viewer/window/annotate_scene_window_test.cpp
                app/cli/cli_strictness_test.cpp app/session/bundle_frame_test.cpp
                app/cli/graspness_parameters_test.cpp app/session/annotated_frame_test.cpp
                app/session/output_checks_test.cpp app/cli/trust_test.cpp)

@@ -19,6 +19,7 @@ add_library(graspscope_ui STATIC
   ui/viewer_panels.cpp
   ui/grasp_panel.cpp
   ui/annotation_panel.cpp
+  ui/pose_annotation_panel.cpp
   ui/inspector_panel.cpp
   ui/landscape_widget.cpp
 )

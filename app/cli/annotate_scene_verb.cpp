@@ -5,16 +5,21 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/verbs.h"
+#include "app/controller/scene_annotation_controller.h"
 #include "app/session/annotation_picture.h"
 #include "app/session/scene_annotation_script.h"
 #include "engine/core/error.h"
+#include "viewer/render/glfw_context.h"
+#include "viewer/window/viewer_window.h"
 
 namespace graspscope::app {
 
 void addAnnotateSceneVerb(CLI::App& root) {
   auto q = std::make_shared<AnnotateSceneRequest>();
   auto script = std::make_shared<std::string>(), picture = std::make_shared<std::string>();
-  auto width = std::make_shared<int>(1280);
+  auto width = std::make_shared<int>(1280), height = std::make_shared<int>(720);
+  auto replay = std::make_shared<std::string>();
+  auto hidden = std::make_shared<bool>(false);
   CLI::App* verb = root.add_subcommand(
       "annotate-scene",
       "Pose objects from models/ on a captured scene (graspscope import-capture): drop each "
@@ -32,12 +37,45 @@ void addAnnotateSceneVerb(CLI::App& root) {
   verb->add_option("--picture", *picture,
                    "After the script, draw the current frame as the tool shows it (the models "
                    "over the capture, red where the camera saw through a mesh) into this PNG");
-  verb->add_option("--width", *width, "Width of --picture in pixels")->capture_default_str();
-  verb->callback([q, script, picture, width] {
-    if (script->empty())
-      throw Error(
-          "annotate-scene: the annotation window is not built yet; give --script "
-          "S.json (see --help for its actions)");
+  verb->add_option("--width", *width, "Width of the window (and of --picture) in pixels")
+      ->capture_default_str();
+  verb->add_option("--height", *height, "Height of the window in pixels")->capture_default_str();
+  verb->add_option("--replay", *replay,
+                   "Drive the window from this file: the script's actions and the viewer's "
+                   "click, drag, key, scroll, move, wait, screenshot, save_layout and quit");
+  verb->add_flag("--hidden", *hidden, "Do not show the window (with --replay: tests)");
+  verb->callback([q, script, picture, width, height, replay, hidden] {
+    if (script->empty()) {
+      if (!picture->empty())
+        throw Error("--picture goes with --script (the window takes screenshots)");
+      if (!render::haveDisplay())
+        throw Error(
+            "no display (DISPLAY and WAYLAND_DISPLAY are unset): the annotation window needs "
+            "one; run it under xvfb-run, or give --script S.json to work without it");
+      if (*width < 320 || *height < 240 || *width > 8192 || *height > 8192)
+        throw Error("--width and --height must be 320-8192 and 240-8192");
+      SceneAnnotationWindowOptions o;
+      o.request = *q;
+      o.width = *width;
+      o.height = *height;
+      if (!replay->empty()) {
+        o.replay = readAnnotationReplay(*replay);
+        o.replaySource = *replay;
+      }
+      SceneAnnotationController controller(o);
+      WindowOptions wo;
+      wo.width = o.width;
+      wo.height = o.height;
+      wo.title = "graspscope annotate-scene: " + q->dataset;
+      wo.visible = !*hidden;
+      wo.continuous = !replay->empty();
+      runViewerWindow(controller, wo);
+      std::printf("%s: %zu object(s) posed, saved to %s\n", q->dataset.c_str(),
+                  controller.annotation().poses().objects().size(),
+                  controller.annotation().documentPath().c_str());
+      return;
+    }
+    if (!replay->empty()) throw Error("--replay drives the window; give it without --script");
     if (!picture->empty()) checkAnnotationPicturePath(q->dataset, *picture);
     const auto actions = readSceneScript(*script);  // every action checked before any runs
     SceneAnnotation annotation(*q);

@@ -474,6 +474,10 @@ void ViewerController::key(ViewerKey k) {
     case ViewerKey::Quit:
       model_.requests.quit = true;
       break;
+    case ViewerKey::Snap:  // annotate-scene's keys: nothing to pose here
+    case ViewerKey::DeleteObject:
+    case ViewerKey::WriteScene:
+    case ViewerKey::NextObject:
     case ViewerKey::None:
       break;
   }

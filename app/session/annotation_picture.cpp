@@ -27,16 +27,17 @@ Rgb8 blend(Rgb8 a, const Eigen::Vector3f& b, float t) {
 
 }  // namespace
 
-ImageRgba8 renderSceneAnnotation(PictureRenderer& renderer, const SceneAnnotation& a, int width,
-                                 bool legends) {
+AnnotationDrawing annotationDrawing(const SceneAnnotation& a, int width, bool legends,
+                                    int highlight) {
   const RgbdFrame& f = a.capture();
   if (width < 64 || width > 4096)
     throw Error("the picture must be 64-4096 pixels wide, not " + std::to_string(width));
   const PosedSceneImages images = a.images();
   const std::vector<PosedMesh> meshes = a.posedMeshes();
   const Colormap& palette = colormap(ColormapId::Categorical);
+  AnnotationDrawing d;
   // The capture as the camera saw it; explained pixels tinted, seen-through ones red.
-  PointCloud cloud;
+  PointCloud& cloud = d.cloud;
   const auto& k = f.intrinsics;
   for (std::size_t i = 0; i < f.pixelCount(); ++i) {
     if (!f.depth[i] || (!f.mask.empty() && !f.mask[i])) continue;
@@ -53,27 +54,32 @@ ImageRgba8 renderSceneAnnotation(PictureRenderer& renderer, const SceneAnnotatio
     cloud.colors.push_back(c);
   }
   // Each model as a veil of its surface points: the capture shows through.
-  OverlayPoints veil;
+  OverlayPoints& veil = d.veil;
   for (std::size_t o = 0; o < meshes.size(); ++o) {
     const Eigen::Matrix4d& t = meshes[o].toCamera;
     for (const auto& s : sampleSurfaceEven(*meshes[o].mesh, 0.006f, 1)) {
-      const Eigen::Vector3d p = t.topLeftCorner<3, 3>() * s.point.cast<double>() +
-                                t.topRightCorner<3, 1>();
+      const Eigen::Vector3d p =
+          t.topLeftCorner<3, 3>() * s.point.cast<double>() + t.topRightCorner<3, 1>();
       const Eigen::Vector3d n = t.topLeftCorner<3, 3>() * s.normal.cast<double>();
       if (n.dot(p) >= 0) continue;  // the far side would clutter the veil
       veil.positions.push_back(p.cast<float>());
       veil.values.push_back(static_cast<float>(o + 1));
+      if (static_cast<int>(o) == highlight) {  // the selected object's veil twice as dense
+        veil.positions.push_back((p + 0.002 * n.normalized()).cast<float>());
+        veil.values.push_back(static_cast<float>(o + 1));
+      }
     }
   }
   const double scale = double(width) / f.width;
-  PinholeIntrinsics view = k;
+  PinholeIntrinsics& view = d.camera;
+  view = k;
   view.fx *= scale, view.fy *= scale, view.cx *= scale, view.cy *= scale;
   view.width = width;
   view.height = std::max(64, static_cast<int>(std::lround(f.height * scale)));
-  ResolvedPointStyle points;
+  ResolvedPointStyle& points = d.points;
   points.style.source = ColorSource::Rgb;
   points.style.pointSize = static_cast<float>(std::max(2.0, 2.0 * scale + 0.5));
-  ResolvedOverlayStyle overlay;
+  ResolvedOverlayStyle& overlay = d.overlay;
   overlay.colormap = ColormapId::Categorical;
   overlay.pointSize = static_cast<float>(std::max(2.0, 2.5 * scale));
   if (legends) {
@@ -96,12 +102,18 @@ ImageRgba8 renderSceneAnnotation(PictureRenderer& renderer, const SceneAnnotatio
          Eigen::Vector3f(kConflict.r / 255.f, kConflict.g / 255.f, kConflict.b / 255.f)});
     overlay.legend = legend;
   }
+  return d;
+}
+
+ImageRgba8 renderSceneAnnotation(PictureRenderer& renderer, const SceneAnnotation& a, int width,
+                                 bool legends) {
+  const AnnotationDrawing d = annotationDrawing(a, width, legends);
   PictureStyle style;
   style.legendPlacement = LegendPlacement::RightColumn;
-  renderer.setCloud(cloud);
+  renderer.setCloud(d.cloud);
   renderer.setGrasps({}, {}, {}, nullptr);
-  renderer.setOverlay(veil, {}, {});
-  return renderer.render(&points, style, sensorView(view), nullptr, &overlay);
+  renderer.setOverlay(d.veil, {}, {});
+  return renderer.render(&d.points, style, sensorView(d.camera), nullptr, &d.overlay);
 }
 
 void checkAnnotationPicturePath(const std::string& dataset, const std::string& png) {

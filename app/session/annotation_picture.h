@@ -8,12 +8,27 @@
 
 #include "app/session/scene_annotation.h"
 #include "engine/image/image.h"
+#include "engine/scene/overlay_style.h"
+#include "engine/scene/point_style.h"
 
 namespace graspscope {
 class PictureRenderer;
 }
 
 namespace graspscope::app {
+
+/// What the tool draws of the current frame: the capture's cloud (tinted, red where seen
+/// through), the models' veils, their styles, and the capture's camera at `width`.
+struct AnnotationDrawing {
+  PointCloud cloud;
+  OverlayPoints veil;
+  ResolvedPointStyle points;
+  ResolvedOverlayStyle overlay;
+  PinholeIntrinsics camera;  ///< the capture's, scaled to the picture
+};
+/// `highlight`: an object drawn in a brighter veil (the selected one), −1 for none.
+AnnotationDrawing annotationDrawing(const SceneAnnotation& annotation, int width, bool legends,
+                                    int highlight = -1);
 
 /// The current frame of `annotation` at `width` (the height follows the capture's aspect),
 /// with a legend of the objects (and their flags) when `legends`.

@@ -152,9 +152,20 @@ std::size_t SceneAnnotation::requireSelected() const {
   return *selected_;
 }
 
-void SceneAnnotation::apply(const Eigen::Matrix4d& toCamera) {
+void SceneAnnotation::apply(const Eigen::Matrix4d& toCamera, bool merge) {
   const std::size_t i = requireSelected();
-  poses_.setPose(i, frame_, toCamera, camera_.cameraPoses, refineFrame_ && frame_ != 0);
+  poses_.setPose(i, frame_, toCamera, camera_.cameraPoses, refineFrame_ && frame_ != 0, merge);
+  if (!merge) changed();
+}
+
+void SceneAnnotation::dragTo(const Eigen::Matrix4d& toCamera) {
+  apply(toCamera, dragging_);
+  dragging_ = true;
+}
+
+void SceneAnnotation::endDrag() {
+  if (!dragging_) return;
+  dragging_ = false;
   changed();
 }
 

@@ -68,6 +68,10 @@ class SceneAnnotation {
   void turn(double radians);
   void move(const Eigen::Vector3d& rotationVector, const Eigen::Vector3d& shift);
   void setPose(const Eigen::Matrix4d& toCamera);
+  /// A mouse drag of the selected object: every pose of one drag is one undo step, and the
+  /// document is saved when the drag ends.
+  void dragTo(const Eigen::Matrix4d& toCamera);
+  void endDrag();
   void removeSelected();
   /// ICP of the selected object onto the current frame's cloud, from its pose; the result is
   /// kept (one undo step) and returned with its fitness and RMSE.
@@ -91,7 +95,7 @@ class SceneAnnotation {
   void changed();
   const std::vector<Eigen::Vector3f>& samples(int modelId, bool normals) const;
   std::size_t requireSelected() const;
-  void apply(const Eigen::Matrix4d& toCamera);
+  void apply(const Eigen::Matrix4d& toCamera, bool merge = false);
 
   AnnotateSceneRequest request_;
   io::GraspNetLayout layout_;
@@ -100,7 +104,7 @@ class SceneAnnotation {
   RgbdFrame capture_;
   ScenePoses poses_;
   std::optional<std::size_t> selected_;
-  bool refineFrame_ = false;
+  bool refineFrame_ = false, dragging_ = false;
   mutable std::map<int, Mesh> meshes_;
   mutable std::map<int, std::vector<Eigen::Vector3f>> points_, normals_;
   mutable std::unique_ptr<IcpTarget> target_;  ///< of the current frame, made on first snap

@@ -39,9 +39,10 @@ std::size_t ScenePoses::add(int modelId, const Eigen::Matrix4d& toCamera0) {
 }
 
 void ScenePoses::setPose(std::size_t object, int frame, const Eigen::Matrix4d& toCamera,
-                         const std::vector<Eigen::Matrix4d>& cameraPoses, bool refineOnly) {
+                         const std::vector<Eigen::Matrix4d>& cameraPoses, bool refineOnly,
+                         bool merge) {
   if (object >= objects_.size()) return;
-  undo_.push_back(objects_);
+  if (!merge || undo_.empty()) undo_.push_back(objects_);
   PosedObject& o = objects_[object];
   if (refineOnly) {
     o.refined[frame] = toCamera;

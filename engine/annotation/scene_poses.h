@@ -30,8 +30,10 @@ class ScenePoses {
   /// Sets an object's pose (model → camera of `frame`) in a sequence with `cameraPoses`
   /// (camera f → camera 0): the shared pose, carried to every frame without a refinement of
   /// its own; with `refineOnly`, a refinement for this frame alone.
+  /// With `merge`, the change joins the previous undo step (the moves of one mouse drag).
   void setPose(std::size_t object, int frame, const Eigen::Matrix4d& toCamera,
-               const std::vector<Eigen::Matrix4d>& cameraPoses, bool refineOnly = false);
+               const std::vector<Eigen::Matrix4d>& cameraPoses, bool refineOnly = false,
+               bool merge = false);
   /// Drops a frame's refinement of an object (it follows the shared pose again).
   void clearRefinement(std::size_t object, int frame);
   void remove(std::size_t object);

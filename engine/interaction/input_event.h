@@ -28,7 +28,12 @@ enum class ViewerKey {
   BrushErase,
   VerdictGood,
   VerdictBad,
-  Quit
+  Quit,
+  // annotate-scene's window
+  Snap,          ///< Space: ICP of the selected object
+  DeleteObject,  ///< Delete
+  WriteScene,    ///< Ctrl+S
+  NextObject,    ///< Tab: select the next posed object
 };
 
 struct InputEvent {

@@ -96,6 +96,23 @@ struct AnnotationStatus {
 /// What the mouse does on a left click.
 enum class ClickTool { Inspect, Paint };
 
+/// annotate-scene's panel: the model list, the posed objects and what to do with them.
+struct PoseAnnotationModel {
+  std::string filter;                               ///< the list's search text (the panel edits it)
+  std::vector<std::pair<int, std::string>> models;  ///< id and name, filtered
+  int chosenModel = -1;              ///< what a click on the table drops (-1: a click selects)
+  std::vector<std::string> objects;  ///< "0: box_003", with its flags
+  int selected = -1;
+  std::string lastSnap;  ///< "fitness 0.93, RMSE 1.4 mm, 18 ms"
+  std::vector<std::string> issues;
+  bool refineFrame = false, canUndo = false, canRedo = false;
+  std::string document;  ///< where it autosaves
+  // Asks.
+  std::optional<int> choose, select;
+  bool snap = false, remove = false, writeScene = false, undo = false, redo = false;
+  std::optional<bool> setRefineFrame;
+};
+
 /// Asks from the panels, carried out by the controller after the frame.
 struct ViewerRequests {
   /// resetCamera: back to the opening view (R); orbitView: the framed orbit of the scene.
@@ -186,6 +203,8 @@ struct ViewerModel {
   /// can press one with real input; written by the panels.
   std::map<std::string, PanelRect> buttons;
   ViewerRequests requests;
+  /// Set in annotate-scene's window, which shows this panel instead of the viewer's.
+  std::optional<PoseAnnotationModel> poses;
 };
 
 }  // namespace graspscope

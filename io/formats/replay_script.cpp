@@ -29,7 +29,11 @@ const std::vector<std::string>& keyNames() {
                                                  "brush_erase",
                                                  "verdict_good",
                                                  "verdict_bad",
-                                                 "quit"};
+                                                 "quit",
+                                                 "snap",
+                                                 "delete_object",
+                                                 "write_scene",
+                                                 "next_object"};
   return names;
 }
 

@@ -51,7 +51,7 @@ Error.__module__ = __name__  # tracebacks say graspscope.Error
 __version__ = _c.__version__
 
 __all__ = ["Error", "Frame", "load_frame", "cloud", "render", "read_png", "write_png", "nms",
-           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "explain", "label_object", "import_capture", "detect",
+           "collide", "labels_to_grasps", "graspness", "evaluate", "compare", "explain", "label_object", "import_capture", "annotate_scene", "detect",
            "set_log_level",
            "render_flags", "__version__"]
 
@@ -606,6 +606,30 @@ def import_capture(color, depth, intrinsics, dataset, scene, *, depth_scale=None
                                   float(workspace_height))
 
 
+def annotate_scene(dataset, scene=0, camera="realsense", *, actions):
+    """Pose objects from models/ on a captured scene (`graspscope annotate-scene --script`).
+
+    actions  a list of dicts, each one action: {"add": {"model": 3, "pixel": [u, v]}} (or a
+             "pose": 16 numbers, model -> camera, row by row), {"select": 0},
+             {"slide": [dx, dy]}, {"turn": degrees}, {"move": {"rotation_deg": [x, y, z],
+             "shift": [x, y, z]}}, {"set_pose": [...]}, {"snap": True}, {"frame": 2},
+             {"refine_frame": True}, {"remove": True}, {"undo": True}, {"redo": True},
+             {"write_scene": True} or {"write_scene": {"collision_labels": False}}.
+    Every action is checked before the first one runs; each change is autosaved to
+    scenes/scene_NNNN/<camera>/pose_annotation.json. Returns one line per action saying what
+    it did (a snap's fitness and RMSE, what write_scene wrote and flagged).
+    """
+    import json as _json
+    if isinstance(actions, (str, bytes, dict)):
+        raise Error("actions= must be a list of actions (dicts), not %s" % type(actions).__name__)
+    try:
+        text = _json.dumps(list(actions))
+    except (TypeError, ValueError) as e:
+        raise Error("actions= must hold JSON-like dicts: %s" % e) from None
+    with _Call(None, {"scene", "camera"}):
+        return _c._annotate_scene(_path(dataset, "dataset"), int(scene), str(camera), text)
+
+
 def detect(input, model="default", *, points=15000, seed=0, collision=False, as_sampled=False,
            uniform_seeds=False, scene=0, frame=0, camera="kinect", threads=None):
     """GSNet on an input (`graspscope detect`, LibTorch on the CPU).
@@ -629,6 +653,6 @@ def detect(input, model="default", *, points=15000, seed=0, collision=False, as_
 
 
 for _f in (set_log_level, load_frame, cloud, read_png, write_png, render_flags, render, nms,
-           collide, labels_to_grasps, graspness, evaluate, compare, explain, label_object, import_capture,
+           collide, labels_to_grasps, graspness, evaluate, compare, explain, label_object, import_capture, annotate_scene,
            detect):
     _f.__module__ = __name__

@@ -75,6 +75,13 @@ def explain(dataset: PathLike, dump: PathLike, *, scene: int, frame: int, row: i
             output: Optional[PathLike] = ..., width: int = ..., height: int = ...) -> Dict[str, Any]: ...
 def label_object(mesh: PathLike, dataset: PathLike, id: int, *, scale: float = ...,
                  spacing: float = ..., sdf_dim: int = ..., name: Optional[str] = ...) -> Dict[str, Any]: ...
+def import_capture(color: Union[PathLike, Sequence[PathLike]],
+                   depth: Union[PathLike, Sequence[PathLike]], intrinsics: PathLike,
+                   dataset: PathLike, scene: int, *, depth_scale: Optional[float] = ...,
+                   camera: str = ..., camera_poses: Optional[PathLike] = ...,
+                   workspace_height: float = ...) -> Dict[str, Any]: ...
+def annotate_scene(dataset: PathLike, scene: int = ..., camera: str = ..., *,
+                   actions: Sequence[Dict[str, Any]]) -> List[str]: ...
 def detect(input: Input, model: PathLike = ..., *, points: int = ..., seed: int = ...,
            collision: bool = ..., as_sampled: bool = ..., uniform_seeds: bool = ...,
            scene: int = ..., frame: int = ..., camera: str = ...,

@@ -210,3 +210,27 @@ def test_import_capture_writes_a_scene_and_names_keywords_in_errors(tmp_path, re
     with pytest.raises(graspscope.Error, match="exists already"):
         graspscope.import_capture(frame / "color.png", frame / "depth.png", frame / "meta.mat",
                                   tmp_path / "ds", 2, camera="kinect")
+
+
+def test_annotate_scene_poses_snaps_and_writes(tmp_path, dataset):
+    import shutil
+    root = tmp_path / "ds"
+    shutil.copytree(dataset, root)
+    cam = root / "scenes" / "scene_0000" / "kinect"
+    truth = (cam / "annotations" / "0000.xml").read_text()
+    shutil.rmtree(cam / "annotations")
+    obj_id = int(truth.split("<obj_id>")[1].split("<")[0])
+    pos = [float(v) for v in truth.split("<pos_in_world>")[1].split("<")[0].split()]
+    pose = [1, 0, 0, pos[0] + 0.005, 0, 1, 0, pos[1], 0, 0, 1, pos[2], 0, 0, 0, 1]
+    with pytest.raises(graspscope.Error, match="actions=: action 1: unknown action \"snapp\""):
+        graspscope.annotate_scene(root, 0, "kinect", actions=[{"select": 0}, {"snapp": True}])
+    assert not (cam / "pose_annotation.json").exists()  # checked before anything ran
+    lines = graspscope.annotate_scene(
+        root, 0, "kinect",
+        actions=[{"add": {"model": obj_id, "pose": pose}}, {"undo": True}, {"redo": True},
+                 {"write_scene": {"collision_labels": False}}])
+    assert lines[0].startswith("add: model %03d posed" % obj_id) and lines[1] == "undo"
+    assert lines[3].startswith("write_scene: 2 frame(s), 1 objects")
+    assert (cam / "annotations" / "0001.xml").exists() and (cam / "pose_annotation.json").exists()
+    with pytest.raises(graspscope.Error, match="actions= must be a list"):
+        graspscope.annotate_scene(root, 0, "kinect", actions={"snap": True})

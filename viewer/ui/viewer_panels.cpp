@@ -65,6 +65,10 @@ void drawStatusToast(const ViewerModel& m, const ImGuiViewport* vp, float column
 }  // namespace
 
 void drawViewerPanels(ViewerModel& m) {
+  if (m.poses) {
+    drawPoseAnnotationPanels(m);
+    return;
+  }
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float column = columnWidth(vp), maxH = vp->WorkSize.y - 2 * kMargin;
   const float top = vp->WorkPos.y + kMargin;

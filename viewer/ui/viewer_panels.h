@@ -21,5 +21,7 @@ void drawInspectorWindow(ViewerModel& model, int imguiWindowFlags);
 int drawLandscapeSphere(const LandscapeSphere& sphere, int chosen,
                         const Eigen::Matrix3d& cameraRotation, float size);
 void drawAngleDepthTable(const AngleDepthTable& table);
+/// annotate-scene's panels (model.poses is set), drawn instead of the viewer's.
+void drawPoseAnnotationPanels(ViewerModel& model);
 
 }  // namespace graspscope::ui

@@ -108,6 +108,7 @@ ViewerKey keyFor(int key, int mods) {
   if (ctrl && key == GLFW_KEY_Z) return shift ? ViewerKey::Redo : ViewerKey::Undo;
   if (ctrl && key == GLFW_KEY_Y) return ViewerKey::Redo;
   if (ctrl && key == GLFW_KEY_Q) return ViewerKey::Quit;
+  if (ctrl && key == GLFW_KEY_S) return ViewerKey::WriteScene;
   if (ctrl) return ViewerKey::None;
   switch (key) {
     case GLFW_KEY_N:
@@ -138,6 +139,12 @@ ViewerKey keyFor(int key, int mods) {
       return ViewerKey::VerdictGood;
     case GLFW_KEY_X:
       return ViewerKey::VerdictBad;
+    case GLFW_KEY_SPACE:
+      return ViewerKey::Snap;
+    case GLFW_KEY_DELETE:
+      return ViewerKey::DeleteObject;
+    case GLFW_KEY_TAB:
+      return ViewerKey::NextObject;
     default:
       return ViewerKey::None;
   }
