@@ -124,6 +124,7 @@ set(GRASPSCOPE_interaction_TEST_SOURCES
     engine/interaction/picking_test.cpp)
 set(GRASPSCOPE_annotation_TEST_SOURCES
     engine/annotation/annotation_session_test.cpp
+    engine/annotation/scene_poses_test.cpp
     io/annotation/annotation_durability_test.cpp
     io/annotation/annotation_json_test.cpp
     io/annotation/annotation_sidecar_test.cpp)

@@ -194,6 +194,9 @@ TEST(AnnotateSceneCli, ASyntheticSceneIsRecoveredFromPosesOneCentimetreAndTenDeg
     ap[d] = io::readEvalResults(results).ap;
   }
   std::printf("ground-truth AP: original %.4f, rewritten %.4f\n", ap[0], ap[1]);
+  // The scene reads like a published one: its ground-truth graspness too.
+  const auto g = runCli({"graspness", s.work.string(), "--scenes", "0", "--camera", "kinect"});
+  EXPECT_EQ(g.exitCode, 0) << g.output;
   EXPECT_NEAR(ap[1], ap[0], 0.01);
 }
 
