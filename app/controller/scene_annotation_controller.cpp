@@ -277,6 +277,7 @@ std::optional<std::size_t> SceneAnnotationController::objectAt(const Eigen::Vect
 void SceneAnnotationController::press(const InputEvent& e) {
   pressed_ = e.button;
   shift_ = e.shift;
+  control_ = e.control;
   pressPixel_ = lastPixel_ = e.pixel;
   draggingObject_ = false;
   if (e.button != MouseButton::Left) return;
@@ -322,7 +323,14 @@ void SceneAnnotationController::drag(const InputEvent& e) {
   if (!draggingObject_) return;
   const Eigen::Matrix4d toTable = annotation_->cameraToTable();
   Eigen::Matrix4d pose;
-  if (shift_) {  // a turn about the table's normal: a picture width is a full turn
+  if (control_) {  // a free turn about the object's centre, as if rolling a ball under the cursor
+    const double perPixel = 2 * M_PI / std::max(1, camera_.width);
+    const Eigen::Vector2d d = (e.pixel - pressPixel_) * perPixel;
+    const Eigen::Matrix3d r = toTable.topLeftCorner<3, 3>();
+    // Dragging right turns it about the view's down axis, dragging down about its right axis.
+    const Eigen::Vector3d axis = r * (camera_.down() * d.x() - camera_.right() * d.y());
+    pose = moveFreely(dragStartPose_, toTable, axis, Eigen::Vector3d::Zero());
+  } else if (shift_) {  // a turn about the table's normal: a picture width is a full turn
     const double angle = (e.pixel.x() - pressPixel_.x()) / std::max(1, camera_.width) * 2 * M_PI;
     pose = turnAboutTableNormal(dragStartPose_, toTable, angle);
   } else {

@@ -77,7 +77,7 @@ class SceneAnnotationController final : public ViewerClient {
   std::unique_ptr<RayCaster> picker_;
   // Mouse.
   std::optional<MouseButton> pressed_;
-  bool shift_ = false, draggingObject_ = false;
+  bool shift_ = false, control_ = false, draggingObject_ = false;
   Eigen::Vector2d pressPixel_ = Eigen::Vector2d::Zero(), lastPixel_ = Eigen::Vector2d::Zero();
   Eigen::Matrix4d dragStartPose_ = Eigen::Matrix4d::Identity();
   Eigen::Vector3d dragStartPoint_ = Eigen::Vector3d::Zero();

@@ -127,8 +127,18 @@ ReplayAction parseAction(const json& a, const Reader& r, double& clock) {
       out.events.push_back(
           mouse(InputEvent::Kind::Move, from + (to - from) * (double(i) / steps), b));
     out.events.push_back(mouse(InputEvent::Kind::Release, to, b));
-    for (auto& e : out.events)
+    // Held keys: a Shift+drag or Ctrl+drag (annotate-scene turns the object with them).
+    const auto held = [&](const char* k) {
+      if (!v.contains(k)) return false;
+      if (!v[k].is_boolean()) r.fail(std::string("drag's \"") + k + "\" must be true or false");
+      return v[k].get<bool>();
+    };
+    const bool shift = held("shift"), control = held("control");
+    for (auto& e : out.events) {
       e.time = clock;
+      e.shift = shift;
+      e.control = control;
+    }
   } else if (key == "scroll") {
     if (!v.is_object()) r.fail("scroll needs {\"at\": [u, v], \"steps\": s}");
     out.kind = K::Events;

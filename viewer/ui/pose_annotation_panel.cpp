@@ -52,7 +52,8 @@ void drawPoseAnnotationPanels(ViewerModel& m) {
     if (p.objects.empty()) ImGui::TextDisabled("none yet");
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped(
-        "drag: slide on the table; Shift+drag: turn about its normal; right drag: orbit; "
+        "drag: slide on the table; Shift+drag: turn about its normal; Ctrl+drag: turn "
+        "freely; right drag: orbit; "
         "wheel: zoom; Tab: next object; R: the camera's own view");
     ImGui::PopStyleColor();
     ImGui::BeginDisabled(p.selected < 0);

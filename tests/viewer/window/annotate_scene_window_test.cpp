@@ -1,7 +1,8 @@
 // graspscope: tests/viewer/window/annotate_scene_window_test.cpp — annotate-scene's window under
 // Xvfb, driven by replays through the window's own input path: a model placed 10° and 1 cm off
 // snaps back on the Space key, undo and redo travel the history, Ctrl+S writes the scene; a
-// mouse drag of an object slides it on the table as one undo step; a panel click chooses a
+// mouse drag of an object slides it on the table as one undo step, Shift+drag turns it about
+// the table normal and Ctrl+drag freely; a panel click chooses a
 // model and a click on the table drops it there; real X key presses (xdotool) snap and write.
 #include <gtest/gtest.h>
 
@@ -144,6 +145,43 @@ TEST(AnnotateSceneWindow, ADragSlidesTheObjectOnTheTableAsOneUndoStep) {
   objects = saved(s);
   ASSERT_EQ(objects.size(), 1u);
   EXPECT_LT(metres(objects[0].toCamera0, truth), 1e-9);
+}
+
+TEST(AnnotateSceneWindow, ShiftDragTurnsAboutTheTableNormalAndCtrlDragTurnsFreely) {
+  const Scene s = scene("annotate_window_turns");
+  const Eigen::Matrix4d truth = s.truth[1].pose();
+  const Eigen::Vector3d c = truth.topRightCorner<3, 1>();
+  const double u = s.k.fx * c.x() / c.z() + s.k.cx, v = s.k.fy * c.y() / c.z() + s.k.cy;
+  const Eigen::Matrix4d camToTable =
+      io::readSceneCamera(io::GraspNetLayout(s.root), 0, "kinect").cam0ToTable;
+  for (const char* held : {"shift", "control"}) {
+    SCOPED_TRACE(held);
+    fs::remove(io::scenePosePath(io::GraspNetLayout(s.root), 0, "kinect"));
+    const auto r = runCli(
+        {"annotate-scene", s.root, "--scene", "0", "--camera", "kinect", "--width", "1280",
+         "--height", "720", "--hidden", "--replay",
+         replay(
+             s.dir / (std::string(held) + ".json"),
+             {{{"add", {{"model", s.truth[1].objId}, {"pose", pose(truth)}}}},
+              {{"wait", 2}},
+              {{"drag", {{"from", {u, v}}, {"to", {u + 80, v + 40}}, {"steps", 6}, {held, true}}}},
+              {{"wait", 2}},
+              {{"quit", true}}})},
+        kXvfb);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto objects = saved(s);
+    ASSERT_EQ(objects.size(), 1u);
+    const Eigen::Matrix4d a = camToTable * objects[0].toCamera0, b = camToTable * truth;
+    EXPECT_LT((a.col(3) - b.col(3)).norm(), 1e-9) << "a turn keeps the object's centre";
+    const Eigen::AngleAxisd turn(
+        Eigen::Matrix3d(a.topLeftCorner<3, 3>() * b.topLeftCorner<3, 3>().transpose()));
+    EXPECT_GT(turn.angle(), 0.1) << "the drag did not turn it";
+    if (std::string(held) == "shift") {  // about the table's normal only
+      EXPECT_GT(std::abs(turn.axis().z()), 1 - 1e-9);
+    } else {  // a vertical drag tilts it too
+      EXPECT_LT(std::abs(turn.axis().z()), 0.999);
+    }
+  }
 }
 
 TEST(AnnotateSceneWindow, APanelClickChoosesAModelAndATableClickDropsIt) {
