@@ -138,9 +138,8 @@ void SceneAnnotationController::refreshPanel() {
 
 void SceneAnnotationController::carryOutAsks() {
   PoseAnnotationModel& p = *model_.poses;
-  static std::string lastFilter;
-  if (p.filter != lastFilter) {
-    lastFilter = p.filter;
+  if (p.filter != listedFilter_) {
+    listedFilter_ = p.filter;
     refreshPanel();
   }
   if (p.choose) {
@@ -287,10 +286,7 @@ void SceneAnnotationController::press(const InputEvent& e) {
     const int id = p.chosenModel;
     attempt([&] {
       if (!point) throw Error("that click does not meet the table: click on the table");
-      const auto& k = annotation_->capture().intrinsics;
-      const double u = k.fx * point->x() / point->z() + k.cx,
-                   v = k.fy * point->y() / point->z() + k.cy;
-      const std::size_t i = annotation_->add(id, u, v);
+      const std::size_t i = annotation_->addOnTable(id, *point);
       model_.status = "added " + annotation_->modelName(id) + " as object " + std::to_string(i) +
                       ": drag to slide it, Shift+drag to turn it, Space to snap";
     });

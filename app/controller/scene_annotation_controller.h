@@ -74,6 +74,7 @@ class SceneAnnotationController final : public ViewerClient {
   CameraController camera_;
   AnnotationDrawing drawing_;
   bool drawingStale_ = true, uploaded_ = false;
+  std::string listedFilter_;  ///< the search text the model list was made for
   std::unique_ptr<RayCaster> picker_;
   // Mouse.
   std::optional<MouseButton> pressed_;

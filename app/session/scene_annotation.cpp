@@ -130,6 +130,13 @@ std::size_t SceneAnnotation::add(int id, double u, double v) {
   return addAt(id, toCamera);
 }
 
+std::size_t SceneAnnotation::addOnTable(int id, const Eigen::Vector3d& point) {
+  const Eigen::Matrix4d toTable = cameraToTable();
+  const Eigen::Vector3d inTable =
+      toTable.topLeftCorner<3, 3>() * point + toTable.topRightCorner<3, 1>();
+  return addAt(id, restOnTable(mesh(id).vertices, Eigen::Matrix3d::Identity(), inTable, toTable));
+}
+
 std::size_t SceneAnnotation::addAt(int id, const Eigen::Matrix4d& toCamera) {
   (void)mesh(id);  // refuses a model that is not there
   const Eigen::Matrix4d toCamera0 =

@@ -59,6 +59,9 @@ class SceneAnnotation {
   /// Drops model `modelId` where pixel (u, v) of the current frame meets the table, upright as
   /// its file stores it; selects it. Throws when the model is missing or the ray misses the table.
   std::size_t add(int modelId, double u, double v);
+  /// Drops model `modelId` on the table at `point` (the current camera's frame, on the table:
+  /// where a view's ray met it), upright as its file stores it; selects it.
+  std::size_t addOnTable(int modelId, const Eigen::Vector3d& point);
   /// Adds model `modelId` at `toCamera` (model → camera of the current frame); selects it.
   std::size_t addAt(int modelId, const Eigen::Matrix4d& toCamera);
   void select(std::size_t object);

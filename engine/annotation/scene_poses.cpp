@@ -113,16 +113,21 @@ bool dropOnTable(const std::vector<Eigen::Vector3f>& vertices, const Eigen::Matr
   if (std::abs(dir.z()) < 1e-9) return false;
   const double t = -origin.z() / dir.z();
   if (!(t > 0)) return false;
-  const Eigen::Vector3d hit = origin + t * dir;
+  toCamera = restOnTable(vertices, rotation, origin + t * dir, cameraToTable);
+  return true;
+}
+
+Eigen::Matrix4d restOnTable(const std::vector<Eigen::Vector3f>& vertices,
+                            const Eigen::Matrix3d& rotation, const Eigen::Vector3d& tablePoint,
+                            const Eigen::Matrix4d& cameraToTable) {
   double lowest = std::numeric_limits<double>::infinity();
   for (const auto& p : vertices)
     lowest = std::min(lowest, (rotation * p.cast<double>()).z());
   if (vertices.empty()) lowest = 0;
   Eigen::Matrix4d inT = Eigen::Matrix4d::Identity();
   inT.topLeftCorner<3, 3>() = rotation;
-  inT.topRightCorner<3, 1>() = Eigen::Vector3d(hit.x(), hit.y(), -lowest);
-  toCamera = cameraToTable.inverse() * inT;
-  return true;
+  inT.topRightCorner<3, 1>() = Eigen::Vector3d(tablePoint.x(), tablePoint.y(), -lowest);
+  return cameraToTable.inverse() * inT;
 }
 
 Eigen::Matrix4d slideOnTable(const Eigen::Matrix4d& toCamera, const Eigen::Matrix4d& cameraToTable,

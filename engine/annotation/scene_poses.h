@@ -69,6 +69,13 @@ bool dropOnTable(const std::vector<Eigen::Vector3f>& modelVertices,
                  double cx, double cy, const Eigen::Matrix4d& cameraToTable,
                  Eigen::Matrix4d& toCamera);
 
+/// The model resting on the table at `tablePoint` (table frame; its z is ignored) with
+/// `rotationInTable`, its lowest vertex on the table. Returns model → camera.
+Eigen::Matrix4d restOnTable(const std::vector<Eigen::Vector3f>& modelVertices,
+                            const Eigen::Matrix3d& rotationInTable,
+                            const Eigen::Vector3d& tablePoint,
+                            const Eigen::Matrix4d& cameraToTable);
+
 /// The constrained drags of the pose tool, all about the object's origin and in the table frame:
 /// a slide on the plane, a turn about the plane's normal, and a free move (any twist).
 Eigen::Matrix4d slideOnTable(const Eigen::Matrix4d& toCamera, const Eigen::Matrix4d& cameraToTable,

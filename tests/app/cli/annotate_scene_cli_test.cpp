@@ -61,10 +61,11 @@ struct Scenes {
   fs::path dir, truth, work;
 };
 
-const Scenes& scenes() {
-  static const Scenes s = [] {
+// Made per test (ctest runs the tests of this file at once, each in its own process).
+Scenes scenes(const std::string& name) {
+  {
     Scenes s;
-    s.dir = test::freshOutputDir("annotate_scene");
+    s.dir = test::freshOutputDir(name);
     s.truth = s.dir / "truth";
     s.work = s.dir / "work";
     Log::setLevel(LogLevel::Quiet);
@@ -81,8 +82,7 @@ const Scenes& scenes() {
       io::writeMeta(w.metaPath(0, "kinect", f), frame.intrinsics, frame.factorDepth, {}, {});
     }
     return s;
-  }();
-  return s;
+  }
 }
 
 std::string writeScript(const fs::path& path, const nlohmann::json& actions) {
@@ -91,7 +91,7 @@ std::string writeScript(const fs::path& path, const nlohmann::json& actions) {
 }
 
 TEST(AnnotateSceneCli, ASyntheticSceneIsRecoveredFromPosesOneCentimetreAndTenDegreesOff) {
-  const Scenes& s = scenes();
+  const Scenes s = scenes("annotate_scene");
   const io::GraspNetLayout truth(s.truth.string()), work(s.work.string());
   const auto objects = io::readAnnotations(truth.annotationPath(0, "kinect", 0));
   const RgbdFrame frame0 = io::loadDatasetFrame(truth, 0, "kinect", 0);
@@ -201,7 +201,7 @@ TEST(AnnotateSceneCli, ASyntheticSceneIsRecoveredFromPosesOneCentimetreAndTenDeg
 }
 
 TEST(AnnotateSceneCli, BadScriptsAndScenesAreRefusedAndOddPosesFlagged) {
-  const Scenes& s = scenes();
+  const Scenes s = scenes("annotate_scene_bad");
   const fs::path dir = test::freshOutputDir("annotate_scene_refusals");
   const fs::path root = dir / "ds";
   fs::copy(s.work, root, fs::copy_options::recursive);

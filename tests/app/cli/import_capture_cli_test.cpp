@@ -34,10 +34,11 @@ struct Capture {
   std::string depth(int f) const { return source.depthPath(0, "kinect", f); }
 };
 
-const Capture& capture() {
-  static const Capture c = [] {
+// Made per test: ctest runs this file's tests at once, each in its own process.
+Capture capture(const std::string& name) {
+  {
     Capture c;
-    c.dir = test::freshOutputDir("import_capture");
+    c.dir = test::freshOutputDir(name);
     io::SynthOptions o;
     o.out = (c.dir / "rendered").string();
     o.frames = 2;
@@ -54,8 +55,7 @@ const Capture& capture() {
     std::ofstream(c.k) << "{\"fx\": " << k.fx << ", \"fy\": " << k.fy << ", \"cx\": " << k.cx
                        << ", \"cy\": " << k.cy << ", \"width\": 1280, \"height\": 720}\n";
     return c;
-  }();
-  return c;
+  }
 }
 
 std::set<std::string> filesUnder(const fs::path& root) {
@@ -66,9 +66,8 @@ std::set<std::string> filesUnder(const fs::path& root) {
   return s;
 }
 
-std::vector<std::string> importArgs(const fs::path& root, int scene,
+std::vector<std::string> importArgs(const Capture& c, const fs::path& root, int scene,
                                     const std::vector<int>& frames) {
-  const Capture& c = capture();
   std::vector<std::string> a = {"import-capture",      "--intrinsics", c.k,
                                 "--dataset",           root.string(),  "--scene",
                                 std::to_string(scene), "--camera",     "kinect"};
@@ -79,7 +78,7 @@ std::vector<std::string> importArgs(const fs::path& root, int scene,
 }
 
 TEST(ImportCaptureCli, ARenderedSequenceImportsToItsPixelsPosesAndTable) {
-  const Capture& c = capture();
+  const Capture c = capture("import_capture_sequence");
   const fs::path root = c.dir / "sequence";
   // The user's poses are camera → world, in any world: here the sweep moved by W.
   const auto relative = io::readTransforms(c.source.cameraPosesPath(0, "kinect"));
@@ -91,7 +90,7 @@ TEST(ImportCaptureCli, ARenderedSequenceImportsToItsPixelsPosesAndTable) {
     world.push_back(w * p);
   const std::string poses = (c.dir / "world_poses.npy").string();
   io::writeTransforms(poses, world);
-  auto args = importArgs(root, 3, {0, 1});
+  auto args = importArgs(c, root, 3, {0, 1});
   args.insert(args.end(), {"--camera-poses", poses});
   const auto r = runCli(args);
   ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -128,7 +127,7 @@ TEST(ImportCaptureCli, ARenderedSequenceImportsToItsPixelsPosesAndTable) {
 }
 
 TEST(ImportCaptureCli, DepthInMetresOrQuarterMillimetresGivesTheSameMillimetres) {
-  const Capture& c = capture();
+  const Capture c = capture("import_capture_units");
   const io::PngImage mm = io::readPng(c.depth(0));
   std::vector<float> metres;
   std::vector<std::uint16_t> quarters;
@@ -173,10 +172,10 @@ TEST(ImportCaptureCli, TheRealKinectFrameImportsAndDetectRunsOnIt) {
 }
 
 TEST(ImportCaptureCli, BadInputIsRefusedByNameAndNothingIsWritten) {
-  const Capture& c = capture();
+  const Capture c = capture("import_capture_refusals");
   const fs::path root = c.dir / "refusals";
   // A finished import, whose files a second import into the same camera must not touch.
-  ASSERT_EQ(runCli(importArgs(root, 7, {0})).exitCode, 0);
+  ASSERT_EQ(runCli(importArgs(c, root, 7, {0})).exitCode, 0);
   const io::GraspNetLayout out(root.string());
   const auto depthBytes = io::readFileBytes(out.depthPath(7, "kinect", 0));
   const auto before = filesUnder(root);
