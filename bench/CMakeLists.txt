@@ -42,3 +42,10 @@ if(TARGET graspscope_gsnet_net)
   target_compile_definitions(bench_gsnet PRIVATE GRASPSCOPE_SHARED_DIR="${GRASPSCOPE_SHARED_DIR}"
                              GRASPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# annotate-scene's snap against Open3D's RegistrationICP (Open3D is linked here only).
+if(TARGET Open3D::Open3D)
+  add_executable(bench_icp_open3d icp_open3d_bench.cpp)
+  target_link_libraries(bench_icp_open3d PRIVATE graspscope_synth graspscope_engine Open3D::Open3D)
+  target_include_directories(bench_icp_open3d PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

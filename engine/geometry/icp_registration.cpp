@@ -94,8 +94,13 @@ IcpResult registerPointToPlane(const std::vector<Eigen::Vector3f>& modelPoints,
     if (used < 6) break;
     // A little damping keeps the undetermined turns at zero instead of wherever LDLT lands.
     ata.diagonal().array() += 1e-9 * ata.trace() + 1e-12;
-    const Eigen::Matrix<double, 6, 1> x = ata.ldlt().solve(atb);
+    Eigen::Matrix<double, 6, 1> x = ata.ldlt().solve(atb);
     if (!x.allFinite()) break;
+    // A step at most 3° and 5 mm: the linearisation holds only for small motions, and a long
+    // jump lands the model on another object's points.
+    const double turn = x.head<3>().norm(), move = x.tail<3>().norm();
+    if (turn > 0.05) x.head<3>() *= 0.05 / turn;
+    if (move > 0.005) x.tail<3>() *= 0.005 / move;
     Eigen::Matrix4d toCentre = Eigen::Matrix4d::Identity(), back = Eigen::Matrix4d::Identity();
     toCentre.topRightCorner<3, 1>() = -c;
     back.topRightCorner<3, 1>() = c;

@@ -35,7 +35,8 @@ struct IcpTarget {
 /// TransformationEstimationPointToPlane) of `modelPoints`/`modelNormals` (model frame) posed by
 /// `initial` (model → camera) onto `target`. Only model points facing the camera (at the origin)
 /// take part, re-chosen every iteration, so the far side of the model is not pulled onto the
-/// near side of the cloud. Deterministic.
+/// near side of the cloud. Each step turns about the model's centre (a symmetric model's free
+/// turn then moves nothing), lightly damped, and is held to 3° and 5 mm. Deterministic.
 IcpResult registerPointToPlane(const std::vector<Eigen::Vector3f>& modelPoints,
                                const std::vector<Eigen::Vector3f>& modelNormals,
                                const IcpTarget& target, const Eigen::Matrix4d& initial,
