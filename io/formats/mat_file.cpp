@@ -97,6 +97,14 @@ void checkLevel5Tags(const std::string& path) {
     }
     if (bytes > b.size() - pos - 8) damaged(pos, bytes);
     const std::size_t end = pos + 8 + bytes;
+    // A variable holds at least its array flags (16 bytes), dimensions (16) and a name tag
+    // (8): matio reads those tags past a shorter variable's end, and took text after an
+    // 8-byte variable for a 1.8 GB name (fuzz_mat, out of memory).
+    if (type == 14 && bytes < 40)
+      throw Error(path, "the variable at byte " + std::to_string(pos) + " is " +
+                            std::to_string(bytes) +
+                            " bytes long, too short for its array flags, dimensions and "
+                            "name: the file is damaged");
     // miMATRIX: it starts with its array flags (miUINT32, 8 bytes, as MATLAB and matio write
     // them), and every sub-element (dimensions, name, data, nested arrays) fits inside it.
     if (type == 14 && bytes >= 16 && (u32(pos + 8) != 6 || u32(pos + 12) != 8))
