@@ -20,16 +20,6 @@
 namespace graspscope::app {
 namespace {
 
-const char* kSceneKeys[] = {"add",   "select",       "slide",  "turn", "move", "set_pose",   "snap",
-                            "frame", "refine_frame", "remove", "undo", "redo", "write_scene"};
-
-bool isSceneAction(const nlohmann::json& a) {
-  if (!a.is_object() || a.size() != 1) return false;
-  for (const char* k : kSceneKeys)
-    if (a.begin().key() == k) return true;
-  return false;
-}
-
 // A viewer replay action (click, drag, key, ...) parsed by the viewer's own reader.
 io::ReplayAction windowAction(const nlohmann::json& a, const std::string& source, std::size_t i) {
   const nlohmann::json doc = {{"version", 1}, {"actions", nlohmann::json::array({a})}};

@@ -181,6 +181,13 @@ std::string act(SceneAnnotation* s, const nlohmann::json& a) {
 
 }  // namespace
 
+bool isSceneAction(const nlohmann::json& a) {
+  if (!a.is_object() || a.size() != 1) return false;
+  for (const char* k : kKeys)
+    if (a.begin().key() == k) return true;
+  return false;
+}
+
 void checkSceneAction(const nlohmann::json& action, const std::string& source, std::size_t index) {
   try {
     act(nullptr, action);

@@ -21,6 +21,10 @@ namespace graspscope::app {
 ///   {"write_scene": true}  or  {"write_scene": {"collision_labels": false}}
 void checkSceneAction(const nlohmann::json& action, const std::string& source, std::size_t index);
 
+/// True when `action` is one of the actions above (an object whose one key names one), so a
+/// replay can tell them from the viewer's own actions.
+bool isSceneAction(const nlohmann::json& action);
+
 /// Runs one checked action; returns a line saying what it did ("snap: object 2, fitness 0.93,
 /// RMSE 1.4 mm, 31 iterations, 42 ms").
 std::string runSceneAction(SceneAnnotation& annotation, const nlohmann::json& action);
