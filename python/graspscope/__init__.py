@@ -594,6 +594,9 @@ def import_capture(color, depth, intrinsics, dataset, scene, *, depth_scale=None
     def paths(value, keyword):
         if isinstance(value, (str, _os.PathLike)):
             return [_path(value, keyword)]
+        if not isinstance(value, (list, tuple)):
+            raise Error("%s= must be a path or a list of paths, not %s" % (keyword,
+                                                                        type(value).__name__))
         return [_path(v, keyword) for v in value]
 
     with _Call(None, {"color", "depth", "intrinsics", "dataset", "scene", "depth_scale", "camera",

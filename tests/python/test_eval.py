@@ -207,6 +207,8 @@ def test_import_capture_writes_a_scene_and_names_keywords_in_errors(tmp_path, re
         graspscope.import_capture(frame / "color.png", frame / "depth.png", frame / "meta.mat",
                                   tmp_path / "other", 0, camera="kinect", depth_scale=0)
     assert not (tmp_path / "other" / "scenes").exists()
+    with pytest.raises(graspscope.Error, match="color= must be a path or a list of paths"):
+        graspscope.import_capture(3, frame / "depth.png", frame / "meta.mat", tmp_path / "o", 0)
     with pytest.raises(graspscope.Error, match="exists already"):
         graspscope.import_capture(frame / "color.png", frame / "depth.png", frame / "meta.mat",
                                   tmp_path / "ds", 2, camera="kinect")
