@@ -43,6 +43,20 @@ add_library(graspscope_controller STATIC
 target_link_libraries(graspscope_controller PUBLIC graspscope_session)
 graspscope_warnings(graspscope_controller)
 
+# server/: `graspscope serve`, a third caller of the same requests (the window's controller as a
+# remote panel); the only room that includes cpp-httplib.
+add_library(graspscope_server STATIC
+  server/http_server.cpp
+  server/scene_payload.cpp
+  server/served_files.cpp
+  server/viewer_api.cpp
+  server/viewer_service.cpp
+)
+target_link_libraries(graspscope_server PUBLIC graspscope_controller graspscope_session
+                      nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE graspscope_shaders graspscope_web PkgConfig::HTTPLIB)
+graspscope_warnings(graspscope_server)
+
 add_library(graspscope_cli STATIC
   cli/cli_support.cpp
   cli/compare_verb.cpp
@@ -64,8 +78,9 @@ add_library(graspscope_cli STATIC
   cli/synth_verb.cpp
   cli/train_verb.cpp
   cli/view_verb.cpp
+  cli/serve_verb.cpp
 )
-target_link_libraries(graspscope_cli PUBLIC graspscope_controller graspscope_session CLI11::CLI11
+target_link_libraries(graspscope_cli PUBLIC graspscope_controller graspscope_server graspscope_session CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 graspscope_warnings(graspscope_cli)
 

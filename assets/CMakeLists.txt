@@ -11,3 +11,12 @@ configure_file(models/gsnet_small.pt ${CMAKE_BINARY_DIR}/share/graspscope/models
                COPYONLY)
 install(FILES models/gsnet_small.pt DESTINATION ${CMAKE_INSTALL_DATADIR}/graspscope/models
         COMPONENT runtime)
+
+# The page of `graspscope serve` (HTML, JavaScript, CSS): embedded, so the server reads nothing
+# from disk to serve it and an install needs no web folder.
+file(GLOB GRASPSCOPE_WEB_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*.html
+     ${CMAKE_CURRENT_SOURCE_DIR}/web/*.js ${CMAKE_CURRENT_SOURCE_DIR}/web/*.css)
+list(SORT GRASPSCOPE_WEB_FILES)
+graspscope_embed_files(TARGET graspscope_web NAMESPACE web
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/graspscope_web.h
+  SOURCES ${GRASPSCOPE_WEB_FILES})

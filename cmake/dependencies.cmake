@@ -21,3 +21,7 @@ find_package(embree 3 REQUIRED)
 find_package(nanoflann REQUIRED)
 
 
+# graspscope serve: Debian's cpp-httplib, a compiled library: its header must be compiled with
+# the library's own defines (OpenSSL, zlib and brotli support change its classes), which the
+# pkg-config target carries.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)

@@ -17,6 +17,8 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   libtbb-dev libnanoflann-dev libspdlog-dev libfmt-dev
+  # graspscope serve: the HTTP library; its tests drive Debian's Chromium by WebDriver.
+  libcpp-httplib-dev chromium chromium-driver python3-selenium
   slurm-wlm munge  # the cluster test (tests/cluster/slurm_local_test.sh): ~3.5 MB
   # The hardening phase (scripts/test_hardening.sh, scripts/fuzz.sh): clang with its ASan, UBSan
   # and libFuzzer runtimes, and llvm-symbolizer (llvm-14) so reports name files and lines.

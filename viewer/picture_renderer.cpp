@@ -104,6 +104,20 @@ void PictureRenderer::draw(const ResolvedPointStyle* style, const PictureStyle& 
   }
 }
 
+ImageRgba8 PictureRenderer::renderLegends(const ResolvedPointStyle* style,
+                                          const PictureStyle& picture, const ViewSpec& view,
+                                          const ResolvedGraspStyle* grasps,
+                                          const ResolvedOverlayStyle* overlay) {
+  renderer_->draw(nullptr, view, picture.background);
+  const std::vector<LegendSpec> legends = legendsOf(style, picture, grasps, overlay);
+  legendRects_.clear();
+  if (!legends.empty()) {
+    if (!overlay_) overlay_ = std::make_unique<ui::OverlayPainter>();
+    legendRects_ = overlay_->drawLegends(legends, view.width, view.height, legendLayoutOf(picture));
+  }
+  return backend_->readPixels();
+}
+
 void PictureRenderer::drawToWindow() {
   backend_->setWindowTarget(true);
 }

@@ -67,6 +67,12 @@ class PictureRenderer {
                                        const ViewSpec& view,
                                        const ResolvedGraspStyle* grasps = nullptr,
                                        const ResolvedOverlayStyle* overlay = nullptr);
+  /// The legends of this picture alone, over its background (the scene is not drawn): for a
+  /// client that draws the scene itself and lays the very same legend panels over it (the
+  /// browser of `graspscope serve`). legendRects() says where they are.
+  ImageRgba8 renderLegends(const ResolvedPointStyle* style, const PictureStyle& picture,
+                           const ViewSpec& view, const ResolvedGraspStyle* grasps = nullptr,
+                           const ResolvedOverlayStyle* overlay = nullptr);
   /// The legend panels of the last draw.
   const std::vector<PixelRect>& legendRects() const { return legendRects_; }
   /// Draws into the window's back buffer from now on (see Backend::setWindowTarget).

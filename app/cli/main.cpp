@@ -121,6 +121,7 @@ int main(int argc, char** argv) {
   app::addLabelObjectVerb(root);
   app::addImportCaptureVerb(root);
   app::addAnnotateSceneVerb(root);
+  app::addServeVerb(root);
 
   // Verb help lists only the verb's flags; say that the global ones work there too.
   for (CLI::App* sub : root.get_subcommands([](const CLI::App*) { return true; })) {

@@ -22,5 +22,6 @@ void addExplainVerb(CLI::App& root);
 void addLabelObjectVerb(CLI::App& root);
 void addImportCaptureVerb(CLI::App& root);
 void addAnnotateSceneVerb(CLI::App& root);
+void addServeVerb(CLI::App& root);
 
 }  // namespace graspscope::app

@@ -242,7 +242,11 @@ bool ViewerController::sensorView() const {
   if (!frame || !camera_.intrinsics) return false;
   const ViewSpec own =
       resizeView(graspscope::sensorView(frame->intrinsics), camera_.width, camera_.height);
-  return own.intrinsics == camera_.intrinsics && camera_.eye().norm() < 1e-9;
+  // The page of `graspscope serve` fits the sensor's picture into its own shape (fitView).
+  const ViewSpec fitted =
+      fitView(graspscope::sensorView(frame->intrinsics), camera_.width, camera_.height);
+  return (own.intrinsics == camera_.intrinsics || fitted.intrinsics == camera_.intrinsics) &&
+         camera_.eye().norm() < 1e-9;
 }
 
 void ViewerController::sensorCamera() {
@@ -290,6 +294,15 @@ void ViewerController::zoom(double steps, const Eigen::Vector2d& pixel) {
       std::clamp(wanted, std::min(near, camera_.distance), std::max(far, camera_.distance));
   const double allowed = std::log(reached / camera_.distance) / std::log(kZoomFactorPerStep);
   if (std::abs(allowed) > 1e-9) camera_ = camera_.zoomToCursor(allowed, pixel);
+}
+
+void ViewerController::setView(const ViewSpec& view) {
+  CameraController c = CameraController::fromViewSpec(view, worldUp());
+  c.sceneRadius = 0;  // the client chose the depth range: keep it as given
+  if (c.width != camera_.width || c.height != camera_.height)
+    composed_.pointSize = -1;  // the automatic point size depends on the picture size
+  camera_ = c;
+  openingFitted_ = true;  // a client that places the camera owns the framing
 }
 
 ViewState ViewerController::viewState() const {

@@ -52,6 +52,7 @@ class ViewerController final : public ViewerClient {
 
   // ViewerClient.
   ViewerModel& model() override { return model_; }
+  const ViewerOptions& options() const { return options_; }
   void handle(const InputEvent& event) override;
   std::optional<InputEvent> scriptedInput() override;
   void resize(int width, int height) override;
@@ -64,6 +65,9 @@ class ViewerController final : public ViewerClient {
   /// The camera as drawn now.
   ViewSpec view() const { return camera_.toViewSpec(); }
   const CameraController& camera() const { return camera_; }
+  /// Puts the camera exactly at `view` (its size, intrinsics and depth range as given): a
+  /// remote client that navigates on its own side (graspscope serve) says where it looks.
+  void setView(const ViewSpec& view);
   /// Everything needed to render this picture headless (`render --view`).
   ViewState viewState() const;
   void saveView(const std::string& path);

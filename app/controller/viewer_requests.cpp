@@ -33,6 +33,13 @@ void ViewerController::carryOutRequests() {
   if (r.frame || r.camera)
     switchFrame(r.frame.value_or(session_->frame()), r.camera.value_or(session_->camera()));
   if (r.inspectGrasp) inspectGraspRow(*r.inspectGrasp);
+  if (r.inspectPoint) {
+    if (*r.inspectPoint < session_->cloud().size())
+      inspectPoint(*r.inspectPoint);
+    else
+      fail("there is no point " + std::to_string(*r.inspectPoint) + " (the cloud has " +
+           std::to_string(session_->cloud().size()) + ")");
+  }
   if (r.chooseView) chooseView(*r.chooseView);
   if (r.clearSelection) {
     model_.settings.landscapeAt.reset();

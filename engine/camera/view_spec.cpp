@@ -142,6 +142,23 @@ std::optional<Eigen::Vector2d> projectToPixel(const ViewSpec& view, const Eigen:
   return Eigen::Vector2d(k.fx * c.x() / c.z() + k.cx, k.fy * c.y() / c.z() + k.cy);
 }
 
+ViewSpec fitView(const ViewSpec& view, int width, int height) {
+  if (!view.intrinsics) return resizeView(view, width, height);
+  ViewSpec v = view;
+  const double s = std::min(static_cast<double>(width) / view.width,
+                            static_cast<double>(height) / view.height);
+  PinholeIntrinsics& k = *v.intrinsics;
+  k.fx *= s;
+  k.fy *= s;
+  k.cx = (k.cx + 0.5) * s - 0.5 + 0.5 * (width - s * view.width);
+  k.cy = (k.cy + 0.5) * s - 0.5 + 0.5 * (height - s * view.height);
+  k.width = width;
+  k.height = height;
+  v.width = width;
+  v.height = height;
+  return v;
+}
+
 ViewSpec resizeView(const ViewSpec& view, int width, int height) {
   ViewSpec v = view;
   v.width = width;

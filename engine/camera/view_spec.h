@@ -63,6 +63,11 @@ std::optional<Eigen::Vector2d> projectToPixel(const ViewSpec& view, const Eigen:
 /// a field-of-view camera keeps its vertical field of view.
 ViewSpec resizeView(const ViewSpec& view, int width, int height);
 
+/// The same view in a width×height picture without distortion: pinhole intrinsics scaled by
+/// one factor, the largest that still shows the whole original picture, and centred (the rest
+/// is margin); a field-of-view camera keeps its vertical field of view (as resizeView).
+ViewSpec fitView(const ViewSpec& view, int width, int height);
+
 /// Near and far planes that enclose `box` seen from `view` (with margins).
 void fitDepthRange(ViewSpec& view, const OrientedBox& box);
 

@@ -125,6 +125,8 @@ struct ViewerRequests {
   std::optional<int> frame;
   std::optional<std::string> camera;
   std::optional<std::size_t> inspectGrasp;
+  /// Inspect a point of the shown cloud (its seed landscapes), as a click on it would.
+  std::optional<std::size_t> inspectPoint;
   std::optional<int> chooseView;
   bool clearSelection = false;
   std::optional<GraspAnnotation>

@@ -4,10 +4,6 @@
 namespace graspscope::render {
 
 namespace {
-/// How far the grippers that are not inspected fade towards the background.
-constexpr float kInspectedGraspDim = 0.7f;
-/// How much thicker the inspected gripper's fingers, palm and height are drawn.
-constexpr double kInspectedGripperThickening = 2.0;
 
 /// A mesh as the plain triangle list drawMesh reads.
 std::vector<float> triangleList(const Mesh& mesh) {
@@ -20,8 +16,9 @@ std::vector<float> triangleList(const Mesh& mesh) {
   return tris;
 }
 
-/// The gripper template as the vertex buffer drawGrippers reads (base, per width, per depth).
-std::vector<float> templateVertices(const DrawingGripper& gripper) {
+}  // namespace
+
+std::vector<float> gripperTemplateVertices(const DrawingGripper& gripper) {
   const GripperTemplate t = gripperTemplate(gripper);
   std::vector<float> vertices;
   for (const auto& tri : t.triangles)
@@ -31,7 +28,35 @@ std::vector<float> templateVertices(const DrawingGripper& gripper) {
           vertices.push_back((*v)[tri[k]][c]);
   return vertices;
 }
-}  // namespace
+
+std::vector<float> gripperInstanceData(const GraspGroup& grasps, const std::vector<bool>& flagged,
+                                       const std::vector<float>* values,
+                                       std::optional<std::size_t> inspected) {
+  std::vector<float> instances;
+  instances.reserve(grasps.size() * kGripperInstanceFloats);
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const Grasp& g = grasps[i];
+    for (int col = 0; col < 3; ++col)
+      for (int r = 0; r < 3; ++r)
+        instances.push_back(static_cast<float>(g.rotation(r, col)));
+    for (int c = 0; c < 3; ++c)
+      instances.push_back(static_cast<float>(g.translation[c]));
+    instances.push_back(static_cast<float>(g.width));
+    instances.push_back(static_cast<float>(g.depth));
+    instances.push_back(values && i < values->size() ? (*values)[i] : static_cast<float>(g.score));
+    const bool isFlagged = i < flagged.size() && flagged[i];
+    const bool isInspected = inspected && i == *inspected;
+    instances.push_back((isFlagged ? 1.f : 0.f) + (isInspected ? 2.f : 0.f));
+  }
+  return instances;
+}
+
+DrawingGripper inspectedGripper(const DrawingGripper& gripper) {
+  DrawingGripper bold = gripper;
+  bold.fingerWidth *= kInspectedGripperThickening;
+  bold.height *= kInspectedGripperThickening;
+  return bold;
+}
 
 Renderer::~Renderer() {
   release();
@@ -85,33 +110,16 @@ void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flag
   graspCount_ = grasps.size();
   graspInspected_ = inspected && *inspected < grasps.size();
   if (grasps.empty()) return;
-  const std::vector<float> vertices = templateVertices(gripper);
+  const std::vector<float> vertices = gripperTemplateVertices(gripper);
   gripperTemplateVertices_ = vertices.size() / kGripperTemplateFloats;
   gripperTemplate_ = backend_.createBuffer(vertices.data(), vertices.size() * sizeof(float));
-  std::vector<float> instances;
-  instances.reserve(grasps.size() * kGripperInstanceFloats);
-  for (std::size_t i = 0; i < grasps.size(); ++i) {
-    const Grasp& g = grasps[i];
-    for (int col = 0; col < 3; ++col)
-      for (int r = 0; r < 3; ++r)
-        instances.push_back(static_cast<float>(g.rotation(r, col)));
-    for (int c = 0; c < 3; ++c)
-      instances.push_back(static_cast<float>(g.translation[c]));
-    instances.push_back(static_cast<float>(g.width));
-    instances.push_back(static_cast<float>(g.depth));
-    instances.push_back(values && i < values->size() ? (*values)[i] : static_cast<float>(g.score));
-    const bool isFlagged = i < flagged.size() && flagged[i];
-    const bool isInspected = graspInspected_ && i == *inspected;
-    instances.push_back((isFlagged ? 1.f : 0.f) + (isInspected ? 2.f : 0.f));
-  }
+  const std::vector<float> instances = gripperInstanceData(
+      grasps, flagged, values, graspInspected_ ? inspected : std::nullopt);
   gripperInstances_ = backend_.createBuffer(instances.data(), instances.size() * sizeof(float));
   if (graspInspected_) {
     // The inspected gripper once more, drawn bolder (fingers and palm thicker, outwards only),
     // so it stands out even when it is small in the picture.
-    DrawingGripper bold = gripper;
-    bold.fingerWidth *= kInspectedGripperThickening;
-    bold.height *= kInspectedGripperThickening;
-    const std::vector<float> v = templateVertices(bold);
+    const std::vector<float> v = gripperTemplateVertices(inspectedGripper(gripper));
     inspectedTemplate_ = backend_.createBuffer(v.data(), v.size() * sizeof(float));
     const float* one = instances.data() + *inspected * kGripperInstanceFloats;
     inspectedInstance_ = backend_.createBuffer(one, kGripperInstanceFloats * sizeof(float));

@@ -17,6 +17,23 @@
 
 namespace graspscope::render {
 
+/// How far the grippers that are not inspected fade towards the background.
+inline constexpr float kInspectedGraspDim = 0.7f;
+/// How much thicker the inspected gripper's fingers, palm and height are drawn.
+inline constexpr double kInspectedGripperThickening = 2.0;
+
+/// The gripper template as the vertex buffer drawGrippers reads: kGripperTemplateFloats per
+/// vertex (base, per width, per depth) of a plain triangle list. Public so that another drawer
+/// of the same picture (the browser of `graspscope serve`) gets the very same vertices.
+std::vector<float> gripperTemplateVertices(const DrawingGripper& gripper);
+/// One instance per grasp, kGripperInstanceFloats each (rotation columns, translation, width,
+/// depth, colour value, flags: 1 flagged, 2 inspected), as Renderer::setGrasps uploads them.
+std::vector<float> gripperInstanceData(const GraspGroup& grasps, const std::vector<bool>& flagged,
+                                       const std::vector<float>* values,
+                                       std::optional<std::size_t> inspected);
+/// The inspected grasp's bolder gripper (drawn once more over its faded copy).
+DrawingGripper inspectedGripper(const DrawingGripper& gripper);
+
 /// Draws a scene through a Backend. Knows nothing of windows or UI: the window and the
 /// headless PNG path call the same draw(), which is why a PNG equals what a person sees.
 /// Geometry is uploaded once per setCloud(); each field's values once on first use; styles,

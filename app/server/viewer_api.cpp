@@ -1,0 +1,247 @@
+// graspscope: app/server/viewer_api.cpp
+#include "app/server/viewer_api.h"
+
+#include <cstdio>
+
+#include "app/server/scene_payload.h"
+#include "engine/annotation/annotations.h"
+#include "engine/core/error.h"
+#include "io/formats/view_spec_json.h"
+
+namespace graspscope::app {
+namespace {
+
+ApiReply jsonReply(int status, const nlohmann::json& j, bool close = false) {
+  return {status, "application/json", std::make_shared<const std::string>(j.dump()), close};
+}
+
+ApiReply errorReply(int status, const std::string& message, bool close = false) {
+  return jsonReply(status, {{"error", message}}, close);
+}
+
+std::string keyOf(const std::vector<std::uint8_t>& bytes) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (const std::uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
+  char text[40];
+  std::snprintf(text, sizeof text, "%016llx-%zu", static_cast<unsigned long long>(h), bytes.size());
+  return text;
+}
+
+// Raised for a request the server understood but must refuse with another status than 400.
+struct Refusal {
+  int status;
+  nlohmann::json body;
+};
+
+}  // namespace
+
+void applyTabState(ViewerContext& c, const nlohmann::json& state) {
+  ViewerController& controller = c.controller;
+  SceneSession& session = controller.session();
+  if (state.contains("frame") && !state["frame"].is_null()) {
+    const nlohmann::json& f = state["frame"];
+    if (!f.is_object()) throw Error("\"frame\" must be an object {frame, camera}");
+    const int frame = f.value("frame", session.frame());
+    const std::string camera = f.value("camera", session.camera());
+    if (frame != session.frame() || camera != session.camera()) {
+      controller.model().requests.frame = frame;
+      controller.model().requests.camera = camera;
+      const std::string before = controller.model().status;
+      controller.update();
+      if (session.frame() != frame || session.camera() != camera)
+        throw Error("frame " + std::to_string(frame) + " (" + camera +
+                    "): " + controller.model().status);
+    }
+  }
+  PictureSettings settings = c.options.settings;
+  if (state.contains("display") && !state["display"].is_null()) {
+    if (!state["display"].is_object()) throw Error("\"display\" must be an object of settings");
+    io::displayStateFromJson(state["display"].dump(), "the page's display settings")
+        .applyTo(settings);
+  }
+  controller.model().settings = settings;
+  if ((!state.contains("view") || state["view"].is_null()) && state.contains("size")) {
+    // A page without a camera yet: the opening view at the page's picture size.
+    const nlohmann::json& size = state["size"];
+    if (!size.is_array() || size.size() != 2) throw Error("\"size\" must be [width, height]");
+    const int w = size[0].get<int>(), h = size[1].get<int>();
+    if (w < 16 || h < 16 || w > 8192 || h > 8192)
+      throw Error("\"size\": width and height must be between 16 and 8192 pixels");
+    // Fitted, not stretched: a sensor view keeps its pixels square in a page of any shape.
+    controller.setView(fitView(controller.view(), w, h));
+  }
+  if (state.contains("view") && !state["view"].is_null()) {
+    const ViewSpec v = io::viewSpecFromJson(state["view"].dump(), "the page's camera");
+    if (v.width < 16 || v.height < 16 || v.width > 8192 || v.height > 8192)
+      throw Error("the page's camera: width and height must be between 16 and 8192 pixels");
+    if (!v.eye.allFinite() || !v.target.allFinite() || !v.up.allFinite() ||
+        !(v.zNear > 0) || !(v.zFar > v.zNear))
+      throw Error("the page's camera: eye, target and up must be finite, 0 < near < far");
+    controller.setView(v);
+  }
+}
+
+ViewerApi::ViewerApi(ViewerOptions options) : service_(std::move(options)) {}
+
+nlohmann::json ViewerApi::pictureOf(ViewerContext& c) {
+  ViewerController& controller = c.controller;
+  const Picture& p = controller.picture();
+  std::string key;
+  if (!p.visibility.empty()) {
+    key = keyOf(p.visibility);
+    std::lock_guard lock(cacheMutex_);
+    if (!visibility_.count(key)) {
+      if (visibility_.size() >= 8) visibility_.erase(visibility_.begin());
+      visibility_[key] = std::make_shared<const std::string>(p.visibility.begin(), p.visibility.end());
+    }
+  }
+  const std::uint64_t generation = controller.session().generation();
+  {
+    std::lock_guard lock(cacheMutex_);
+    if (generation != cachedGeneration_) {
+      cachedGeneration_ = generation;
+      cloud_ = std::make_shared<const std::string>(encodeCloud(controller.session().cloud()));
+      fields_.clear();
+    }
+    if (const ScalarField* f = p.points.field; f && !fields_.count(f->name))
+      fields_[f->name] = std::make_shared<const std::string>(encodeField(*f));
+  }
+  nlohmann::json j = pictureJson(controller, key);
+  // The legends, drawn by the one renderer over the background alone, as render draws them.
+  uploadPicture(c.renderer, p, c.options.gripper);
+  const ViewSpec view = controller.view();
+  const ImageRgba8 legends = c.renderer.renderLegends(&p.points, p.style, view,
+                                                      p.grasps ? &*p.grasps : nullptr,
+                                                      p.overlayStyle());
+  j["legends"] = legendsJson(legends, c.renderer.legendRects());
+  return j;
+}
+
+ApiReply ViewerApi::withState(
+    const std::string& body,
+    const std::function<nlohmann::json(ViewerContext&, const nlohmann::json&)>& job) {
+  nlohmann::json request;
+  try {
+    request = nlohmann::json::parse(body.empty() ? std::string("{}") : body);
+  } catch (const nlohmann::json::exception& e) {
+    return errorReply(400, std::string("the request body is not JSON: ") + e.what(), true);
+  }
+  if (!request.is_object()) return errorReply(400, "the request body must be a JSON object", true);
+  nlohmann::json answer;
+  try {
+    service_.run([&](ViewerContext& c) {
+      applyTabState(c, request);
+      answer = job(c, request);
+    });
+  } catch (const Refusal& r) {
+    return jsonReply(r.status, r.body);
+  } catch (const Error& e) {
+    return errorReply(400, e.what());
+  } catch (const nlohmann::json::exception& e) {
+    return errorReply(400, std::string("a request value has the wrong type: ") + e.what(), true);
+  }
+  return jsonReply(200, answer);
+}
+
+ApiReply ViewerApi::picture(const std::string& body) {
+  return withState(body, [&](ViewerContext& c, const nlohmann::json&) {
+    c.controller.update();
+    return pictureOf(c);
+  });
+}
+
+ApiReply ViewerApi::inspect(const std::string& body) {
+  return withState(body, [&](ViewerContext& c, const nlohmann::json& r) {
+    ViewerRequests& asks = c.controller.model().requests;
+    c.controller.model().status.clear();
+    if (r.contains("point")) asks.inspectPoint = r["point"].get<std::size_t>();
+    if (r.contains("grasp")) asks.inspectGrasp = r["grasp"].get<std::size_t>();
+    if (r.contains("choose_view")) asks.chooseView = r["choose_view"].get<int>();
+    c.controller.update();
+    if (!c.controller.model().status.empty() && !c.controller.model().seed &&
+        !c.controller.model().grasp)
+      throw Error(c.controller.model().status);
+    nlohmann::json j = inspectionJson(c.controller.model());
+    j["picture"] = pictureOf(c);
+    return j;
+  });
+}
+
+ApiReply ViewerApi::annotate(const std::string& body) {
+  return withState(body, [&](ViewerContext& c, const nlohmann::json& r) {
+    ViewerController& controller = c.controller;
+    const AnnotationSession* session = controller.annotations();
+    if (!session) throw Error("this input has nowhere to keep annotations (no sidecar)");
+    const std::uint64_t seen = r.at("revision").get<std::uint64_t>();
+    if (session->revision() != seen)
+      throw Refusal{409,
+                    {{"error",
+                      "the annotations of this frame changed in another tab or window since this "
+                      "page read them: nothing was written; reload them and annotate again"},
+                     {"revision", session->revision()}}};
+    const std::string verdictKey = r.at("verdict").get<std::string>();
+    const auto verdict = parseGraspVerdict(verdictKey);
+    if (!verdict) throw Error("verdict must be good, bad or unset, not \"" + verdictKey + "\"");
+    BadReason reason = BadReason::None;
+    if (r.contains("reason") && !r["reason"].is_null()) {
+      const auto parsed = parseBadReason(r["reason"].get<std::string>());
+      if (!parsed) throw Error("unknown reason \"" + r["reason"].get<std::string>() + "\"");
+      reason = *parsed;
+    }
+    ViewerRequests& asks = controller.model().requests;
+    asks.inspectGrasp = r.at("grasp").get<std::size_t>();
+    if (*verdict == GraspVerdict::Unset) {
+      asks.clearGraspAnnotation = true;
+    } else {
+      GraspAnnotation a;
+      a.verdict = *verdict;
+      a.reason = reason;
+      a.note = r.value("note", std::string());
+      asks.annotateGrasp = a;
+    }
+    controller.update();
+    controller.flushAnnotations();
+    if (!controller.model().annotation.lastError.empty())
+      throw Error("the annotation was not saved: " + controller.model().annotation.lastError);
+    nlohmann::json j = inspectionJson(controller.model());
+    j["picture"] = pictureOf(c);
+    return j;
+  });
+}
+
+ApiReply ViewerApi::saveView(const std::string& body) {
+  nlohmann::json text;
+  ApiReply reply = withState(body, [&](ViewerContext& c, const nlohmann::json&) {
+    c.controller.update();
+    return nlohmann::json(io::viewStateToJson(c.controller.viewState()));
+  });
+  if (reply.status != 200) return reply;
+  // The file's own text, byte for byte what the window writes.
+  reply.body = std::make_shared<const std::string>(nlohmann::json::parse(*reply.body).get<std::string>());
+  return reply;
+}
+
+ApiReply ViewerApi::cloud(std::uint64_t generation) {
+  std::lock_guard lock(cacheMutex_);
+  if (generation != cachedGeneration_ || !cloud_)
+    return errorReply(409, "the frame changed since this picture: ask for the picture again");
+  return {200, "application/octet-stream", cloud_, false};
+}
+
+ApiReply ViewerApi::field(std::uint64_t generation, const std::string& name) {
+  std::lock_guard lock(cacheMutex_);
+  if (generation != cachedGeneration_)
+    return errorReply(409, "the frame changed since this picture: ask for the picture again");
+  const auto it = fields_.find(name);
+  if (it == fields_.end()) return errorReply(404, "no field \"" + name + "\" in this picture");
+  return {200, "application/octet-stream", it->second, false};
+}
+
+ApiReply ViewerApi::visibility(const std::string& key) {
+  std::lock_guard lock(cacheMutex_);
+  const auto it = visibility_.find(key);
+  if (it == visibility_.end()) return errorReply(404, "no visibility mask " + key);
+  return {200, "application/octet-stream", it->second, false};
+}
+
+}  // namespace graspscope::app

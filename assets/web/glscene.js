@@ -1,0 +1,264 @@
+// graspscope serve: the picture in WebGL2, drawn as viewer/render/renderer.cpp and gl_backend.cpp
+// draw it (same shaders, in their GLSL ES form; same state, order and uniforms), so a view here
+// matches `render --view` of the view saved from here.
+
+import { viewProjection } from "/static/camera.js";
+
+async function fetchText(url) {
+  const r = await fetch(url, { credentials: "same-origin" });
+  if (!r.ok) throw new Error(`${url}: ${r.status}`);
+  return r.text();
+}
+
+function compile(gl, type, source, name) {
+  const s = gl.createShader(type);
+  gl.shaderSource(s, source);
+  gl.compileShader(s);
+  if (!gl.getShaderParameter(s, gl.COMPILE_STATUS))
+    throw new Error(`shaders/${name} does not compile: ${gl.getShaderInfoLog(s)}`);
+  return s;
+}
+
+async function program(gl, vertex, fragment) {
+  const [vs, fs] = await Promise.all([fetchText(`/shaders/${vertex}`), fetchText(`/shaders/${fragment}`)]);
+  const p = gl.createProgram();
+  gl.attachShader(p, compile(gl, gl.VERTEX_SHADER, vs, vertex));
+  gl.attachShader(p, compile(gl, gl.FRAGMENT_SHADER, fs, fragment));
+  gl.linkProgram(p);
+  if (!gl.getProgramParameter(p, gl.LINK_STATUS))
+    throw new Error(`${vertex} + ${fragment} do not link: ${gl.getProgramInfoLog(p)}`);
+  const uniforms = {};
+  const n = gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS);
+  for (let i = 0; i < n; ++i) {
+    const info = gl.getActiveUniform(p, i);
+    uniforms[info.name] = gl.getUniformLocation(p, info.name);
+  }
+  return { id: p, u: uniforms };
+}
+
+/** Decodes /api/cloud ("GSC1"): float positions (NaN for invalid points) and RGB bytes. */
+export function decodeCloud(buffer) {
+  const head = new DataView(buffer);
+  const magic = String.fromCharCode(...new Uint8Array(buffer, 0, 4));
+  if (magic !== "GSC1") throw new Error("the cloud buffer is not GSC1");
+  const n = head.getUint32(4, true), flags = head.getUint32(8, true);
+  const origin = [0, 1, 2].map((k) => head.getFloat32(12 + 4 * k, true));
+  const step = [0, 1, 2].map((k) => head.getFloat32(24 + 4 * k, true));
+  const q = new Uint16Array(buffer, 36, 3 * n);
+  const positions = new Float32Array(3 * n);
+  for (let i = 0; i < 3 * n; i += 3) {
+    if (q[i] === 65535 && q[i + 1] === 65535 && q[i + 2] === 65535) {
+      positions[i] = positions[i + 1] = positions[i + 2] = NaN;
+      continue;
+    }
+    positions[i] = origin[0] + q[i] * step[0];
+    positions[i + 1] = origin[1] + q[i + 1] * step[1];
+    positions[i + 2] = origin[2] + q[i + 2] * step[2];
+  }
+  const colors = flags & 1 ? new Uint8Array(buffer, 36 + 6 * n, 3 * n) : null;
+  return { count: n, positions, colors };
+}
+
+/** Decodes /api/field ("GSF1"). */
+export function decodeField(buffer) {
+  const magic = String.fromCharCode(...new Uint8Array(buffer, 0, 4));
+  if (magic !== "GSF1") throw new Error("the field buffer is not GSF1");
+  const n = new DataView(buffer).getUint32(4, true);
+  return new Float32Array(buffer.slice(8, 8 + 4 * n));
+}
+
+// Every k-th element of an array of `width`-wide records: the level of detail's subset.
+function everyKth(array, width, k) {
+  if (!array) return null;
+  const n = Math.ceil(array.length / width / k);
+  const out = new array.constructor(n * width);
+  for (let i = 0, j = 0; i < n; ++i, j += k * width)
+    for (let c = 0; c < width; ++c) out[i * width + c] = array[j + c];
+  return out;
+}
+
+export class GlScene {
+  static async create(canvas) {
+    const gl = canvas.getContext("webgl2", { antialias: false, alpha: false, depth: true,
+                                             preserveDrawingBuffer: true });
+    if (!gl) throw new Error("this browser has no WebGL2 (needed to draw the scene)");
+    const s = new GlScene();
+    s.gl = gl;
+    s.floatLinear = !!gl.getExtension("OES_texture_float_linear");
+    [s.points, s.grippers] = await Promise.all([program(gl, "points.vert.glsl", "points.frag.glsl"),
+                                                program(gl, "grippers.vert.glsl", "shaded.frag.glsl")]);
+    s.vao = gl.createVertexArray();
+    s.textures = new Map();
+    s.full = null; s.lod = null; s.stride = 1;
+    s.picture = null;
+    return s;
+  }
+
+  buffer(data) {
+    const gl = this.gl, b = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, b);
+    gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
+    return b;
+  }
+
+  // A set of point buffers (all points, or the level of detail's subset).
+  pointSet(cloud, scalars, visibility, k) {
+    const gl = this.gl;
+    const pick = (a, w) => (k === 1 ? a : everyKth(a, w, k));
+    const set = { count: Math.ceil(cloud.count / k), positions: this.buffer(pick(cloud.positions, 3)) };
+    set.colors = cloud.colors ? this.buffer(pick(cloud.colors, 3)) : null;
+    set.scalars = scalars ? this.buffer(pick(scalars, 1)) : null;
+    set.visibility = visibility ? this.buffer(pick(visibility, 1)) : null;
+    set.release = () => [set.positions, set.colors, set.scalars, set.visibility]
+      .forEach((b) => b && gl.deleteBuffer(b));
+    return set;
+  }
+
+  /** Uploads the cloud with the picture's field and visibility; `lodBudget` points while moving. */
+  setPoints(cloud, scalars, visibility, lodBudget) {
+    if (this.full) this.full.release();
+    if (this.lod) this.lod.release();
+    this.full = this.pointSet(cloud, scalars, visibility, 1);
+    const k = Math.max(1, Math.ceil(cloud.count / lodBudget));
+    this.lod = k > 1 ? this.pointSet(cloud, scalars, visibility, k) : null;
+  }
+
+  colormapTexture(map) {
+    if (this.textures.has(map.name)) return this.textures.get(map.name);
+    const gl = this.gl, tex = gl.createTexture();
+    const texels = new Float32Array(256 * 4);
+    for (let i = 0; i < 256; ++i) {
+      for (let c = 0; c < 3; ++c) texels[4 * i + c] = map.table[3 * i + c];
+      texels[4 * i + 3] = 1;
+    }
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    // RGBA32F as on the desktop; where float textures cannot be filtered, half floats can.
+    if (this.floatLinear || map.categorical)
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, 256, 1, 0, gl.RGBA, gl.FLOAT, texels);
+    else gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, 256, 1, 0, gl.RGBA, gl.FLOAT, texels);
+    const filter = map.categorical ? gl.NEAREST : gl.LINEAR;
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    this.textures.set(map.name, tex);
+    return tex;
+  }
+
+  /** The picture's grippers (server JSON: template, instances, style). */
+  setGrippers(g) {
+    const gl = this.gl;
+    if (this.gripperBuffers) this.gripperBuffers.forEach((b) => gl.deleteBuffer(b));
+    this.gripperBuffers = null;
+    this.gripperStyle = g;
+    if (!g) return;
+    const template = this.buffer(new Float32Array(g.template));
+    const instances = this.buffer(new Float32Array(g.instances));
+    this.gripperBuffers = [template, instances];
+    if (g.inspected !== null) {
+      this.gripperBuffers.push(this.buffer(new Float32Array(g.inspected_template)));
+      this.gripperBuffers.push(this.buffer(new Float32Array(g.instances.slice(16 * g.inspected, 16 * g.inspected + 16))));
+    }
+  }
+
+  drawGrippers(vp, eye, background, template, instances, vertices, count, dim, overSameDepth) {
+    const gl = this.gl, g = this.gripperStyle, p = this.grippers;
+    gl.useProgram(p.id);
+    gl.bindVertexArray(this.vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, template);
+    for (let a = 0; a < 3; ++a) {
+      gl.enableVertexAttribArray(a);
+      gl.vertexAttribPointer(a, 3, gl.FLOAT, false, 36, a * 12);
+      gl.vertexAttribDivisor(a, 0);
+    }
+    gl.bindBuffer(gl.ARRAY_BUFFER, instances);
+    for (let a = 3; a < 8; ++a) {
+      gl.enableVertexAttribArray(a);
+      gl.vertexAttribPointer(a, a === 7 ? 4 : 3, gl.FLOAT, false, 64, (a - 3) * 12);
+      gl.vertexAttribDivisor(a, 1);
+    }
+    gl.uniformMatrix4fv(p.u.u_view_proj, false, vp);
+    gl.uniform2f(p.u.u_range, g.range[0], g.range[1]);
+    gl.uniform1i(p.u.u_categorical, g.colormap.categorical ? 1 : 0);
+    gl.uniform3f(p.u.u_flag_color, ...g.flagged_color);
+    gl.uniform3f(p.u.u_eye, ...eye);
+    gl.uniform1f(p.u.u_dim, dim);
+    gl.uniform3f(p.u.u_dim_color, ...background);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, this.colormapTexture(g.colormap));
+    gl.uniform1i(p.u.u_colormap, 0);
+    gl.enable(gl.CULL_FACE);
+    gl.cullFace(gl.BACK);
+    gl.frontFace(gl.CCW);
+    if (overSameDepth) gl.depthFunc(gl.LEQUAL);
+    gl.drawArraysInstanced(gl.TRIANGLES, 0, vertices, count);
+    gl.disable(gl.CULL_FACE);
+    gl.depthFunc(gl.LESS);
+    for (let a = 0; a < 8; ++a) { gl.vertexAttribDivisor(a, 0); gl.disableVertexAttribArray(a); }
+  }
+
+  drawPoints(set, style, vp) {
+    const gl = this.gl, p = this.points;
+    gl.useProgram(p.id);
+    gl.bindVertexArray(this.vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, set.positions);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+    const colors = style.mode === 0 || style.zero_context ? set.colors : null;
+    if (colors) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, colors);
+      gl.enableVertexAttribArray(1);
+      gl.vertexAttribPointer(1, 3, gl.UNSIGNED_BYTE, true, 0, 0);
+    } else { gl.disableVertexAttribArray(1); gl.vertexAttrib3f(1, 0.8, 0.8, 0.8); }
+    const scalars = style.mode === 1 || style.mode === 3 ? set.scalars : null;
+    if (scalars) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, scalars);
+      gl.enableVertexAttribArray(2);
+      gl.vertexAttribPointer(2, 1, gl.FLOAT, false, 0, 0);
+    } else { gl.disableVertexAttribArray(2); gl.vertexAttrib1f(2, 0); }
+    if (set.visibility) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, set.visibility);
+      gl.enableVertexAttribArray(3);
+      gl.vertexAttribPointer(3, 1, gl.UNSIGNED_BYTE, false, 0, 0);
+    } else { gl.disableVertexAttribArray(3); gl.vertexAttrib1f(3, 1); }
+    gl.uniformMatrix4fv(p.u.u_view_proj, false, vp);
+    gl.uniform1f(p.u.u_point_size, style.point_size);
+    gl.uniform1i(p.u.u_color_mode, style.mode);
+    gl.uniform2f(p.u.u_range, style.range[0], style.range[1]);
+    gl.uniform3f(p.u.u_uniform_color, ...style.uniform_color);
+    gl.uniform3f(p.u.u_nan_color, ...style.nan_color);
+    gl.uniform1i(p.u.u_round, style.round ? 1 : 0);
+    gl.uniform1f(p.u.u_muted, style.muted);
+    gl.uniform1i(p.u.u_zero_context, style.zero_context && colors ? 1 : 0);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, this.colormapTexture(style.colormap));
+    gl.uniform1i(p.u.u_colormap, 0);
+    gl.drawArrays(gl.POINTS, 0, set.count);
+    for (let a = 0; a < 4; ++a) gl.disableVertexAttribArray(a);
+  }
+
+  /** Draws `picture` (its style, grippers) from `view`; `moving` draws the subset. */
+  draw(picture, view, moving) {
+    const gl = this.gl;
+    gl.viewport(0, 0, view.width, view.height);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LESS);
+    gl.depthMask(true);
+    const bg = picture.background;
+    gl.clearColor(bg[0], bg[1], bg[2], 1);
+    gl.clearDepth(1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    const vp = viewProjection(view);
+    const g = this.gripperStyle;
+    if (g && this.gripperBuffers) {
+      const [template, instances, bold, one] = this.gripperBuffers;
+      const vertices = g.template.length / 9;
+      this.drawGrippers(vp, view.eye, bg, template, instances, vertices, g.count, g.dim, false);
+      if (bold) this.drawGrippers(vp, view.eye, bg, bold, one, g.inspected_template.length / 9, 1, g.dim, true);
+    }
+    const set = moving && this.lod ? this.lod : this.full;
+    if (set) this.drawPoints(set, picture.point_style, vp);
+  }
+}

@@ -1,0 +1,379 @@
+// graspscope serve: the page. The server composes every picture (the window's controller, as a
+// remote panel) and this page draws it with WebGL2 and navigates on its own side; each request
+// carries this tab's whole state (camera, display settings, frame), so tabs stay independent.
+
+import { Camera } from "/static/camera.js";
+import { GlScene, decodeCloud, decodeField } from "/static/glscene.js";
+import { showSeed, showGrasp } from "/static/inspector.js";
+import { pickGrasp, pickPoint } from "/static/picking.js";
+
+const $ = (id) => document.getElementById(id);
+const canvas = $("scene");
+// While the camera moves at most this many points are drawn (the window's default budget); the
+// exact picture follows once it has rested this long.
+const kMovingPoints = 60000, kRestMs = 120;
+
+const tab = {
+  scene: null, picture: null, view: null, camera: null, opening: null,
+  display: null, frame: null, cloud: null, generation: null, field: null, visibility: null,
+  moving: false, lastMove: 0, dirty: false, busy: 0, inspection: null,
+  stats: { firstPictureMs: null, frames: [] },
+};
+window.graspscope = tab;  // for tests and the curious: the state of this tab
+
+function status(text, error = false) {
+  $("status").textContent = text || "";
+  $("status").className = error ? "error" : "";
+}
+
+async function call(path, body) {
+  const r = await fetch(path, { method: "POST", credentials: "same-origin",
+                                headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+  const text = await r.text();
+  let json = null;
+  try { json = JSON.parse(text); } catch (e) { /* a view file is text */ }
+  if (!r.ok) {
+    const err = new Error(json && json.error ? json.error : `${path}: HTTP ${r.status}`);
+    err.status = r.status; err.body = json;
+    throw err;
+  }
+  return json ?? text;
+}
+
+async function binary(url) {
+  const r = await fetch(url, { credentials: "same-origin" });
+  if (!r.ok) {
+    const err = new Error(`${url}: HTTP ${r.status}`);
+    err.status = r.status;
+    throw err;
+  }
+  return r.arrayBuffer();
+}
+
+function canvasSize() {
+  const dpr = window.devicePixelRatio || 1;
+  const b = canvas.getBoundingClientRect();
+  return [Math.max(16, Math.round(b.width * dpr)), Math.max(16, Math.round(b.height * dpr))];
+}
+
+/** This tab's state as the server applies it. */
+function state(extra = {}) {
+  const s = { display: tab.display, frame: tab.frame, ...extra };
+  if (tab.view) s.view = tab.view;
+  else s.size = canvasSize();
+  return s;
+}
+
+function sceneSphere(cloud) {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  const p = cloud.positions;
+  for (let i = 0; i < p.length; i += 3) {
+    if (p[i] !== p[i]) continue;  // NaN
+    for (let k = 0; k < 3; ++k) { lo[k] = Math.min(lo[k], p[i + k]); hi[k] = Math.max(hi[k], p[i + k]); }
+  }
+  if (!(lo[0] <= hi[0])) return { center: [0, 0, 0], radius: 0 };
+  const center = [0, 1, 2].map((k) => 0.5 * (lo[k] + hi[k]));
+  return { center, radius: 0.5 * Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) };
+}
+
+/** Brings the buffers a picture needs (cloud once per frame, a field once per colouring). */
+async function adopt(picture) {
+  let pointsChanged = false;
+  if (picture.generation !== tab.generation) {
+    tab.cloud = decodeCloud(await binary(`/api/cloud?generation=${picture.generation}`));
+    tab.generation = picture.generation;
+    tab.fields = new Map();
+    tab.sphere = sceneSphere(tab.cloud);
+    pointsChanged = true;
+  }
+  const name = picture.point_style.field;
+  if (name && !tab.fields.has(name))
+    tab.fields.set(name, decodeField(await binary(`/api/field?generation=${picture.generation}&name=${encodeURIComponent(name)}`)));
+  const field = name ? tab.fields.get(name) : null;
+  let visibility = tab.visibilityMask;
+  if (picture.visibility !== tab.visibility) {
+    visibility = picture.visibility
+      ? new Uint8Array(await binary(`/api/visibility?key=${encodeURIComponent(picture.visibility)}`)) : null;
+    tab.visibility = picture.visibility;
+    tab.visibilityMask = visibility;
+    pointsChanged = true;
+  }
+  if (field !== tab.field) pointsChanged = true;
+  tab.field = field;
+  if (pointsChanged) tab.scene.setPoints(tab.cloud, field, visibility, kMovingPoints);
+  tab.scene.setGrippers(picture.grippers);
+  tab.picture = picture;
+  tab.display = picture.display;
+  if (picture.model.dataset) tab.frame = { frame: picture.model.frame, camera: picture.model.camera };
+  if (!tab.view || tab.view.width !== picture.view.width || tab.view.height !== picture.view.height ||
+      !tab.camera) {
+    tab.view = picture.view;
+    tab.camera = Camera.fromView(picture.view, picture.world_up).withScene(tab.sphere.center, tab.sphere.radius);
+    if (!tab.opening) tab.opening = picture.view;
+  }
+  showLegends(picture.legends);
+  showPanels(picture);
+  redraw();
+}
+
+async function refresh(extra = {}, path = "/api/picture") {
+  tab.busy++;
+  try {
+    for (let attempt = 0; ; ++attempt) {
+      try {
+        const answer = await call(path, state(extra));
+        const picture = answer.picture ?? answer;
+        await adopt(picture);
+        return answer;
+      } catch (e) {
+        // Another tab changed the frame between our picture and its buffers: ask again.
+        if (e.status === 409 && path === "/api/picture" && attempt < 3) continue;
+        throw e;
+      }
+    }
+  } finally {
+    tab.busy--;
+  }
+}
+
+function showLegends(legends) {
+  const box = $("legends");
+  box.replaceChildren();
+  const dpr = window.devicePixelRatio || 1;
+  for (const l of legends || []) {
+    const img = new Image();
+    img.src = l.png;
+    Object.assign(img.style, { left: `${l.x / dpr}px`, top: `${l.y / dpr}px`,
+                               width: `${l.width / dpr}px`, height: `${l.height / dpr}px` });
+    box.append(img);
+  }
+}
+
+function showPanels(p) {
+  const m = p.model;
+  $("title").textContent = m.title;
+  const color = $("color-select");
+  color.replaceChildren();
+  for (const f of m.fields) {
+    const o = new Option(f.label, f.name, false, f.name === m.color);
+    o.disabled = !f.available;
+    if (f.why) o.title = f.why;
+    color.append(o);
+  }
+  $("colormap-select").value = p.display.colormap ?? "";
+  $("point-size").value = p.display.point_size ?? "";
+  $("grasp-top").value = p.display.top ?? "";
+  $("grasp-nms").checked = !!p.display.nms;
+  $("grasp-collision").checked = !!p.display.collision;
+  $("grasp-counts").textContent = m.grasps
+    ? `${m.grasps_shown} shown of ${m.grasps} (${m.grasps_after_nms} after NMS)` + (m.grasps_notice ? `\n${m.grasps_notice}` : "")
+    : m.grasps_notice || "no grasps (--grasps)";
+  $("frame-section").hidden = !m.dataset;
+  if (m.dataset) {
+    $("frame-number").value = m.frame;
+    $("frame-number").max = m.frame_count - 1;
+    $("frame-count").textContent = `of ${m.frame_count}`;
+    const cams = $("camera-select");
+    cams.replaceChildren(...m.cameras.map((c) => new Option(c, c, false, c === m.camera)));
+  }
+  if (m.status) status(m.status);
+}
+
+function redraw() {
+  if (tab.dirty) return;
+  tab.dirty = true;
+  requestAnimationFrame(() => {
+    tab.dirty = false;
+    if (!tab.picture) return;
+    const t0 = performance.now();
+    const moving = performance.now() - tab.lastMove < kRestMs;
+    tab.scene.draw(tab.picture, tab.view, moving);
+    tab.drawnExact = !moving;
+    const ms = performance.now() - t0;
+    tab.stats.frames.push({ at: t0, ms, moving });
+    if (tab.stats.frames.length > 600) tab.stats.frames.shift();
+    $("stats").textContent = `${tab.cloud.count.toLocaleString()} points${moving ? " (moving: a subset)" : ""}`;
+    if (moving) setTimeout(redraw, kRestMs);
+  });
+}
+
+function moveCamera(camera) {
+  tab.camera = camera;
+  tab.view = camera.toView();
+  tab.lastMove = performance.now();
+  redraw();
+}
+
+function fail(e) {
+  console.error(e);
+  status(e.message || String(e), true);
+}
+
+// Display settings: the control changes one key of this tab's display and asks again.
+function setDisplay(key, value) {
+  const d = { ...tab.display };
+  if (value === null || value === "" || Number.isNaN(value)) delete d[key];
+  else d[key] = value;
+  tab.display = d;
+  refresh().catch(fail);
+}
+
+async function inspectAt(pixel) {
+  const hitGrasp = pickGrasp(tab.picture.grippers, tab.view, pixel);
+  let ask = null;
+  if (hitGrasp !== null) ask = { grasp: tab.picture.grippers.rows[hitGrasp] };
+  else {
+    const point = pickPoint(tab.cloud, tab.visibilityMask, tab.view, pixel, tab.picture.point_style.point_size);
+    if (point !== null) ask = { point };
+  }
+  if (!ask) return;
+  await inspect(ask);
+}
+
+async function inspect(ask) {
+  const answer = await refresh(ask, "/api/inspect");
+  tab.inspection = answer;
+  showInspection();
+}
+
+function showInspection() {
+  const a = tab.inspection || {};
+  $("inspector-empty").hidden = !!(a.seed || a.grasp);
+  $("seed-view").hidden = !a.seed;
+  $("grasp-view").hidden = !a.grasp;
+  if (a.seed)
+    showSeed($("seed-view"), a.seed, tab.camera, a.colormap, (v) => inspect({ choose_view: v }).catch(fail));
+  if (a.grasp)
+    showGrasp($("grasp-view"), a.grasp, tab.picture.annotations, tab.picture.bad_reasons, (choice) =>
+      annotate(a.grasp.row, choice).catch(fail));
+}
+
+async function annotate(row, choice) {
+  try {
+    const answer = await refresh({ grasp: row, revision: tab.picture.annotations.revision, ...choice }, "/api/annotate");
+    tab.inspection = answer;
+    showInspection();
+    status(`grasp ${row}: ${choice.verdict} (saved)`);
+  } catch (e) {
+    if (e.status === 409) {
+      // Never overwrite what another tab wrote: show it, then let the user decide again.
+      status(e.message, true);
+      await inspect({ grasp: row });
+      return;
+    }
+    throw e;
+  }
+}
+
+async function saveView() {
+  const text = await call("/api/view", state());
+  const url = URL.createObjectURL(new Blob([typeof text === "string" ? text : JSON.stringify(text, null, 2)],
+                                           { type: "application/json" }));
+  const a = document.createElement("a");
+  a.href = url; a.download = "view.json";
+  document.body.append(a); a.click(); a.remove();
+  URL.revokeObjectURL(url);
+  tab.savedView = text;
+  status("saved view.json: `graspscope render INPUT --view view.json -o view.png` draws this picture");
+}
+
+function switchFrame(frame, camera) {
+  if (!tab.picture || !tab.picture.model.dataset) return;
+  const m = tab.picture.model;
+  if (frame < 0 || frame >= m.frame_count) return status(`frame ${frame} is outside 0..${m.frame_count - 1}`, true);
+  tab.frame = { frame, camera: camera ?? m.camera };
+  tab.inspection = null;
+  showInspection();
+  refresh().catch(fail);
+}
+
+function pixelOf(e) {
+  const b = canvas.getBoundingClientRect(), dpr = window.devicePixelRatio || 1;
+  return [(e.clientX - b.left) * dpr, (e.clientY - b.top) * dpr];
+}
+
+function wireInput() {
+  let press = null;
+  canvas.addEventListener("contextmenu", (e) => e.preventDefault());
+  canvas.addEventListener("mousedown", (e) => {
+    canvas.focus();
+    press = { at: pixelOf(e), last: pixelOf(e), pan: e.button !== 0 || e.shiftKey, dragged: false };
+  });
+  window.addEventListener("mousemove", (e) => {
+    if (!press || !tab.camera) return;
+    const p = pixelOf(e);
+    if (Math.hypot(p[0] - press.at[0], p[1] - press.at[1]) > 3) press.dragged = true;
+    if (!press.dragged) return;
+    const cam = press.pan ? tab.camera.pan([p[0] - press.last[0], p[1] - press.last[1]])
+                          : tab.camera.rotate(press.last, p);
+    press.last = p;
+    moveCamera(cam);
+  });
+  window.addEventListener("mouseup", (e) => {
+    const p = press;
+    press = null;
+    if (p && !p.dragged && e.button === 0 && tab.picture) inspectAt(p.at).catch(fail);
+  });
+  canvas.addEventListener("wheel", (e) => {
+    e.preventDefault();
+    if (!tab.camera) return;
+    moveCamera(tab.camera.zoomToCursor(-e.deltaY / 100, pixelOf(e)));
+  }, { passive: false });
+  document.addEventListener("keydown", (e) => {
+    if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement ||
+        e.target instanceof HTMLTextAreaElement || e.ctrlKey || e.metaKey || e.altKey) return;
+    const m = tab.picture && tab.picture.model;
+    const key = e.key.toLowerCase();
+    if (key === "r" && tab.opening) {
+      moveCamera(Camera.fromView(tab.opening, tab.picture.world_up).withScene(tab.sphere.center, tab.sphere.radius));
+      tab.view = tab.opening;
+    } else if (key === "n" && m) switchFrame(m.frame + 1);
+    else if (key === "p" && m) switchFrame(m.frame - 1);
+    else if (key === "escape") { tab.inspection = null; showInspection(); }
+    else if ((key === "g" || key === "x") && tab.inspection && tab.inspection.grasp)
+      annotate(tab.inspection.grasp.row, { verdict: key === "g" ? "good" : "bad", reason: null, note: "" }).catch(fail);
+    else return;
+    e.preventDefault();
+  });
+  $("color-select").addEventListener("change", (e) => setDisplay("color", e.target.value));
+  $("colormap-select").addEventListener("change", (e) => setDisplay("colormap", e.target.value || null));
+  $("point-size").addEventListener("change", (e) => setDisplay("point_size", e.target.value === "" ? null : Number(e.target.value)));
+  $("grasp-top").addEventListener("change", (e) => setDisplay("top", e.target.value === "" ? null : Number(e.target.value)));
+  $("grasp-nms").addEventListener("change", (e) => setDisplay("nms", e.target.checked));
+  $("grasp-collision").addEventListener("change", (e) => setDisplay("collision", e.target.checked));
+  $("prev-frame").addEventListener("click", () => switchFrame(tab.picture.model.frame - 1));
+  $("next-frame").addEventListener("click", () => switchFrame(tab.picture.model.frame + 1));
+  $("frame-number").addEventListener("change", (e) => switchFrame(Number(e.target.value)));
+  $("camera-select").addEventListener("change", (e) => switchFrame(tab.picture.model.frame, e.target.value));
+  $("reset-camera").addEventListener("click", () => document.dispatchEvent(new KeyboardEvent("keydown", { key: "r" })));
+  $("save-view").addEventListener("click", () => saveView().catch(fail));
+  new ResizeObserver(() => {
+    const [w, h] = canvasSize();
+    canvas.width = w; canvas.height = h;
+    if (tab.camera && (w !== tab.view.width || h !== tab.view.height)) {
+      tab.camera = tab.camera.resize(w, h);
+      tab.view = tab.camera.toView();
+      refresh().catch(fail);  // the grippers' thickness follows the picture size
+    }
+  }).observe(canvas);
+}
+
+async function main() {
+  const t0 = performance.now();
+  const [w, h] = canvasSize();
+  canvas.width = w; canvas.height = h;
+  try {
+    tab.scene = await GlScene.create(canvas);
+    wireInput();
+    await refresh();
+    await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+    tab.stats.firstPictureMs = performance.now() - t0;
+    tab.ready = true;
+    $("loading").hidden = true;
+  } catch (e) {
+    $("loading").textContent = "";
+    fail(e);
+  }
+}
+
+main();
