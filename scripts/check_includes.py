@@ -30,6 +30,7 @@ RULES = {
     "viewer/": ["engine/", "io/", "viewer/"],
     "app/session/": ["engine/", "io/", "viewer/", "app/session/"],
     "app/controller/": ["engine/", "io/", "viewer/", "app/session/", "app/controller/"],
+    "app/server/": ["engine/", "io/", "viewer/", "app/session/", "app/controller/", "app/server/"],
     "app/cli/": ["engine/", "io/", "viewer/", "app/"],
     "python/": ["engine/", "io/", "app/session/", "python/"],
     "bench/": ["engine/", "io/", "viewer/", "app/", "bench/", "tests/support/"],
@@ -52,9 +53,14 @@ FORBIDDEN = {
     "viewer/": ("CLI/", "pcl/", "open3d/", "torch/"),
     "app/session/": ("CLI/", "imgui", "pcl/", "open3d/", "torch/") + GL,
     "app/controller/": ("CLI/", "pcl/", "open3d/", "torch/") + GL,
+    "app/server/": ("CLI/", "imgui", "pcl/", "open3d/", "torch/") + GL,
     "app/cli/": ("pcl/", "open3d/", "torch/"),
     "python/": ("CLI/", "torch/"),
 }
+# cpp-httplib belongs to app/server/ alone (the server is one caller among three).
+for _room in FORBIDDEN:
+    if _room != "app/server/":
+        FORBIDDEN[_room] = FORBIDDEN[_room] + ("httplib",)
 
 # file -> (include, why). Keep this short; each entry is debt with a plan.
 EXCEPTIONS = {

@@ -80,6 +80,21 @@ target_link_libraries(graspscope_app_tests PRIVATE graspscope_test_support grasp
 add_dependencies(graspscope_app_tests graspscope)
 gtest_discover_tests(graspscope_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
 
+# app tier, graspscope serve: the HTTP server on loopback and what it serves.
+add_executable(graspscope_server_tests app/server/served_files_test.cpp app/server/viewer_server_test.cpp)
+target_link_libraries(graspscope_server_tests PRIVATE graspscope_test_support graspscope_server
+                      PkgConfig::HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(graspscope_server_tests graspscope)
+gtest_discover_tests(graspscope_server_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
+
+# app tier, graspscope serve in a real browser: Debian's headless Chromium with SwiftShader's
+# WebGL2, driven by chromium-driver through python3-selenium (tests/web/).
+add_test(NAME ServeInABrowser
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/web/test_serve_browser.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/web)
+set_tests_properties(ServeInABrowser PROPERTIES LABELS app TIMEOUT 900 ENVIRONMENT
+  "PYTHONDONTWRITEBYTECODE=1;GRASPSCOPE_CLI=$<TARGET_FILE:graspscope>;GRASPSCOPE_SHARED_DIR=${GRASPSCOPE_SHARED_DIR};GRASPSCOPE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output")
+
 # engine tier, synthetic scenes: object library, sampling, layout, labels.
 set(GRASPSCOPE_SYNTH_TEST_SOURCES
     engine/geometry/mesh_sampling_test.cpp

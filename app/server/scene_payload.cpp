@@ -212,7 +212,11 @@ nlohmann::json pictureJson(ViewerController& controller, const std::string& visi
   j["point_style"] = pointStyleJson(p.points, session.cloud().hasColors());
   j["visibility"] = visibilityKey.empty() ? nlohmann::json(nullptr) : nlohmann::json(visibilityKey);
   j["grippers"] = grippersJson(p, controller.options().gripper);
-  j["display"] = flatDisplay(controller.viewState());
+  // What the tab asked for, automatic choices left automatic (the point size follows the view
+  // as in the window); Save view resolves them, as the window's does.
+  ViewState asked = controller.viewState();
+  asked.display = DisplayState::savedFrom(m.settings);
+  j["display"] = flatDisplay(asked);
   nlohmann::json fields = nlohmann::json::array();
   for (const FieldChoice& f : m.fields)
     fields.push_back({{"name", f.name}, {"label", f.label}, {"available", f.available}, {"why", f.why}});

@@ -152,11 +152,20 @@ ApiReply ViewerApi::picture(const std::string& body) {
 
 ApiReply ViewerApi::inspect(const std::string& body) {
   return withState(body, [&](ViewerContext& c, const nlohmann::json& r) {
-    ViewerRequests& asks = c.controller.model().requests;
-    c.controller.model().status.clear();
+    ViewerModel& model = c.controller.model();
+    ViewerRequests& asks = model.requests;
+    model.status.clear();
+    if (r.contains("point") || r.contains("grasp")) {
+      // A new inspection: what another request inspected must not answer for a failed one.
+      model.seed.reset();
+      model.grasp.reset();
+    }
     if (r.contains("point")) asks.inspectPoint = r["point"].get<std::size_t>();
     if (r.contains("grasp")) asks.inspectGrasp = r["grasp"].get<std::size_t>();
-    if (r.contains("choose_view")) asks.chooseView = r["choose_view"].get<int>();
+    if (r.contains("choose_view")) {
+      if (!model.seed) throw Error("choose_view needs an inspected point (inspect one first)");
+      asks.chooseView = r["choose_view"].get<int>();
+    }
     c.controller.update();
     if (!c.controller.model().status.empty() && !c.controller.model().seed &&
         !c.controller.model().grasp)

@@ -2,7 +2,7 @@
 // remote panel) and this page draws it with WebGL2 and navigates on its own side; each request
 // carries this tab's whole state (camera, display settings, frame), so tabs stay independent.
 
-import { Camera } from "/static/camera.js";
+import { Camera, effectiveIntrinsics, worldToCamera } from "/static/camera.js";
 import { GlScene, decodeCloud, decodeField } from "/static/glscene.js";
 import { showSeed, showGrasp } from "/static/inspector.js";
 import { pickGrasp, pickPoint } from "/static/picking.js";
@@ -16,7 +16,7 @@ const kMovingPoints = 60000, kRestMs = 120;
 const tab = {
   scene: null, picture: null, view: null, camera: null, opening: null,
   display: null, frame: null, cloud: null, generation: null, field: null, visibility: null,
-  moving: false, lastMove: 0, dirty: false, busy: 0, inspection: null,
+  moving: false, lastMove: 0, moves: 0, dirty: false, busy: 0, inspection: null,
   stats: { firstPictureMs: null, frames: [] },
 };
 window.graspscope = tab;  // for tests and the curious: the state of this tab
@@ -77,7 +77,7 @@ function sceneSphere(cloud) {
 }
 
 /** Brings the buffers a picture needs (cloud once per frame, a field once per colouring). */
-async function adopt(picture) {
+async function adopt(picture, movesAtRequest) {
   let pointsChanged = false;
   if (picture.generation !== tab.generation) {
     tab.cloud = decodeCloud(await binary(`/api/cloud?generation=${picture.generation}`));
@@ -105,8 +105,9 @@ async function adopt(picture) {
   tab.picture = picture;
   tab.display = picture.display;
   if (picture.model.dataset) tab.frame = { frame: picture.model.frame, camera: picture.model.camera };
-  if (!tab.view || tab.view.width !== picture.view.width || tab.view.height !== picture.view.height ||
-      !tab.camera) {
+  // The server's copy of the camera (its JSON rounding) is what Save view and render use: take
+  // it, unless the camera moved while this picture was on its way.
+  if (!tab.camera || movesAtRequest === tab.moves) {
     tab.view = picture.view;
     tab.camera = Camera.fromView(picture.view, picture.world_up).withScene(tab.sphere.center, tab.sphere.radius);
     if (!tab.opening) tab.opening = picture.view;
@@ -121,9 +122,10 @@ async function refresh(extra = {}, path = "/api/picture") {
   try {
     for (let attempt = 0; ; ++attempt) {
       try {
+        const moves = tab.moves;
         const answer = await call(path, state(extra));
         const picture = answer.picture ?? answer;
-        await adopt(picture);
+        await adopt(picture, moves);
         return answer;
       } catch (e) {
         // Another tab changed the frame between our picture and its buffers: ask again.
@@ -194,10 +196,16 @@ function redraw() {
     if (tab.stats.frames.length > 600) tab.stats.frames.shift();
     $("stats").textContent = `${tab.cloud.count.toLocaleString()} points${moving ? " (moving: a subset)" : ""}`;
     if (moving) setTimeout(redraw, kRestMs);
+    else if (tab.picture && JSON.stringify(tab.view) !== JSON.stringify(tab.picture.view) && !tab.busy) {
+      // At rest in a new place: the server resolves what depends on the view (the automatic
+      // point size, the landscape's discs), as the window's composer does every frame.
+      refresh().catch(fail);
+    }
   });
 }
 
 function moveCamera(camera) {
+  tab.moves++;
   tab.camera = camera;
   tab.view = camera.toView();
   tab.lastMove = performance.now();
@@ -218,16 +226,25 @@ function setDisplay(key, value) {
   refresh().catch(fail);
 }
 
-async function inspectAt(pixel) {
+/** What a click at `pixel` (picture pixels) inspects: {grasp: row}, {point: index} or null.
+ *  Grippers first, as in the window: they are drawn over the points they hold. */
+function pickAt(pixel) {
   const hitGrasp = pickGrasp(tab.picture.grippers, tab.view, pixel);
-  let ask = null;
-  if (hitGrasp !== null) ask = { grasp: tab.picture.grippers.rows[hitGrasp] };
-  else {
-    const point = pickPoint(tab.cloud, tab.visibilityMask, tab.view, pixel, tab.picture.point_style.point_size);
-    if (point !== null) ask = { point };
-  }
-  if (!ask) return;
-  await inspect(ask);
+  if (hitGrasp !== null) return { grasp: tab.picture.grippers.rows[hitGrasp] };
+  const point = pickPoint(tab.cloud, tab.visibilityMask, tab.view, pixel, tab.picture.point_style.point_size);
+  return point !== null ? { point } : null;
+}
+tab.pickAt = pickAt;
+/** Where a world point lands in the picture (pixels), for tests and tools. */
+tab.projectToPixel = (p) => {
+  const m = worldToCamera(tab.view), k = effectiveIntrinsics(tab.view);
+  const c = [0, 1, 2].map((r) => { const a = [m.x, m.y, m.z][r]; return a[0] * p[0] + a[1] * p[1] + a[2] * p[2] + m.t[r]; });
+  return [k.fx * c[0] / c[2] + k.cx, k.fy * c[1] / c[2] + k.cy];
+};
+
+async function inspectAt(pixel) {
+  const ask = pickAt(pixel);
+  if (ask) await inspect(ask);
 }
 
 async function inspect(ask) {
