@@ -64,6 +64,19 @@ void ViewerController::carryOutRequests() {
     const std::size_t row = model_.grasp->index;
     editAnnotations([&](AnnotationSession& s) { return s.clearGrasp(row); });
   }
+  if (r.paintStroke && !r.paintStroke->pixels.empty()) {
+    if (!annotations_) {
+      fail("annotations are off for this input");
+    } else {
+      endStroke();
+      model_.brushLabel = r.paintStroke->label;
+      model_.brushRadius = r.paintStroke->radius;
+      const std::vector<Eigen::Vector2d>& px = r.paintStroke->pixels;
+      paintAt(px.front());
+      for (std::size_t i = 1; i < px.size(); ++i) paintAlong(px[i - 1], px[i]);
+      endStroke();
+    }
+  }
   if (r.undo) editAnnotations([](AnnotationSession& s) { return s.undo(); });
   if (r.redo) editAnnotations([](AnnotationSession& s) { return s.redo(); });
   if (r.exportGrasps) exportAnnotations(true);

@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "app/server/scene_payload.h"
 #include "app/server/serve_request.h"
 #include "app/server/served_files.h"
 #include "app/server/viewer_api.h"
@@ -216,6 +217,9 @@ struct ViewerServer::State {
     post("/api/inspect", &ViewerApi::inspect);
     post("/api/annotate", &ViewerApi::annotate);
     post("/api/view", &ViewerApi::saveView);
+    http.Get("/api/settings", [](const httplib::Request&, httplib::Response& res) {
+      res.set_content(settingsJson().dump(), "application/json");
+    });
     http.Get("/api/cloud", [this](const httplib::Request& req, httplib::Response& res) {
       send(res, api.cloud(numberParam(req, "generation")));
     });

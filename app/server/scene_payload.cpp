@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
+#include <variant>
 
 #include "engine/annotation/annotations.h"
 #include "engine/color/colormap.h"
@@ -90,6 +92,8 @@ nlohmann::json grippersJson(const Picture& p, const GripperSpec& gripper) {
   j["instances"] = render::gripperInstanceData(p.shownGrasps, p.flagged,
                                                p.graspValues.empty() ? nullptr : &p.graspValues,
                                                inspected ? p.inspectedShown : std::nullopt);
+  // What a click picks with: the window's gripper, not the one thickened for the picture.
+  j["pick_template"] = render::gripperTemplateVertices(gripper.drawing);
   j["inspected"] = inspected ? nlohmann::json(*p.inspectedShown) : nlohmann::json(nullptr);
   j["inspected_template"] =
       inspected ? nlohmann::json(render::gripperTemplateVertices(render::inspectedGripper(drawn)))
@@ -101,6 +105,35 @@ nlohmann::json grippersJson(const Picture& p, const GripperSpec& gripper) {
   // The rows these instances draw, so a click on a gripper names the grasp the server knows.
   j["rows"] = p.selection.indices;
   return j;
+}
+
+// The overlay as Renderer::draw draws it: sprites (a landscape's discs, a grasp's contents) and
+// one mesh in the style's colour (the best-view arrow).
+nlohmann::json overlayJson(const Picture& p) {
+  const ResolvedOverlayStyle* style = p.overlayStyle();
+  const OverlayPoints* points = p.landscape      ? &p.landscape->discs
+                                : p.graspContents ? &p.graspContents->points
+                                                  : nullptr;
+  if (!style || !points) return nullptr;
+  std::vector<float> positions, values, triangles;
+  const std::size_t n = std::min(points->positions.size(), points->values.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k)
+      positions.push_back(points->positions[i][k]);
+    values.push_back(points->values[i]);
+  }
+  if (p.landscape)
+    for (const auto& t : p.landscape->arrow.triangles)
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c)
+          triangles.push_back(p.landscape->arrow.vertices[static_cast<std::size_t>(t[k])][c]);
+  return {{"positions", positions},
+          {"values", values},
+          {"colormap", colormapJson(style->colormap)},
+          {"range", {style->range.min, style->range.max}},
+          {"point_size", style->pointSize},
+          {"mesh", triangles},
+          {"mesh_color", vec3(style->meshColor)}};
 }
 
 nlohmann::json tableJson(const AngleDepthTable& t) {
@@ -212,6 +245,7 @@ nlohmann::json pictureJson(ViewerController& controller, const std::string& visi
   j["point_style"] = pointStyleJson(p.points, session.cloud().hasColors());
   j["visibility"] = visibilityKey.empty() ? nlohmann::json(nullptr) : nlohmann::json(visibilityKey);
   j["grippers"] = grippersJson(p, controller.options().gripper);
+  j["overlay"] = overlayJson(p);
   // What the tab asked for, automatic choices left automatic (the point size follows the view
   // as in the window); Save view resolves them, as the window's does.
   ViewState asked = controller.viewState();
@@ -231,6 +265,7 @@ nlohmann::json pictureJson(ViewerController& controller, const std::string& visi
                 {"grasps_notice", m.graspsNotice},
                 {"status", m.status},
                 {"dataset", m.dataset},
+                {"scene", session.options().input.scene},
                 {"frame", m.frame},
                 {"frame_count", m.frameCount},
                 {"camera", m.camera},
@@ -248,7 +283,39 @@ nlohmann::json pictureJson(ViewerController& controller, const std::string& visi
   j["bad_reasons"] = reasons;
   const CameraController& c = controller.camera();
   j["world_up"] = {c.worldUp.x(), c.worldUp.y(), c.worldUp.z()};
+  // The frame's own camera at this picture's size (the window's S), fitted as the opening.
+  const auto& frame = session.input().frame;
+  const ViewSpec now = controller.view();
+  j["sensor_view"] = frame ? nlohmann::json::parse(io::viewSpecToJson(
+                                 fitView(sensorView(frame->intrinsics), now.width, now.height)))
+                           : nlohmann::json(nullptr);
   return j;
+}
+
+nlohmann::json settingsJson() {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const DisplaySetting& d : displaySettings()) {
+    const char* type = std::visit(
+        [](auto member) -> const char* {
+          using T = std::remove_reference_t<decltype(PictureSettings{}.*member)>;
+          if constexpr (std::is_same_v<T, std::string>) return "text";
+          else if constexpr (std::is_same_v<T, bool>) return "bool";
+          else if constexpr (std::is_same_v<T, float>) return "number";
+          else if constexpr (std::is_same_v<T, std::size_t>) return "count";
+          else if constexpr (std::is_same_v<T, std::optional<double>>) return "optional number";
+          else if constexpr (std::is_same_v<T, std::optional<std::size_t>>) return "optional count";
+          else if constexpr (std::is_same_v<T, std::optional<ValueRange>>) return "range";
+          else return "colour";
+        },
+        d.field);
+    rows.push_back({{"key", d.key}, {"section", d.section}, {"type", type}, {"help", d.help}});
+  }
+  nlohmann::json colormaps = nlohmann::json::array();
+  for (const std::string_view name : colormapNames()) colormaps.push_back(std::string(name));
+  nlohmann::json labels = nlohmann::json::array();
+  for (int l = 0; l <= kMaxPointLabel; ++l)
+    labels.push_back({l, pointLabelName(static_cast<PointLabel>(l))});
+  return {{"settings", rows}, {"colormaps", colormaps}, {"point_labels", labels}};
 }
 
 nlohmann::json inspectionJson(const ViewerModel& m) {

@@ -29,6 +29,9 @@ nlohmann::json legendsJson(const ImageRgba8& legends, const std::vector<PixelRec
 /// instance buffers with their style, the visibility key, the model the panels show and the
 /// display settings to send back with the next request (flat keys, as a replay's "set").
 nlohmann::json pictureJson(ViewerController& controller, const std::string& visibilityKey);
+/// The display settings table (displaySettings(): key, section, type, help), the colormap
+/// names and the point labels: what the page builds its controls from.
+nlohmann::json settingsJson();
 /// The inspectors: a seed's landscapes and its angle × depth tables, a grasp's verdict rows.
 nlohmann::json inspectionJson(const ViewerModel& model);
 /// The view state JSON the window's "save view" writes (viewStateToJson), as an object.

@@ -188,31 +188,56 @@ ApiReply ViewerApi::annotate(const std::string& body) {
                       "the annotations of this frame changed in another tab or window since this "
                       "page read them: nothing was written; reload them and annotate again"},
                      {"revision", session->revision()}}};
-    const std::string verdictKey = r.at("verdict").get<std::string>();
-    const auto verdict = parseGraspVerdict(verdictKey);
-    if (!verdict) throw Error("verdict must be good, bad or unset, not \"" + verdictKey + "\"");
-    BadReason reason = BadReason::None;
-    if (r.contains("reason") && !r["reason"].is_null()) {
-      const auto parsed = parseBadReason(r["reason"].get<std::string>());
-      if (!parsed) throw Error("unknown reason \"" + r["reason"].get<std::string>() + "\"");
-      reason = *parsed;
-    }
     ViewerRequests& asks = controller.model().requests;
-    asks.inspectGrasp = r.at("grasp").get<std::size_t>();
-    if (*verdict == GraspVerdict::Unset) {
-      asks.clearGraspAnnotation = true;
+    if (r.contains("undo") || r.contains("redo")) {
+      asks.undo = r.value("undo", false);
+      asks.redo = r.value("redo", false);
+    } else if (r.contains("paint")) {
+      const nlohmann::json& p = r["paint"];
+      BrushStroke stroke;
+      const int label = p.at("label").get<int>();
+      if (label < 0 || label > kMaxPointLabel)
+        throw Error("paint: label must be 0 (unlabelled) to " + std::to_string(kMaxPointLabel));
+      stroke.label = static_cast<PointLabel>(label);
+      stroke.radius = p.value("radius", 12.f);
+      if (!(stroke.radius >= 1 && stroke.radius <= 200))
+        throw Error("paint: radius must be between 1 and 200 pixels");
+      const nlohmann::json& pixels = p.at("pixels");
+      if (!pixels.is_array() || pixels.empty() || pixels.size() > 10000)
+        throw Error("paint: pixels must be a list of 1 to 10000 [x, y]");
+      for (const nlohmann::json& xy : pixels) {
+        const Eigen::Vector2d px(xy.at(0).get<double>(), xy.at(1).get<double>());
+        if (!px.allFinite()) throw Error("paint: pixels must be finite");
+        stroke.pixels.push_back(px);
+      }
+      asks.paintStroke = std::move(stroke);
     } else {
-      GraspAnnotation a;
-      a.verdict = *verdict;
-      a.reason = reason;
-      a.note = r.value("note", std::string());
-      asks.annotateGrasp = a;
+      const std::string verdictKey = r.at("verdict").get<std::string>();
+      const auto verdict = parseGraspVerdict(verdictKey);
+      if (!verdict) throw Error("verdict must be good, bad or unset, not \"" + verdictKey + "\"");
+      BadReason reason = BadReason::None;
+      if (r.contains("reason") && !r["reason"].is_null()) {
+        const auto parsed = parseBadReason(r["reason"].get<std::string>());
+        if (!parsed) throw Error("unknown reason \"" + r["reason"].get<std::string>() + "\"");
+        reason = *parsed;
+      }
+      asks.inspectGrasp = r.at("grasp").get<std::size_t>();
+      if (*verdict == GraspVerdict::Unset) {
+        asks.clearGraspAnnotation = true;
+      } else {
+        GraspAnnotation a;
+        a.verdict = *verdict;
+        a.reason = reason;
+        a.note = r.value("note", std::string());
+        asks.annotateGrasp = a;
+      }
     }
     controller.update();
     controller.flushAnnotations();
     if (!controller.model().annotation.lastError.empty())
       throw Error("the annotation was not saved: " + controller.model().annotation.lastError);
     nlohmann::json j = inspectionJson(controller.model());
+    j["status"] = controller.model().status;
     j["picture"] = pictureOf(c);
     return j;
   });

@@ -176,6 +176,14 @@ export class Camera {
                           kMaxDistance);
     return c.placed(anchor, pixel, c.distance);
   }
+  /** Double-click pivot: `point` becomes the target, the viewing direction kept. */
+  orbitAround(point) {
+    const c = this.asFieldOfView();
+    const depth = dot(sub(point, this.eye()), this.forward());
+    if (depth > kMinDistance) c.distance = Math.min(depth, kMaxDistance);
+    c.target = point.slice();
+    return c;
+  }
   /** The same camera at another picture size, fitted as fitView (engine/camera/view_spec.h)
    *  does: one scale for pinhole intrinsics, centred, so pixels stay square. */
   resize(width, height) {

@@ -85,8 +85,10 @@ export class GlScene {
     const s = new GlScene();
     s.gl = gl;
     s.floatLinear = !!gl.getExtension("OES_texture_float_linear");
-    [s.points, s.grippers] = await Promise.all([program(gl, "points.vert.glsl", "points.frag.glsl"),
-                                                program(gl, "grippers.vert.glsl", "shaded.frag.glsl")]);
+    [s.points, s.grippers, s.mesh] = await Promise.all([
+      program(gl, "points.vert.glsl", "points.frag.glsl"),
+      program(gl, "grippers.vert.glsl", "shaded.frag.glsl"),
+      program(gl, "mesh.vert.glsl", "shaded.frag.glsl")]);
     s.vao = gl.createVertexArray();
     s.textures = new Map();
     s.full = null; s.lod = null; s.stride = 1;
@@ -159,6 +161,36 @@ export class GlScene {
       this.gripperBuffers.push(this.buffer(new Float32Array(g.inspected_template)));
       this.gripperBuffers.push(this.buffer(new Float32Array(g.instances.slice(16 * g.inspected, 16 * g.inspected + 16))));
     }
+  }
+
+  /** The picture's overlay (server JSON: sprites with values, one mesh), or null. */
+  setOverlay(o) {
+    const gl = this.gl;
+    if (this.overlay) [this.overlay.positions, this.overlay.scalars, this.overlay.mesh]
+      .forEach((b) => b && gl.deleteBuffer(b));
+    this.overlay = null;
+    if (!o) return;
+    this.overlay = {
+      style: o, count: o.values.length,
+      positions: o.values.length ? this.buffer(new Float32Array(o.positions)) : null,
+      scalars: o.values.length ? this.buffer(new Float32Array(o.values)) : null,
+      mesh: o.mesh.length ? this.buffer(new Float32Array(o.mesh)) : null, meshVertices: o.mesh.length / 3,
+    };
+  }
+
+  drawMesh(vp, eye, buffer, vertices, color) {
+    const gl = this.gl, p = this.mesh;
+    gl.useProgram(p.id);
+    gl.bindVertexArray(this.vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+    for (let a = 1; a < 3; ++a) gl.disableVertexAttribArray(a);
+    gl.uniformMatrix4fv(p.u.u_view_proj, false, vp);
+    gl.uniform3f(p.u.u_color, ...color);
+    gl.uniform3f(p.u.u_eye, ...eye);
+    gl.drawArrays(gl.TRIANGLES, 0, vertices);
+    gl.disableVertexAttribArray(0);
   }
 
   drawGrippers(vp, eye, background, template, instances, vertices, count, dim, overSameDepth) {
@@ -251,6 +283,15 @@ export class GlScene {
     gl.clearDepth(1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const vp = viewProjection(view);
+    const o = this.overlay;
+    if (o && o.count) {
+      const st = o.style;
+      this.drawPoints({ count: o.count, positions: o.positions, colors: null, scalars: o.scalars, visibility: null },
+                      { mode: st.colormap.categorical ? 3 : 1, colormap: st.colormap, range: st.range,
+                        point_size: st.point_size, round: true, uniform_color: [0.8, 0.8, 0.8],
+                        nan_color: [0.5, 0.5, 0.5], muted: 0, zero_context: false }, vp);
+    }
+    if (o && o.meshVertices) this.drawMesh(vp, view.eye, o.mesh, o.meshVertices, o.style.mesh_color);
     const g = this.gripperStyle;
     if (g && this.gripperBuffers) {
       const [template, instances, bold, one] = this.gripperBuffers;

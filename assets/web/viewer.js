@@ -6,6 +6,7 @@ import { Camera, effectiveIntrinsics, worldToCamera } from "/static/camera.js";
 import { GlScene, decodeCloud, decodeField } from "/static/glscene.js";
 import { showSeed, showGrasp } from "/static/inspector.js";
 import { pickGrasp, pickPoint } from "/static/picking.js";
+import { buildSettings } from "/static/settings_panel.js";
 
 const $ = (id) => document.getElementById(id);
 const canvas = $("scene");
@@ -102,6 +103,7 @@ async function adopt(picture, movesAtRequest) {
   tab.field = field;
   if (pointsChanged) tab.scene.setPoints(tab.cloud, field, visibility, kMovingPoints);
   tab.scene.setGrippers(picture.grippers);
+  tab.scene.setOverlay(picture.overlay);
   tab.picture = picture;
   tab.display = picture.display;
   if (picture.model.dataset) tab.frame = { frame: picture.model.frame, camera: picture.model.camera };
@@ -162,11 +164,7 @@ function showPanels(p) {
     if (f.why) o.title = f.why;
     color.append(o);
   }
-  $("colormap-select").value = p.display.colormap ?? "";
-  $("point-size").value = p.display.point_size ?? "";
-  $("grasp-top").value = p.display.top ?? "";
-  $("grasp-nms").checked = !!p.display.nms;
-  $("grasp-collision").checked = !!p.display.collision;
+  if (tab.settingsPanel) tab.settingsPanel.update(p.display);
   $("grasp-counts").textContent = m.grasps
     ? `${m.grasps_shown} shown of ${m.grasps} (${m.grasps_after_nms} after NMS)` + (m.grasps_notice ? `\n${m.grasps_notice}` : "")
     : m.grasps_notice || "no grasps (--grasps)";
@@ -178,7 +176,14 @@ function showPanels(p) {
     const cams = $("camera-select");
     cams.replaceChildren(...m.cameras.map((c) => new Option(c, c, false, c === m.camera)));
   }
+  const a = p.annotations;
+  $("annotation-status").textContent = a.sidecar
+    ? `${a.good} good, ${a.bad} bad grasps${a.saved ? "" : " (not saved yet)"}${a.error ? ": " + a.error : ""}`
+    : "this input has nowhere to keep annotations";
   if (m.status) status(m.status);
+  const where = new URLSearchParams();
+  if (m.dataset) { where.set("scene", m.scene); where.set("frame", m.frame); where.set("camera", m.camera); }
+  history.replaceState(null, "", "/" + (where.toString() ? "#" + where.toString() : ""));
 }
 
 function redraw() {
@@ -231,7 +236,7 @@ function setDisplay(key, value) {
 function pickAt(pixel) {
   const hitGrasp = pickGrasp(tab.picture.grippers, tab.view, pixel);
   if (hitGrasp !== null) return { grasp: tab.picture.grippers.rows[hitGrasp] };
-  const point = pickPoint(tab.cloud, tab.visibilityMask, tab.view, pixel, tab.picture.point_style.point_size);
+  const point = pickPoint(tab.cloud, tab.visibilityMask, tab.view, pixel);
   return point !== null ? { point } : null;
 }
 tab.pickAt = pickAt;
@@ -259,7 +264,8 @@ function showInspection() {
   $("seed-view").hidden = !a.seed;
   $("grasp-view").hidden = !a.grasp;
   if (a.seed)
-    showSeed($("seed-view"), a.seed, tab.camera, a.colormap, (v) => inspect({ choose_view: v }).catch(fail));
+    showSeed($("seed-view"), a.seed, tab.camera,
+             tab.picture.overlay ? tab.picture.overlay.colormap.table : a.colormap, (v) => inspect({ choose_view: v }).catch(fail));
   if (a.grasp)
     showGrasp($("grasp-view"), a.grasp, tab.picture.annotations, tab.picture.bad_reasons, (choice) =>
       annotate(a.grasp.row, choice).catch(fail));
@@ -309,17 +315,53 @@ function pixelOf(e) {
   return [(e.clientX - b.left) * dpr, (e.clientY - b.top) * dpr];
 }
 
+function brushAt(e) {
+  const brush = $("brush");
+  if (!tab.painting || !e) { brush.style.display = "none"; return; }
+  const b = canvas.getBoundingClientRect(), r = Number($("paint-radius").value) / (window.devicePixelRatio || 1);
+  Object.assign(brush.style, { display: "block", left: `${e.clientX - b.left - r}px`, top: `${e.clientY - b.top - r}px`,
+                               width: `${2 * r}px`, height: `${2 * r}px` });
+}
+
+function setPainting(on) {
+  tab.painting = on;
+  $("paint-mode").checked = on;
+  $("stage").classList.toggle("painting", on);
+  if (!on) brushAt(null);
+  status(on ? "painting: drag over points to label them (B stops)" : "");
+}
+
+async function edit(ask, done) {
+  try {
+    const answer = await refresh({ revision: tab.picture.annotations.revision, ...ask }, "/api/annotate");
+    if (answer.grasp) { tab.inspection = answer; showInspection(); }
+    status(done ? done(answer) : answer.status || "saved");
+  } catch (e) {
+    if (e.status === 409) {
+      // Never overwrite what another tab wrote: show what is there now, let the user decide.
+      status(e.message, true);
+      await refresh();
+      return;
+    }
+    throw e;
+  }
+}
+
 function wireInput() {
-  let press = null;
+  let press = null, lastClick = { at: -1e9, pixel: [0, 0] };
   canvas.addEventListener("contextmenu", (e) => e.preventDefault());
   canvas.addEventListener("mousedown", (e) => {
     canvas.focus();
-    press = { at: pixelOf(e), last: pixelOf(e), pan: e.button !== 0 || e.shiftKey, dragged: false };
+    const at = pixelOf(e);
+    press = { at, last: at, pan: e.button !== 0 || e.shiftKey, dragged: false,
+              paint: tab.painting && e.button === 0 && !e.shiftKey, stroke: [at] };
   });
   window.addEventListener("mousemove", (e) => {
+    if (e.target === canvas || press) brushAt(e);
     if (!press || !tab.camera) return;
     const p = pixelOf(e);
     if (Math.hypot(p[0] - press.at[0], p[1] - press.at[1]) > 3) press.dragged = true;
+    if (press.paint) { press.stroke.push(p); return; }
     if (!press.dragged) return;
     const cam = press.pan ? tab.camera.pan([p[0] - press.last[0], p[1] - press.last[1]])
                           : tab.camera.rotate(press.last, p);
@@ -329,8 +371,28 @@ function wireInput() {
   window.addEventListener("mouseup", (e) => {
     const p = press;
     press = null;
-    if (p && !p.dragged && e.button === 0 && tab.picture) inspectAt(p.at).catch(fail);
+    if (!p || !tab.picture) return;
+    if (p.paint) {
+      const label = Number($("paint-label").value), radius = Number($("paint-radius").value);
+      edit({ paint: { label, radius, pixels: p.stroke } }).catch(fail);
+      return;
+    }
+    if (p.dragged || e.button !== 0) return;
+    const now = performance.now();
+    if (now - lastClick.at < 400 && Math.hypot(p.at[0] - lastClick.pixel[0], p.at[1] - lastClick.pixel[1]) < 8) {
+      // Double click: orbit the point under the cursor, as in the window.
+      lastClick.at = -1e9;
+      const point = pickPoint(tab.cloud, tab.visibilityMask, tab.view, p.at);
+      if (point !== null) {
+        const q = tab.cloud.positions;
+        moveCamera(tab.camera.orbitAround([q[3 * point], q[3 * point + 1], q[3 * point + 2]]));
+      }
+      return;
+    }
+    lastClick = { at: now, pixel: p.at };
+    inspectAt(p.at).catch(fail);
   });
+  canvas.addEventListener("mouseleave", () => brushAt(null));
   canvas.addEventListener("wheel", (e) => {
     e.preventDefault();
     if (!tab.camera) return;
@@ -338,26 +400,49 @@ function wireInput() {
   }, { passive: false });
   document.addEventListener("keydown", (e) => {
     if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement ||
-        e.target instanceof HTMLTextAreaElement || e.ctrlKey || e.metaKey || e.altKey) return;
+        e.target instanceof HTMLTextAreaElement || e.metaKey || e.altKey) return;
     const m = tab.picture && tab.picture.model;
     const key = e.key.toLowerCase();
-    if (key === "r" && tab.opening) {
+    if (e.ctrlKey) {
+      if (key === "z" && tab.picture) edit({ undo: true }).catch(fail);
+      else if (key === "y" && tab.picture) edit({ redo: true }).catch(fail);
+      else return;
+    } else if (key === "r" && tab.opening) {
       moveCamera(Camera.fromView(tab.opening, tab.picture.world_up).withScene(tab.sphere.center, tab.sphere.radius));
       tab.view = tab.opening;
+    } else if (key === "s" && tab.picture && tab.picture.sensor_view) {
+      moveCamera(Camera.fromView(tab.picture.sensor_view, tab.picture.world_up).withScene(tab.sphere.center, tab.sphere.radius));
+      tab.view = tab.picture.sensor_view;
     } else if (key === "n" && m) switchFrame(m.frame + 1);
     else if (key === "p" && m) switchFrame(m.frame - 1);
-    else if (key === "escape") { tab.inspection = null; showInspection(); }
+    else if (key === "b") setPainting(!tab.painting);
+    else if (["0", "1", "2", "3"].includes(key)) { $("paint-label").value = key; if (!tab.painting) setPainting(true); }
+    else if (key === "h") document.body.classList.toggle("bare");
+    else if (key === "escape") { tab.inspection = null; showInspection(); setPainting(false); }
     else if ((key === "g" || key === "x") && tab.inspection && tab.inspection.grasp)
       annotate(tab.inspection.grasp.row, { verdict: key === "g" ? "good" : "bad", reason: null, note: "" }).catch(fail);
     else return;
     e.preventDefault();
   });
+  $("paint-mode").addEventListener("change", (e) => setPainting(e.target.checked));
+  $("undo").addEventListener("click", () => edit({ undo: true }).catch(fail));
+  $("redo").addEventListener("click", () => edit({ redo: true }).catch(fail));
+  $("sensor-view").addEventListener("click", () => document.dispatchEvent(new KeyboardEvent("keydown", { key: "s" })));
+  $("bookmark").addEventListener("click", () => {
+    tab.bookmarks = tab.bookmarks || [];
+    const name = `view ${tab.bookmarks.length + 1}`;
+    tab.bookmarks.push({ name, view: tab.view });
+    $("bookmarks").append(new Option(name, String(tab.bookmarks.length - 1)));
+    status(`bookmarked the camera as '${name}'`);
+  });
+  $("bookmarks").addEventListener("change", (e) => {
+    const b = tab.bookmarks && tab.bookmarks[Number(e.target.value)];
+    e.target.value = "";
+    if (!b) return;
+    moveCamera(Camera.fromView(b.view, tab.picture.world_up).resize(tab.view.width, tab.view.height)
+      .withScene(tab.sphere.center, tab.sphere.radius));
+  });
   $("color-select").addEventListener("change", (e) => setDisplay("color", e.target.value));
-  $("colormap-select").addEventListener("change", (e) => setDisplay("colormap", e.target.value || null));
-  $("point-size").addEventListener("change", (e) => setDisplay("point_size", e.target.value === "" ? null : Number(e.target.value)));
-  $("grasp-top").addEventListener("change", (e) => setDisplay("top", e.target.value === "" ? null : Number(e.target.value)));
-  $("grasp-nms").addEventListener("change", (e) => setDisplay("nms", e.target.checked));
-  $("grasp-collision").addEventListener("change", (e) => setDisplay("collision", e.target.checked));
   $("prev-frame").addEventListener("click", () => switchFrame(tab.picture.model.frame - 1));
   $("next-frame").addEventListener("click", () => switchFrame(tab.picture.model.frame + 1));
   $("frame-number").addEventListener("change", (e) => switchFrame(Number(e.target.value)));
@@ -375,18 +460,36 @@ function wireInput() {
   }).observe(canvas);
 }
 
+/** Where the URL points (#scene=S&frame=F&camera=C&grasp=R&point=I): report and compare pages
+ *  link here; the token stays out of the address bar once the cookie holds it. */
+function linkedPlace() {
+  const h = new URLSearchParams(location.hash.slice(1));
+  const num = (k) => (h.has(k) && h.get(k) !== "" && Number.isInteger(Number(h.get(k))) ? Number(h.get(k)) : null);
+  return { scene: num("scene"), frame: num("frame"), camera: h.get("camera"), grasp: num("grasp"), point: num("point") };
+}
+
 async function main() {
   const t0 = performance.now();
   const [w, h] = canvasSize();
   canvas.width = w; canvas.height = h;
+  const place = linkedPlace();
+  if (place.frame !== null) tab.frame = { frame: place.frame, camera: place.camera || "kinect" };
   try {
-    tab.scene = await GlScene.create(canvas);
+    const [scene, table] = await Promise.all([GlScene.create(canvas), fetch("/api/settings").then((r) => r.json())]);
+    tab.scene = scene;
+    tab.settingsPanel = buildSettings($("settings"), table, setDisplay);
+    $("paint-label").replaceChildren(...table.point_labels.map(([v, name]) => new Option(`${v}: ${name}`, String(v), false, v === 1)));
     wireInput();
     await refresh();
     await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
     tab.stats.firstPictureMs = performance.now() - t0;
     tab.ready = true;
     $("loading").hidden = true;
+    const m = tab.picture.model;
+    if (place.scene !== null && m.dataset && place.scene !== m.scene)
+      status(`this link is for scene ${place.scene}; this server shows scene ${m.scene} (serve ROOT --scene ${place.scene})`, true);
+    else if (place.grasp !== null) await inspect({ grasp: place.grasp });
+    else if (place.point !== null) await inspect({ point: place.point });
   } catch (e) {
     $("loading").textContent = "";
     fail(e);

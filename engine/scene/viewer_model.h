@@ -113,6 +113,14 @@ struct PoseAnnotationModel {
   std::optional<bool> setRefineFrame;
 };
 
+/// One brush stroke as a remote page paints it: the brush centres along the drag, in the
+/// picture's pixels, painted as the window paints a drag (one undo step).
+struct BrushStroke {
+  PointLabel label = PointLabel::Graspable;
+  float radius = 12.f;
+  std::vector<Eigen::Vector2d> pixels;
+};
+
 /// Asks from the panels, carried out by the controller after the frame.
 struct ViewerRequests {
   /// resetCamera: back to the opening view (R); orbitView: the framed orbit of the scene.
@@ -132,6 +140,7 @@ struct ViewerRequests {
   std::optional<GraspAnnotation>
       annotateGrasp;  ///< verdict, reason and note of the inspected grasp
   bool clearGraspAnnotation = false;
+  std::optional<BrushStroke> paintStroke;
   bool undo = false, redo = false;
   bool exportGrasps = false, exportPointLabels = false;
   bool quit = false;

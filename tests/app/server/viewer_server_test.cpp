@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
+#include "engine/scene/picture_settings.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/shared_dataset.h"
 #include "tests/support/test_paths.h"
@@ -268,6 +269,52 @@ TEST(ViewerServer, AnnotationsGoToTheSidecarAndAStaleTabGetsAConflict) {
   a["verdict"] = "maybe";
   a["revision"] = s.post("/api/picture", openingState())["annotations"]["revision"];
   EXPECT_EQ(s.client().Post("/api/annotate", a.dump(), "application/json")->status, 400);
+}
+
+TEST(ViewerServer, PaintsPointLabelsAsTheWindowsBrushAndUndoes) {
+  ServedDataset s("serve_paint");
+  const nlohmann::json p = s.post("/api/picture", openingState());
+  const std::string sidecar = p["annotations"]["sidecar"];
+  // A stroke across the middle of the picture, label 1 (graspable), radius 10 px.
+  nlohmann::json a = openingState();
+  a["view"] = p["view"];
+  a["revision"] = p["annotations"]["revision"];
+  a["paint"] = {{"label", 1}, {"radius", 10}, {"pixels", {{300, 180}, {340, 180}}}};
+  const nlohmann::json painted = s.post("/api/annotate", a);
+  EXPECT_NE(painted["status"].get<std::string>().find("painted"), std::string::npos)
+      << painted["status"];
+  std::ifstream in(sidecar);
+  ASSERT_TRUE(in) << sidecar;
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("\"runs\""), std::string::npos) << text.substr(0, 300);  // painted labels
+  // Undo takes the stroke back in one step; a stale revision is refused.
+  nlohmann::json undo = openingState();
+  undo["revision"] = a["revision"];
+  undo["undo"] = true;
+  s.post("/api/annotate", undo, 409);
+  undo["revision"] = painted["picture"]["annotations"]["revision"];
+  const nlohmann::json undone = s.post("/api/annotate", undo);
+  EXPECT_NE(undone["picture"]["annotations"]["revision"], undo["revision"]);
+  a["revision"] = undone["picture"]["annotations"]["revision"];
+  a["paint"]["label"] = 9;
+  EXPECT_EQ(s.client().Post("/api/annotate", a.dump(), "application/json")->status, 400);
+  a["paint"] = {{"label", 1}, {"radius", 10}, {"pixels", nlohmann::json::array()}};
+  EXPECT_EQ(s.client().Post("/api/annotate", a.dump(), "application/json")->status, 400);
+}
+
+TEST(ViewerServer, TheSettingsTableIsTheOneEveryCallerUses) {
+  ServedDataset s("serve_settings");
+  const auto r = s.client().Get("/api/settings");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200);
+  const nlohmann::json t = nlohmann::json::parse(r->body);
+  EXPECT_EQ(t["settings"].size(), displaySettings().size());
+  bool sawTop = false;
+  for (const auto& row : t["settings"])
+    if (row["key"] == "top") sawTop = row["type"] == "count" && row["section"] == "grasps";
+  EXPECT_TRUE(sawTop);
+  EXPECT_FALSE(t["colormaps"].empty());
+  EXPECT_EQ(t["point_labels"].size(), 4u);
 }
 
 TEST(ViewerServer, SaveViewGivesTheWindowsViewJson) {
