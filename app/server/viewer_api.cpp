@@ -189,6 +189,7 @@ ApiReply ViewerApi::annotate(const std::string& body) {
                       "page read them: nothing was written; reload them and annotate again"},
                      {"revision", session->revision()}}};
     ViewerRequests& asks = controller.model().requests;
+    controller.model().status.clear();
     if (r.contains("undo") || r.contains("redo")) {
       asks.undo = r.value("undo", false);
       asks.redo = r.value("redo", false);
@@ -237,7 +238,12 @@ ApiReply ViewerApi::annotate(const std::string& body) {
     if (!controller.model().annotation.lastError.empty())
       throw Error("the annotation was not saved: " + controller.model().annotation.lastError);
     nlohmann::json j = inspectionJson(controller.model());
-    j["status"] = controller.model().status;
+    const std::uint64_t now = controller.annotations() ? controller.annotations()->revision() : 0;
+    j["status"] = !controller.model().status.empty() ? controller.model().status
+                  : now == seen                       ? "nothing to change"
+                  : r.value("undo", false)            ? "undid the last edit (saved)"
+                  : r.value("redo", false)            ? "redid the edit (saved)"
+                                                      : "saved";
     j["picture"] = pictureOf(c);
     return j;
   });

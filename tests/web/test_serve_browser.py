@@ -5,6 +5,7 @@ frames without touching the mouse first."""
 import json
 import pytest
 from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.keys import Keys
 
 from serve_browser import (Server, browser, open_page, page_view, render_of, stage_screenshot,
                            synthetic_dataset, wait, wait_rest, within_golden)
@@ -148,3 +149,43 @@ def test_the_keyboard_switches_frames_without_the_mouse(page):
     ActionChains(page).send_keys("p").perform()
     wait(page, "return document.getElementById('status').textContent.includes('outside')", what="refusal")
     assert page.execute_script("return window.graspscope.picture.model.frame") == 0
+
+
+def sidecar_text(driver):
+    with open(driver.execute_script("return window.graspscope.picture.annotations.sidecar")) as f:
+        return f.read()
+
+
+def test_the_brush_paints_labels_into_the_sidecar_and_ctrl_z_takes_them_back(page):
+    ActionChains(page).send_keys("1").perform()  # label 1 and the brush on, from the keyboard
+    wait(page, "return window.graspscope.painting === true", what="the brush")
+    canvas = page.find_element("id", "scene")
+    ActionChains(page).move_to_element_with_offset(canvas, -60, 40).click_and_hold() \
+        .move_by_offset(40, 0).move_by_offset(40, 0).move_by_offset(40, 0).release().perform()
+    wait(page, "return document.getElementById('status').textContent.includes('painted')", what="painted")
+    painted = sidecar_text(page)
+    assert '"runs"' in painted
+    status = page.find_element("id", "status").text
+    assert int(status.split()[1]) > 0, status
+    ActionChains(page).key_down(Keys.CONTROL).send_keys("z").key_up(Keys.CONTROL).perform()
+    wait(page, "return !document.getElementById('status').textContent.includes('painted')", what="undo")
+    wait(page, "return window.graspscope.busy === 0", what="the answer")
+    assert sidecar_text(page) != painted
+
+
+def test_a_link_opens_its_frame_and_grasp(served, page):
+    row = page.execute_script("return window.graspscope.picture.grippers.rows[5]")
+    linked = browser()
+    try:
+        linked.get(served.url + "#frame=1&camera=kinect")
+        wait(linked, "return window.graspscope.ready", what="the first picture")
+        assert linked.execute_script("return window.graspscope.picture.model.frame") == 1
+        # The token left the address bar (the cookie keeps the page authorised).
+        assert "token" not in linked.current_url
+        linked.get(served.url + f"#frame=0&grasp={row}")
+        wait(linked, "return !document.getElementById('grasp-view').hidden", what="the grasp inspector")
+        assert f"grasp row {row}" in linked.find_element("id", "grasp-view").text
+        linked.get(served.url + "#scene=7&frame=0")
+        wait(linked, "return document.getElementById('status').textContent.includes('scene 7')", what="the notice")
+    finally:
+        linked.quit()
