@@ -27,6 +27,34 @@ std::string keyOf(const std::vector<std::uint8_t>& bytes) {
   return text;
 }
 
+nlohmann::json legendJson(const std::optional<LegendSpec>& l) {
+  if (!l) return nullptr;
+  nlohmann::json swatches = nlohmann::json::array();
+  for (const auto& [name, colour] : l->swatches)
+    swatches.push_back({name, colour.x(), colour.y(), colour.z()});
+  return {l->title,        static_cast<int>(l->colormap), l->range.min, l->range.max,
+          l->categories,   l->clippedLow,  l->clippedHigh, swatches,    l->categoryNames,
+          l->muted,        l->unit};
+}
+
+// Everything a picture's legends depend on: their specs, whether grasps are drawn, the
+// picture's size and layout. Equal keys draw equal legends.
+std::string legendsKey(const Picture& p, const ViewSpec& view) {
+  const ResolvedOverlayStyle* overlay = p.overlayStyle();
+  const bool grasps = p.grasps && !p.shownGrasps.empty();
+  const auto& area = p.style.legendArea;
+  return nlohmann::json{view.width,
+                        view.height,
+                        p.style.legend,
+                        static_cast<int>(p.style.legendPlacement),
+                        p.style.legendTextScale,
+                        area ? nlohmann::json{area->x0, area->y0, area->x1, area->y1} : nullptr,
+                        legendJson(p.points.legend),
+                        grasps ? legendJson(p.grasps->legend) : nullptr,
+                        overlay ? legendJson(overlay->legend) : nullptr}
+      .dump();
+}
+
 // Raised for a request the server understood but must refuse with another status than 400.
 struct Refusal {
   int status;
@@ -107,13 +135,19 @@ nlohmann::json ViewerApi::pictureOf(ViewerContext& c) {
       fields_[f->name] = std::make_shared<const std::string>(encodeField(*f));
   }
   nlohmann::json j = pictureJson(controller, key);
-  // The legends, drawn by the one renderer over the background alone, as render draws them.
-  uploadPicture(c.renderer, p, c.options.gripper);
+  // The legends, drawn by the one renderer over the background alone, as render draws them;
+  // a camera move changes none of them, so they are drawn again only when what they show does.
   const ViewSpec view = controller.view();
-  const ImageRgba8 legends = c.renderer.renderLegends(&p.points, p.style, view,
-                                                      p.grasps ? &*p.grasps : nullptr,
-                                                      p.overlayStyle());
-  j["legends"] = legendsJson(legends, c.renderer.legendRects());
+  const std::string legendKey = legendsKey(p, view);
+  if (legendKey != legendsKey_) {
+    uploadPicture(c.renderer, p, c.options.gripper);
+    const ImageRgba8 legends = c.renderer.renderLegends(&p.points, p.style, view,
+                                                        p.grasps ? &*p.grasps : nullptr,
+                                                        p.overlayStyle());
+    legends_ = legendsJson(legends, c.renderer.legendRects());
+    legendsKey_ = legendKey;
+  }
+  j["legends"] = legends_;
   return j;
 }
 

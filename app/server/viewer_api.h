@@ -55,6 +55,8 @@ class ViewerApi {
   std::shared_ptr<const std::string> cloud_;
   std::map<std::string, std::shared_ptr<const std::string>> fields_;
   std::map<std::string, std::shared_ptr<const std::string>> visibility_;  ///< the last few
+  std::string legendsKey_;  ///< what the legends below show (worker thread only)
+  nlohmann::json legends_;
 };
 
 /// Applies a tab's state to the controller: frame (switching when it differs), display

@@ -19,8 +19,20 @@ function compile(gl, type, source, name) {
   return s;
 }
 
-async function program(gl, vertex, fragment) {
-  const [vs, fs] = await Promise.all([fetchText(`/shaders/${vertex}`), fetchText(`/shaders/${fragment}`)]);
+// One program per value of a mode uniform: software WebGL (SwiftShader) runs every branch of a
+// uniform `if` for each vertex, texture fetches included, so the page compiles the shader once
+// per mode with the uniform declared as that constant (the text is otherwise the file's own).
+function specialised(source, uniform, value) {
+  const declaration = `uniform int ${uniform};`;
+  if (!source.includes(declaration)) throw new Error(`the shader has no ${declaration}`);
+  return source.replace(declaration, `const int ${uniform} = ${value};`);
+}
+
+async function sources(vertex, fragment) {
+  return Promise.all([fetchText(`/shaders/${vertex}`), fetchText(`/shaders/${fragment}`)]);
+}
+
+function program(gl, [vs, fs], vertex, fragment) {
   const p = gl.createProgram();
   gl.attachShader(p, compile(gl, gl.VERTEX_SHADER, vs, vertex));
   gl.attachShader(p, compile(gl, gl.FRAGMENT_SHADER, fs, fragment));
@@ -80,15 +92,20 @@ function everyKth(array, width, k) {
 export class GlScene {
   static async create(canvas) {
     const gl = canvas.getContext("webgl2", { antialias: false, alpha: false, depth: true,
-                                             preserveDrawingBuffer: true });
+                                             preserveDrawingBuffer: false });
     if (!gl) throw new Error("this browser has no WebGL2 (needed to draw the scene)");
     const s = new GlScene();
     s.gl = gl;
     s.floatLinear = !!gl.getExtension("OES_texture_float_linear");
-    [s.points, s.grippers, s.mesh] = await Promise.all([
-      program(gl, "points.vert.glsl", "points.frag.glsl"),
-      program(gl, "grippers.vert.glsl", "shaded.frag.glsl"),
-      program(gl, "mesh.vert.glsl", "shaded.frag.glsl")]);
+    const [points, grippers, mesh] = await Promise.all([
+      sources("points.vert.glsl", "points.frag.glsl"), sources("grippers.vert.glsl", "shaded.frag.glsl"),
+      sources("mesh.vert.glsl", "shaded.frag.glsl")]);
+    // Colour modes 0 rgb, 1 scalar, 2 uniform, 3 categorical; grippers: scores or palette ids.
+    s.pointPrograms = [0, 1, 2, 3].map((m) =>
+      program(gl, [specialised(points[0], "u_color_mode", m), points[1]], "points.vert.glsl", "points.frag.glsl"));
+    s.gripperPrograms = [0, 1].map((c) =>
+      program(gl, [specialised(grippers[0], "u_categorical", c), grippers[1]], "grippers.vert.glsl", "shaded.frag.glsl"));
+    s.mesh = program(gl, mesh, "mesh.vert.glsl", "shaded.frag.glsl");
     s.vao = gl.createVertexArray();
     s.textures = new Map();
     s.full = null; s.lod = null; s.stride = 1;
@@ -194,7 +211,7 @@ export class GlScene {
   }
 
   drawGrippers(vp, eye, background, template, instances, vertices, count, dim, overSameDepth) {
-    const gl = this.gl, g = this.gripperStyle, p = this.grippers;
+    const gl = this.gl, g = this.gripperStyle, p = this.gripperPrograms[g.colormap.categorical ? 1 : 0];
     gl.useProgram(p.id);
     gl.bindVertexArray(this.vao);
     gl.bindBuffer(gl.ARRAY_BUFFER, template);
@@ -211,7 +228,6 @@ export class GlScene {
     }
     gl.uniformMatrix4fv(p.u.u_view_proj, false, vp);
     gl.uniform2f(p.u.u_range, g.range[0], g.range[1]);
-    gl.uniform1i(p.u.u_categorical, g.colormap.categorical ? 1 : 0);
     gl.uniform3f(p.u.u_flag_color, ...g.flagged_color);
     gl.uniform3f(p.u.u_eye, ...eye);
     gl.uniform1f(p.u.u_dim, dim);
@@ -230,7 +246,7 @@ export class GlScene {
   }
 
   drawPoints(set, style, vp) {
-    const gl = this.gl, p = this.points;
+    const gl = this.gl, p = this.pointPrograms[style.mode];
     gl.useProgram(p.id);
     gl.bindVertexArray(this.vao);
     gl.bindBuffer(gl.ARRAY_BUFFER, set.positions);
@@ -255,7 +271,6 @@ export class GlScene {
     } else { gl.disableVertexAttribArray(3); gl.vertexAttrib1f(3, 1); }
     gl.uniformMatrix4fv(p.u.u_view_proj, false, vp);
     gl.uniform1f(p.u.u_point_size, style.point_size);
-    gl.uniform1i(p.u.u_color_mode, style.mode);
     gl.uniform2f(p.u.u_range, style.range[0], style.range[1]);
     gl.uniform3f(p.u.u_uniform_color, ...style.uniform_color);
     gl.uniform3f(p.u.u_nan_color, ...style.nan_color);

@@ -10,9 +10,10 @@ import { buildSettings } from "/static/settings_panel.js";
 
 const $ = (id) => document.getElementById(id);
 const canvas = $("scene");
-// While the camera moves at most this many points are drawn (the window's default budget); the
-// exact picture follows once it has rested this long.
-const kMovingPoints = 60000, kRestMs = 120;
+// While the camera moves at most this many points are drawn (software WebGL draws about 2.5
+// million points a second on two cores: 40,000 keep an orbit above 30 frames a second); the
+// exact picture follows when a drag ends, or once the wheel has rested this long.
+const kMovingPoints = 40000, kRestMs = 60;
 
 const tab = {
   scene: null, picture: null, view: null, camera: null, opening: null,
@@ -77,11 +78,18 @@ function sceneSphere(cloud) {
   return { center, radius: 0.5 * Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) };
 }
 
+/** The cloud of a generation, fetched once (the opening asks before WebGL is up). */
+function cloudOf(generation) {
+  if (!tab.cloudFetch || tab.cloudFetch.generation !== generation)
+    tab.cloudFetch = { generation, cloud: binary(`/api/cloud?generation=${generation}`).then(decodeCloud) };
+  return tab.cloudFetch.cloud;
+}
+
 /** Brings the buffers a picture needs (cloud once per frame, a field once per colouring). */
 async function adopt(picture, movesAtRequest) {
   let pointsChanged = false;
   if (picture.generation !== tab.generation) {
-    tab.cloud = decodeCloud(await binary(`/api/cloud?generation=${picture.generation}`));
+    tab.cloud = await cloudOf(picture.generation);
     tab.generation = picture.generation;
     tab.fields = new Map();
     tab.sphere = sceneSphere(tab.cloud);
@@ -116,7 +124,11 @@ async function adopt(picture, movesAtRequest) {
   }
   showLegends(picture.legends);
   showPanels(picture);
-  redraw();
+  // The server's answer for a camera at rest often changes nothing drawn (its view is ours,
+  // rounded to the JSON's digits): then the picture on the canvas stands.
+  const drawn = JSON.stringify([picture.point_style, picture.grippers, picture.overlay, picture.background]);
+  if (pointsChanged || drawn !== tab.drawnKey || !tab.drawnExact) redraw();
+  tab.drawnKey = drawn;
 }
 
 async function refresh(extra = {}, path = "/api/picture") {
@@ -209,6 +221,7 @@ function redraw() {
   });
 }
 
+tab.moveCamera = (camera) => moveCamera(camera);
 function moveCamera(camera) {
   tab.moves++;
   tab.camera = camera;
@@ -377,7 +390,13 @@ function wireInput() {
       edit({ paint: { label, radius, pixels: p.stroke } }).catch(fail);
       return;
     }
-    if (p.dragged || e.button !== 0) return;
+    if (p.dragged) {
+      // The drag ended: the exact picture now, not after the rest delay.
+      tab.lastMove = 0;
+      redraw();
+      return;
+    }
+    if (e.button !== 0) return;
     const now = performance.now();
     if (now - lastClick.at < 400 && Math.hypot(p.at[0] - lastClick.pixel[0], p.at[1] - lastClick.pixel[1]) < 8) {
       // Double click: orbit the point under the cursor, as in the window.
@@ -475,14 +494,22 @@ async function main() {
   const place = linkedPlace();
   if (place.frame !== null) tab.frame = { frame: place.frame, camera: place.camera || "kinect" };
   try {
+    // The picture is asked for first: the server composes it while the shaders compile here.
+    const opening = call("/api/picture", state());
+    opening.then((p) => cloudOf(p.generation)).catch(() => {});  // its cloud on the way, too
     const [scene, table] = await Promise.all([GlScene.create(canvas), fetch("/api/settings").then((r) => r.json())]);
+    tab.stats.shadersMs = performance.now() - t0;
     tab.scene = scene;
     tab.settingsPanel = buildSettings($("settings"), table, setDisplay);
     $("paint-label").replaceChildren(...table.point_labels.map(([v, name]) => new Option(`${v}: ${name}`, String(v), false, v === 1)));
     wireInput();
-    await refresh();
+    const picture = await opening;
+    tab.stats.pictureMs = performance.now() - t0;
+    await adopt(picture, tab.moves);
+    tab.stats.buffersMs = performance.now() - t0;
     await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
     tab.stats.firstPictureMs = performance.now() - t0;
+    tab.stats.sinceNavigationMs = performance.now();  // from the navigation's start
     tab.ready = true;
     $("loading").hidden = true;
     const m = tab.picture.model;

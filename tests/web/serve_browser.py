@@ -77,12 +77,17 @@ class Server:
         self.stop()
 
 
-def browser(width=1600, height=900):
+def browser(width=1600, height=900, uncapped=False):
+    """Headless Chromium with SwiftShader's WebGL2. `uncapped` lifts the 60 Hz frame pacing, so a
+    benchmark measures how many frames the page can draw rather than the display's rate."""
     from selenium import webdriver
     o = webdriver.ChromeOptions()
-    for a in ["--headless=new", "--no-sandbox", "--use-angle=swiftshader",
-              "--enable-unsafe-swiftshader", "--disable-dev-shm-usage",
-              f"--window-size={width},{height}", "--force-device-scale-factor=1"]:
+    flags = ["--headless=new", "--no-sandbox", "--use-angle=swiftshader",
+             "--enable-unsafe-swiftshader", "--disable-dev-shm-usage",
+             f"--window-size={width},{height}", "--force-device-scale-factor=1"]
+    if uncapped:
+        flags += ["--disable-gpu-vsync", "--disable-frame-rate-limit"]
+    for a in flags:
         o.add_argument(a)
     o.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     return webdriver.Chrome(options=o)
