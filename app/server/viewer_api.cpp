@@ -55,6 +55,15 @@ std::string legendsKey(const Picture& p, const ViewSpec& view) {
       .dump();
 }
 
+// A grasp's annotation as the page shows it (inspectionJson's "annotation"), or null.
+nlohmann::json graspAnnotationJson(const AnnotationDocument& doc, std::size_t row) {
+  const auto it = doc.grasps.find(row);
+  if (it == doc.grasps.end() || it->second.verdict == GraspVerdict::Unset) return nullptr;
+  return {{"verdict", graspVerdictKey(it->second.verdict)},
+          {"reason", badReasonKey(it->second.reason)},
+          {"note", it->second.note}};
+}
+
 // Raised for a request the server understood but must refuse with another status than 400.
 struct Refusal {
   int status;
@@ -216,12 +225,29 @@ ApiReply ViewerApi::annotate(const std::string& body) {
     const AnnotationSession* session = controller.annotations();
     if (!session) throw Error("this input has nowhere to keep annotations (no sidecar)");
     const std::uint64_t seen = r.at("revision").get<std::uint64_t>();
-    if (session->revision() != seen)
+    if (r.contains("grasp")) {
+      // A grasp's verdict conflicts only with another verdict on the same grasp: two tabs
+      // judging different grasps of one frame both go through.
+      if (!r.contains("seen"))
+        throw Error("annotate: \"seen\" must say this grasp's annotation as the page knows it "
+                    "(null for none)");
+      const nlohmann::json now = graspAnnotationJson(session->document(), r.at("grasp").get<std::size_t>());
+      if (now != r["seen"])
+        throw Refusal{409,
+                      {{"error",
+                        "grasp " + r["grasp"].dump() +
+                            " was annotated in another tab or window since this page read it: "
+                            "nothing was written; its annotation is shown as it is now"},
+                       {"annotation", now},
+                       {"revision", session->revision()}}};
+    } else if (session->revision() != seen) {
+      // Strokes, undo and redo act on the frame as a whole: any change since is a conflict.
       throw Refusal{409,
                     {{"error",
                       "the annotations of this frame changed in another tab or window since this "
-                      "page read them: nothing was written; reload them and annotate again"},
+                      "page read them: nothing was written; they are shown as they are now"},
                      {"revision", session->revision()}}};
+    }
     ViewerRequests& asks = controller.model().requests;
     controller.model().status.clear();
     if (r.contains("undo") || r.contains("redo")) {

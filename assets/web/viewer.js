@@ -286,7 +286,11 @@ function showInspection() {
 
 async function annotate(row, choice) {
   try {
-    const answer = await refresh({ grasp: row, revision: tab.picture.annotations.revision, ...choice }, "/api/annotate");
+    // What this tab knows of the grasp: the server refuses the edit if another tab changed it.
+    const seen = tab.inspection && tab.inspection.grasp && tab.inspection.grasp.row === row
+      ? tab.inspection.grasp.annotation ?? null : null;
+    const answer = await refresh({ grasp: row, revision: tab.picture.annotations.revision, seen, ...choice },
+                                 "/api/annotate");
     tab.inspection = answer;
     showInspection();
     status(`grasp ${row}: ${choice.verdict} (saved)`);

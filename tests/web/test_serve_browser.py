@@ -119,16 +119,25 @@ def test_a_grasp_annotated_in_the_page_lands_in_the_sidecar(page, served):
     second = browser()
     try:
         open_page(second, served)
+        # The second tab looks at the grasp (it sees the first tab's "bad"), then the first tab
+        # changes it, then the second, stale, tab writes its own verdict.
+        second.execute_async_script("""
+            const done = arguments[arguments.length - 1], t = window.graspscope;
+            fetch('/api/inspect', {method: 'POST', body: JSON.stringify({display: t.display, frame: t.frame,
+              view: t.view, grasp: arguments[0]})}).then(r => r.json()).then(a => { t.seen = a.grasp.annotation; done(); });""",
+            hit["grasp"])
+        assert second.execute_script("return window.graspscope.seen.verdict") == "bad"
         page.find_element("id", "annotate-good").click()
         wait(page, "return document.getElementById('status').textContent.includes('good (saved)')", what="saved")
         second.execute_async_script("""
             const done = arguments[arguments.length - 1], t = window.graspscope;
             fetch('/api/annotate', {method: 'POST', body: JSON.stringify({display: t.display, frame: t.frame,
-              view: t.view, grasp: arguments[0], verdict: 'bad', note: 'stale tab',
+              view: t.view, grasp: arguments[0], verdict: 'bad', note: 'stale tab', seen: t.seen,
               revision: t.picture.annotations.revision})}).then(r => r.text()).then(text => { t.lastReply = text; done(); });""",
             hit["grasp"])
         reply = json.loads(second.execute_script("return window.graspscope.lastReply"))
         assert "another tab" in reply["error"]
+        assert reply["annotation"]["verdict"] == "good"  # what is there now, for the stale tab
         text = open(sidecar).read()
         assert "stale tab" not in text
         assert '"good"' in text

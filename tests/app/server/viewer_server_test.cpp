@@ -243,6 +243,7 @@ TEST(ViewerServer, AnnotationsGoToTheSidecarAndAStaleTabGetsAConflict) {
   a["reason"] = "collides_with_table";
   a["note"] = "first tab";
   a["revision"] = revision;
+  a["seen"] = nullptr;  // the grasp has no annotation yet, as far as this tab knows
   const nlohmann::json done = s.post("/api/annotate", a);
   EXPECT_EQ(done["grasp"]["annotation"]["verdict"], "bad");
   const std::uint64_t after = done["picture"]["annotations"]["revision"];
@@ -252,20 +253,32 @@ TEST(ViewerServer, AnnotationsGoToTheSidecarAndAStaleTabGetsAConflict) {
   ASSERT_TRUE(in) << sidecar;
   const nlohmann::json doc = nlohmann::json::parse(in);
   EXPECT_NE(doc.dump().find("first tab"), std::string::npos);
-  // A second tab that read the annotations before the first wrote: refused, nothing lost.
+  // A second tab that looked at the grasp before the first wrote: refused, nothing lost.
   a["verdict"] = "good";
   a["note"] = "second tab";
   a["revision"] = revision;
   const nlohmann::json conflict = s.post("/api/annotate", a, 409);
   EXPECT_NE(conflict["error"].get<std::string>().find("another tab"), std::string::npos);
   EXPECT_EQ(conflict["revision"], after);
+  EXPECT_EQ(conflict["annotation"]["note"], "first tab");  // what is there now
+  // Another grasp of the same frame is no conflict, however stale the tab's revision.
+  nlohmann::json other = a;
+  other["grasp"] = p["grippers"]["rows"][4];
+  other["note"] = "other grasp";
+  EXPECT_EQ(s.post("/api/annotate", other)["grasp"]["annotation"]["note"], "other grasp");
+  // Without "seen" the server cannot tell: refused with a message.
+  nlohmann::json blind = a;
+  blind.erase("seen");
+  EXPECT_EQ(s.client().Post("/api/annotate", blind.dump(), "application/json")->status, 400);
   std::ifstream again(sidecar);
   const std::string text((std::istreambuf_iterator<char>(again)), {});
   EXPECT_NE(text.find("first tab"), std::string::npos);
   EXPECT_EQ(text.find("second tab"), std::string::npos);
-  // With the new revision it goes through.
-  a["revision"] = after;
-  EXPECT_EQ(s.post("/api/annotate", a)["grasp"]["annotation"]["verdict"], "good");
+  // Knowing what is there now, it goes through.
+  a["seen"] = conflict["annotation"];
+  const nlohmann::json good = s.post("/api/annotate", a);
+  EXPECT_EQ(good["grasp"]["annotation"]["verdict"], "good");
+  a["seen"] = good["grasp"]["annotation"];
   a["verdict"] = "maybe";
   a["revision"] = s.post("/api/picture", openingState())["annotations"]["revision"];
   EXPECT_EQ(s.client().Post("/api/annotate", a.dump(), "application/json")->status, 400);
