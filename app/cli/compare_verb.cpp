@@ -33,6 +33,7 @@ struct CompareFlags {
   std::size_t resamples = 10000;
   std::uint64_t seed = 0;
   bool noGrasps = false;
+  std::string viewer = io::kDefaultViewerUrl;
 };
 
 void printTransitions(const io::RunTransitions& t) {
@@ -97,7 +98,8 @@ void writeReport(const CompareFlags& o, const io::RunComparison& c, const io::Ru
     progress.finish();
   }
   io::writeFileAtomic((dir / "index.html").string(),
-                      io::compareReportHtml(c, frames, "comparison.json"));
+                      io::compareReportHtml(c, frames, "comparison.json",
+                                            o.viewer == "none" ? "" : o.viewer));
   std::printf("wrote %s\n", (dir / "index.html").string().c_str());
 }
 
@@ -236,6 +238,9 @@ void addCompareVerb(CLI::App& root) {
                    "Write a report folder: index.html with the tables, the bars by cause and the "
                    "transition matrix, the frames that changed most with A and B side by side "
                    "(grasps coloured by what happened to them), and comparison.json");
+  verb->add_option("--viewer", o->viewer,
+                   "Where the report's frame links open `graspscope serve` (none: no links)")
+      ->capture_default_str();
   verb->add_option("--frames-shown", o->framesShown,
                    "Frames with the largest |delta AP| drawn in the report")
       ->capture_default_str();

@@ -83,6 +83,9 @@ void mergeReport(const std::vector<io::ShardManifest>& set, const fs::path& dir)
   pictures.colormap =
       pictures.color == "graspness" ? "viridis" : defaultColormapFor(pictures.color);
   pictures.show = parameter("show", "evaluated");
+  pictures.viewer = parameter("viewer", io::kDefaultViewerUrl);
+  if (pictures.viewer == "none") pictures.viewer.clear();
+  pictures.verdicts = (dir / "verdicts").string();
   io::writeFileAtomic(page, reportHtml(run, frames, "results.json", pictures));
   Log::info("merged " + std::to_string(set.size()) + " report shards into " + page + " (" +
             std::to_string(frames.size()) + " frames) and " + results);

@@ -37,6 +37,7 @@ namespace fs = std::filesystem;
 struct ReportOptions {
   EvalFlags eval;
   std::string output, show = "evaluated", color = "graspness";
+  std::string viewer = io::kDefaultViewerUrl;
   int width = 640;
   std::size_t closeups = 5;  ///< per frame, the worst lost positions drawn as explain does
 };
@@ -143,7 +144,8 @@ std::map<std::string, std::string> pictureParameters(const ReportOptions& o) {
   return {{"show", o.show},
           {"color", o.color},
           {"width", std::to_string(o.width)},
-          {"closeups", std::to_string(o.closeups)}};
+          {"closeups", std::to_string(o.closeups)},
+          {"viewer", o.viewer}};
 }
 
 /// One picture per frame of `run` (in its order) under `dir`/frames.
@@ -204,8 +206,12 @@ void runReport(const ReportOptions& o) {
   std::vector<ReportFrame> frames = renderFrames(o, q, run, dir, color);
   io::attachWorstLostPositions(frames, q.verdictDir, q.camera, run.topK, 5, dir.string());
   const std::string page = (dir / "index.html").string();
-  const ReportPictures pictures{
-      color, color == "graspness" ? std::string("viridis") : defaultColormapFor(color), o.show};
+  ReportPictures pictures;
+  pictures.color = color;
+  pictures.colormap = color == "graspness" ? std::string("viridis") : defaultColormapFor(color);
+  pictures.show = o.show;
+  pictures.viewer = o.viewer == "none" ? "" : o.viewer;
+  pictures.verdicts = q.verdictDir;
   io::writeFileAtomic(page, reportHtml(run, frames, "results.json", pictures));
   Log::info("wrote " + page + " (" + std::to_string(frames.size()) + " frames), " + results +
             " and the verdicts under " + q.verdictDir);
@@ -221,6 +227,10 @@ void addReportVerb(CLI::App& root) {
       "by verdict), index.html with the AP tables, results.json and the verdicts");
   o->eval.add(*verb);
   verb->add_option("-o,--output", o->output, "Report folder (created)")->required();
+  verb->add_option("--viewer", o->viewer,
+                   "Where index.html's frame and grasp links open `graspscope serve` (none: no "
+                   "links)")
+      ->capture_default_str();
   verb->add_option("--show", o->show,
                    "Which grasps the pictures show (a --verdict-filter of render: evaluated, "
                    "failed, all, ...)")

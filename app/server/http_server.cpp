@@ -153,6 +153,17 @@ struct ViewerServer::State {
         return httplib::Server::HandlerResponse::Handled;
       }
       if (!authorised(req)) {
+        if (req.method == "GET" && req.path == "/") {
+          // A link from a report, in a browser that has not opened the printed URL yet.
+          res.status = 403;
+          res.set_content(
+              "<!doctype html><meta charset=utf-8><title>graspscope</title><body style=\"font:"
+              "14px system-ui;margin:2em\"><h1>graspscope serve</h1><p>This viewer needs its "
+              "token: open the URL <code>graspscope serve</code> printed (<code>http://…/?token=…"
+              "</code>) once in this browser; links then work without it.</p>",
+              "text/html; charset=utf-8");
+          return httplib::Server::HandlerResponse::Handled;
+        }
         sendError(res, 403,
                   "this viewer needs its token: open the URL `graspscope serve` printed "
                   "(…/?token=…)",
@@ -176,9 +187,10 @@ struct ViewerServer::State {
         });
     http.Get("/", [this](const httplib::Request&, httplib::Response& res) {
       res.set_content(std::string(*webAsset("index.html")), "text/html; charset=utf-8");
-      // The page's own requests carry the token as a cookie (never sent to another site).
+      // The page's own requests carry the token as a cookie. Lax: a link from a report (a top-
+      // level navigation) carries it too; another site's requests and forms never do.
       res.set_header("Set-Cookie", std::string(kCookie) + "=" + token +
-                                       "; Path=/; HttpOnly; SameSite=Strict");
+                                       "; Path=/; HttpOnly; SameSite=Lax");
       res.set_header("Content-Security-Policy",
                      "default-src 'self'; img-src 'self' data:; connect-src 'self'; "
                      "object-src 'none'; base-uri 'none'; frame-ancestors 'none'");

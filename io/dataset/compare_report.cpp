@@ -180,7 +180,7 @@ const char* kStyle =
 }  // namespace
 
 std::string compareReportHtml(const RunComparison& c, const std::vector<CompareReportFrame>& frames,
-                              const std::string& jsonFile) {
+                              const std::string& jsonFile, const std::string& viewer) {
   const PairedStatistics& st = c.statistics;
   std::string h =
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>graspscope compare</title>"
@@ -232,10 +232,15 @@ std::string compareReportHtml(const RunComparison& c, const std::vector<CompareR
          " of them changed; " + std::to_string(t.goneCount()) + " only in A, " +
          std::to_string(t.addedCount()) + " only in B.</p>\n" + transitionTable(t);
   }
-  h += "<h2>The frames that changed most</h2>\n" + legend();
+  h += "<h2>The frames that changed most</h2>\n" + legend() +
+       servedViewerHelp(viewer, "graspscope serve " + c.dataset + " --scene S --camera " + c.camera +
+                                    " --grasps " + c.dumpA + " --compare " + c.dumpB);
   for (const CompareReportFrame& f : frames) {
-    h += "<div class=frame><h3>scene " + std::to_string(f.score.scene) + ", frame " +
-         std::to_string(f.score.frame) + ": AP " + num(100 * f.score.apA, "%.2f") + " &rarr; " +
+    const std::string title =
+        "scene " + std::to_string(f.score.scene) + ", frame " + std::to_string(f.score.frame);
+    const std::string link = servedViewerLink(viewer, f.score.scene, f.score.frame, c.camera);
+    h += "<div class=frame><h3>" +
+         (link.empty() ? title : "<a href=\"" + htmlEscape(link) + "\">" + title + "</a>") + ": AP " + num(100 * f.score.apA, "%.2f") + " &rarr; " +
          num(100 * f.score.apB, "%.2f") + " (" + num(100 * f.score.delta) + ")</h3>\n";
     h += "<div class=pair><figure><img src=\"" + htmlEscape(f.pictureA) +
          "\" alt=\"run A\"><figcaption>A</figcaption></figure><figure><img src=\"" +

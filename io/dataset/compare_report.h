@@ -20,7 +20,8 @@ struct CompareReportFrame {
 };
 
 /// The page. `jsonFile` is the comparison's JSON beside it (relative).
+/// `viewer`: where the frame titles link into `graspscope serve` (empty: no links).
 std::string compareReportHtml(const RunComparison& c, const std::vector<CompareReportFrame>& frames,
-                              const std::string& jsonFile);
+                              const std::string& jsonFile, const std::string& viewer = "");
 
 }  // namespace graspscope::io

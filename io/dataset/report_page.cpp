@@ -110,6 +110,25 @@ std::string causeText(LossCause cause) {
 
 }  // namespace
 
+std::string servedViewerLink(const std::string& viewer, int scene, int frame,
+                             const std::string& camera, long row) {
+  if (viewer.empty()) return "";
+  std::string link = viewer + "#scene=" + std::to_string(scene) + "&frame=" +
+                     std::to_string(frame) + "&camera=" + camera;
+  if (row >= 0) link += "&grasp=" + std::to_string(row);
+  return link;
+}
+
+std::string servedViewerHelp(const std::string& viewer, const std::string& serveCommand) {
+  if (viewer.empty()) return "";
+  return "<p>The frame titles and grasp rows link to the viewer in a browser (<code>" +
+         htmlEscape(viewer) + "</code>): on the machine with the dataset run <code>" +
+         htmlEscape(serveCommand) +
+         "</code> (S: the frame's scene), reach it with <code>ssh -L 8765:localhost:8765 "
+         "HOST</code> and open the URL it prints once; then the links open their frame and "
+         "grasp.</p>\n";
+}
+
 std::string reportFrameName(int scene, const std::string& camera, int frame) {
   char name[96];
   std::snprintf(name, sizeof name, "frames/scene_%04d_%s_%04d.png", scene, camera.c_str(), frame);
@@ -178,12 +197,21 @@ std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frame
          escape(verdictCategoryName(static_cast<VerdictCategory>(c)));
   }
   h += ". Grippers: the dump's grasps that the verdict filter <code>" + escape(pictures.show) +
-       "</code> selects. Points: " + escape(pointCaption(pictures)) + ".</p>\n<h2>Frames</h2>\n";
+       "</code> selects. Points: " + escape(pointCaption(pictures)) + ".</p>\n<h2>Frames</h2>\n" +
+       servedViewerHelp(pictures.viewer,
+                        "graspscope serve " + run.dataset + " --scene S --camera " + run.camera +
+                            " --grasps " + run.dump +
+                            (pictures.verdicts.empty() ? "" : " --verdicts " + pictures.verdicts));
+  const std::string& viewer = pictures.viewer;
   for (const ReportFrame& f : frames) {
     const FrameScore& s = f.score;
     char title[96];
     std::snprintf(title, sizeof title, "scene %d, frame %d", f.scene, s.frame);
-    h += "<div class=frame><b>" + std::string(title) + "</b>";
+    const std::string link = servedViewerLink(viewer, f.scene, s.frame, run.camera);
+    h += "<div class=frame><b>" +
+         (link.empty() ? std::string(title)
+                       : "<a href=\"" + escape(link) + "\">" + std::string(title) + "</a>") +
+         "</b>";
     if (!f.image.empty()) h += "<img src=\"" + escape(f.image) + "\" alt=\"" + title + "\">";
     h += "<table><tr><th>AP</th><th>AP0.8</th><th>AP0.4</th><th>input</th><th>NMS</th>"
          "<th>cap</th><th>evaluated</th></tr><tr>" +
@@ -219,7 +247,12 @@ std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frame
         if (p.closesAt > 0) std::snprintf(closes, sizeof closes, "%.1f", p.closesAt);
         char lost[16];
         std::snprintf(lost, sizeof lost, "%.2f", 100 * p.lost);
-        h += "<tr><td>" + std::to_string(p.rank + 1) + "</td><td>" + std::to_string(p.row) +
+        const std::string rowLink =
+            servedViewerLink(viewer, f.scene, s.frame, run.camera, static_cast<long>(p.row));
+        const std::string rowText =
+            rowLink.empty() ? std::to_string(p.row)
+                            : "<a href=\"" + escape(rowLink) + "\">" + std::to_string(p.row) + "</a>";
+        h += "<tr><td>" + std::to_string(p.rank + 1) + "</td><td>" + rowText +
              "</td><td>" + std::to_string(p.modelId) + "</td><td class=l>" + causeText(p.cause) +
              "</td><td>" + lost + "</td><td>" + closes + "</td>" +
              (pictures ? "<td class=l>" +

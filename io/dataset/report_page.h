@@ -35,11 +35,26 @@ std::string htmlEscape(const std::string& s);
 /// "frames/scene_XXXX_<camera>_NNNN.png": where a frame's picture goes, relative to the page.
 std::string reportFrameName(int scene, const std::string& camera, int frame);
 
+/// Where `graspscope serve` listens by default, as a tunnelled browser reaches it.
+inline constexpr const char* kDefaultViewerUrl = "http://localhost:8765/";
+
+/// A link into the served viewer: VIEWER#scene=S&frame=F&camera=C, with &grasp=ROW for a row
+/// (>= 0) of the frame's grasps. Empty when `viewer` is.
+std::string servedViewerLink(const std::string& viewer, int scene, int frame,
+                             const std::string& camera, long row = -1);
+
+/// The paragraph that says how the links open: the serve command for this dataset and dump,
+/// the SSH tunnel, the printed URL once. Empty when `viewer` is.
+std::string servedViewerHelp(const std::string& viewer, const std::string& serveCommand);
+
 /// What the pictures show, as the run drew them: the captions say this, never a fixed text.
 struct ReportPictures {
   std::string color = "graspness";  ///< the colouring drawn (after any fallback to rgb)
   std::string colormap = "viridis";
   std::string show = "evaluated";  ///< the verdict filter of the grippers
+  /// The served viewer (graspscope serve) the frames and grasps link to; empty: no links.
+  std::string viewer = std::string(kDefaultViewerUrl);
+  std::string verdicts;  ///< the verdicts folder the served viewer reads (the report's own)
 };
 
 /// The page: overall and split APs, per-scene APs, then per frame the picture, AP, AP0.8,

@@ -277,7 +277,21 @@ TEST(Report, DrawsACloseUpOfEachWorstLostPosition) {
       }
     }
     EXPECT_EQ(drawn, 2 * static_cast<std::size_t>(std::stoi(n)));
+    // Each frame and each worst row link into the served viewer (graspscope serve).
+    EXPECT_NE(page.find("href=\"http://localhost:8765/#scene=0&amp;frame=1&amp;camera=kinect\""),
+              std::string::npos);
+    EXPECT_NE(page.find("#scene=0&amp;frame=0&amp;camera=kinect&amp;grasp=" +
+                        std::to_string(frames[0].worst[0].row) + "\""),
+              std::string::npos);
+    EXPECT_NE(page.find("graspscope serve " + d.root), std::string::npos);
   }
+  const fs::path bare = root / "no_links";
+  ASSERT_EQ(runCli({"report", d.root, "--dump", d.randomDump, "--width", "320", "--closeups", "0",
+                    "--viewer", "none", "-o", bare.string()})
+                .exitCode,
+            0);
+  const auto html = io::readFileBytes((bare / "index.html").string());
+  EXPECT_EQ(std::string(html.begin(), html.end()).find("8765"), std::string::npos);
   expectUserError(runCli({"report", d.root, "--dump", d.randomDump, "--closeups", "6", "-o",
                           (root / "six").string()}),
                   "--closeups must be between 0 and 5");
