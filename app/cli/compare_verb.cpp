@@ -97,9 +97,9 @@ void writeReport(const CompareFlags& o, const io::RunComparison& c, const io::Ru
     }
     progress.finish();
   }
-  io::writeFileAtomic((dir / "index.html").string(),
-                      io::compareReportHtml(c, frames, "comparison.json",
-                                            o.viewer == "none" ? "" : o.viewer));
+  io::writeFileAtomic(
+      (dir / "index.html").string(),
+      io::compareReportHtml(c, frames, "comparison.json", o.viewer == "none" ? "" : o.viewer));
   std::printf("wrote %s\n", (dir / "index.html").string().c_str());
 }
 

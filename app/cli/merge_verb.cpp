@@ -85,7 +85,7 @@ void mergeReport(const std::vector<io::ShardManifest>& set, const fs::path& dir)
   pictures.show = parameter("show", "evaluated");
   pictures.viewer = parameter("viewer", io::kDefaultViewerUrl);
   if (pictures.viewer == "none") pictures.viewer.clear();
-  pictures.verdicts = (dir / "verdicts").string();
+  pictures.verdicts = "verdicts";
   io::writeFileAtomic(page, reportHtml(run, frames, "results.json", pictures));
   Log::info("merged " + std::to_string(set.size()) + " report shards into " + page + " (" +
             std::to_string(frames.size()) + " frames) and " + results);

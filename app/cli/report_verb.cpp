@@ -211,7 +211,7 @@ void runReport(const ReportOptions& o) {
   pictures.colormap = color == "graspness" ? std::string("viridis") : defaultColormapFor(color);
   pictures.show = o.show;
   pictures.viewer = o.viewer == "none" ? "" : o.viewer;
-  pictures.verdicts = q.verdictDir;
+  pictures.verdicts = "verdicts";  // the page's own folder holds them (q.verdictDir)
   io::writeFileAtomic(page, reportHtml(run, frames, "results.json", pictures));
   Log::info("wrote " + page + " (" + std::to_string(frames.size()) + " frames), " + results +
             " and the verdicts under " + q.verdictDir);

@@ -73,7 +73,8 @@ void ViewerController::carryOutRequests() {
       model_.brushRadius = r.paintStroke->radius;
       const std::vector<Eigen::Vector2d>& px = r.paintStroke->pixels;
       paintAt(px.front());
-      for (std::size_t i = 1; i < px.size(); ++i) paintAlong(px[i - 1], px[i]);
+      for (std::size_t i = 1; i < px.size(); ++i)
+        paintAlong(px[i - 1], px[i]);
       endStroke();
     }
   }

@@ -25,7 +25,8 @@ constexpr const char* kCookie = "graspscope_token";
 std::string randomToken() {
   std::random_device device;
   std::array<std::uint32_t, 4> words{};
-  for (auto& w : words) w = device();
+  for (auto& w : words)
+    w = device();
   char text[33];
   std::snprintf(text, sizeof text, "%08x%08x%08x%08x", words[0], words[1], words[2], words[3]);
   return text;
@@ -35,7 +36,8 @@ std::string randomToken() {
 bool sameSecret(const std::string& a, const std::string& b) {
   if (a.size() != b.size()) return false;
   unsigned char diff = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
   return diff == 0;
 }
 
@@ -121,7 +123,9 @@ struct ViewerServer::State {
   int port = 0;
 
   State(const ServeRequest& r, ViewerOptions options)
-      : request(r), token(r.token.empty() ? randomToken() : r.token), api(std::move(options)),
+      : request(r),
+        token(r.token.empty() ? randomToken() : r.token),
+        api(std::move(options)),
         files(servedRoot(r)) {}
 
   bool hostAllowed(const httplib::Request& req) const {
@@ -189,8 +193,8 @@ struct ViewerServer::State {
       res.set_content(std::string(*webAsset("index.html")), "text/html; charset=utf-8");
       // The page's own requests carry the token as a cookie. Lax: a link from a report (a top-
       // level navigation) carries it too; another site's requests and forms never do.
-      res.set_header("Set-Cookie", std::string(kCookie) + "=" + token +
-                                       "; Path=/; HttpOnly; SameSite=Lax");
+      res.set_header("Set-Cookie",
+                     std::string(kCookie) + "=" + token + "; Path=/; HttpOnly; SameSite=Lax");
       res.set_header("Content-Security-Policy",
                      "default-src 'self'; img-src 'self' data:; connect-src 'self'; "
                      "object-src 'none'; base-uri 'none'; frame-ancestors 'none'");
@@ -198,18 +202,20 @@ struct ViewerServer::State {
     http.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) {
       res.status = 204;  // none: browsers ask anyway
     });
-    http.Get(R"(/static/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
-      const std::string name = req.matches[1];
-      const auto asset = webAsset(name);
-      if (!asset) return sendError(res, 404, "no page file " + name);
-      res.set_content(std::string(*asset), contentTypeFor(name).c_str());
-    });
-    http.Get(R"(/shaders/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
-      const std::string name = req.matches[1];
-      const auto source = webGlShader(name);
-      if (!source) return sendError(res, 404, "no shader " + name);
-      res.set_content(*source, "text/plain; charset=utf-8");
-    });
+    http.Get(R"(/static/([A-Za-z0-9_.-]+))",
+             [](const httplib::Request& req, httplib::Response& res) {
+               const std::string name = req.matches[1];
+               const auto asset = webAsset(name);
+               if (!asset) return sendError(res, 404, "no page file " + name);
+               res.set_content(std::string(*asset), contentTypeFor(name).c_str());
+             });
+    http.Get(R"(/shaders/([A-Za-z0-9_.-]+))",
+             [](const httplib::Request& req, httplib::Response& res) {
+               const std::string name = req.matches[1];
+               const auto source = webGlShader(name);
+               if (!source) return sendError(res, 404, "no shader " + name);
+               res.set_content(*source, "text/plain; charset=utf-8");
+             });
     http.Get(R"(/files/(.+))", [this](const httplib::Request& req, httplib::Response& res) {
       std::string why;
       const auto path = files.resolve(req.matches[1].str(), why);
@@ -259,7 +265,9 @@ ViewerServer::ViewerServer(const ServeRequest& o) {
   s.http.set_keep_alive_timeout(2);
   s.http.set_keep_alive_max_count(1000);
   const int threads = o.threads;
-  s.http.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
+  s.http.new_task_queue = [threads] {
+    return new httplib::ThreadPool(static_cast<size_t>(threads));
+  };
   if (o.port == 0) {
     s.port = s.http.bind_to_any_port(o.bind);
     if (s.port < 0) throw Error("--bind " + o.bind + ": cannot listen there");
@@ -284,9 +292,9 @@ const std::string& ViewerServer::token() const {
 
 std::string ViewerServer::url() const {
   const std::string& host = state_->request.bind;
-  const std::string shown = host == "0.0.0.0" || host == "::" ? "127.0.0.1"
+  const std::string shown = host == "0.0.0.0" || host == "::"     ? "127.0.0.1"
                             : host.find(':') != std::string::npos ? "[" + host + "]"
-                                                                   : host;
+                                                                  : host;
   return "http://" + shown + ":" + std::to_string(state_->port) + "/?token=" + state_->token;
 }
 

@@ -76,7 +76,8 @@ nlohmann::json pointStyleJson(const ResolvedPointStyle& resolved, bool hasColors
   j["range"] = {resolved.range.min, resolved.range.max};
   j["point_size"] = s.pointSize;
   j["round"] = true;
-  j["uniform_color"] = {s.uniformColor.r / 255.f, s.uniformColor.g / 255.f, s.uniformColor.b / 255.f};
+  j["uniform_color"] = {s.uniformColor.r / 255.f, s.uniformColor.g / 255.f,
+                        s.uniformColor.b / 255.f};
   j["nan_color"] = {0.5f, 0.5f, 0.5f};
   j["muted"] = s.muted;
   return j;
@@ -111,7 +112,7 @@ nlohmann::json grippersJson(const Picture& p, const GripperSpec& gripper) {
 // one mesh in the style's colour (the best-view arrow).
 nlohmann::json overlayJson(const Picture& p) {
   const ResolvedOverlayStyle* style = p.overlayStyle();
-  const OverlayPoints* points = p.landscape      ? &p.landscape->discs
+  const OverlayPoints* points = p.landscape       ? &p.landscape->discs
                                 : p.graspContents ? &p.graspContents->points
                                                   : nullptr;
   if (!style || !points) return nullptr;
@@ -158,7 +159,8 @@ nlohmann::json sphereJson(const LandscapeSphere& s) {
 
 std::string encodeCloud(const PointCloud& cloud) {
   const std::size_t n = cloud.size();
-  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = Eigen::Vector3f::Constant(-INFINITY);
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY),
+                  hi = Eigen::Vector3f::Constant(-INFINITY);
   for (const Eigen::Vector3f& p : cloud.positions)
     if (p.allFinite()) {
       lo = lo.cwiseMin(p);
@@ -179,10 +181,9 @@ std::string encodeCloud(const PointCloud& cloud) {
     append(out, step[k]);
   for (const Eigen::Vector3f& p : cloud.positions)
     for (int k = 0; k < 3; ++k) {
-      const std::uint16_t q = p.allFinite()
-                                  ? static_cast<std::uint16_t>(std::lround(
-                                        std::clamp((p[k] - lo[k]) / step[k], 0.f, 65534.f)))
-                                  : std::uint16_t(65535);
+      const std::uint16_t q = p.allFinite() ? static_cast<std::uint16_t>(std::lround(std::clamp(
+                                                  (p[k] - lo[k]) / step[k], 0.f, 65534.f)))
+                                            : std::uint16_t(65535);
       append(out, q);
     }
   if (cloud.hasColors())
@@ -253,7 +254,8 @@ nlohmann::json pictureJson(ViewerController& controller, const std::string& visi
   j["display"] = flatDisplay(asked);
   nlohmann::json fields = nlohmann::json::array();
   for (const FieldChoice& f : m.fields)
-    fields.push_back({{"name", f.name}, {"label", f.label}, {"available", f.available}, {"why", f.why}});
+    fields.push_back(
+        {{"name", f.name}, {"label", f.label}, {"available", f.available}, {"why", f.why}});
   j["model"] = {{"title", m.title},
                 {"fields", fields},
                 {"color", m.resolvedColor},
@@ -272,14 +274,12 @@ nlohmann::json pictureJson(ViewerController& controller, const std::string& visi
                 {"cameras", m.cameras},
                 {"has_verdicts", m.hasVerdicts}};
   const AnnotationSession* a = controller.annotations();
-  j["annotations"] = {{"sidecar", m.annotation.sidecar},
-                      {"revision", a ? a->revision() : 0},
-                      {"good", m.annotation.good},
-                      {"bad", m.annotation.bad},
-                      {"saved", m.annotation.saved},
-                      {"error", m.annotation.lastError}};
+  j["annotations"] = {{"sidecar", m.annotation.sidecar}, {"revision", a ? a->revision() : 0},
+                      {"good", m.annotation.good},       {"bad", m.annotation.bad},
+                      {"saved", m.annotation.saved},     {"error", m.annotation.lastError}};
   nlohmann::json reasons = nlohmann::json::array();
-  for (const BadReason r : allBadReasons()) reasons.push_back({badReasonKey(r), badReasonName(r)});
+  for (const BadReason r : allBadReasons())
+    reasons.push_back({badReasonKey(r), badReasonName(r)});
   j["bad_reasons"] = reasons;
   const CameraController& c = controller.camera();
   j["world_up"] = {c.worldUp.x(), c.worldUp.y(), c.worldUp.z()};
@@ -298,20 +298,29 @@ nlohmann::json settingsJson() {
     const char* type = std::visit(
         [](auto member) -> const char* {
           using T = std::remove_reference_t<decltype(PictureSettings{}.*member)>;
-          if constexpr (std::is_same_v<T, std::string>) return "text";
-          else if constexpr (std::is_same_v<T, bool>) return "bool";
-          else if constexpr (std::is_same_v<T, float>) return "number";
-          else if constexpr (std::is_same_v<T, std::size_t>) return "count";
-          else if constexpr (std::is_same_v<T, std::optional<double>>) return "optional number";
-          else if constexpr (std::is_same_v<T, std::optional<std::size_t>>) return "optional count";
-          else if constexpr (std::is_same_v<T, std::optional<ValueRange>>) return "range";
-          else return "colour";
+          if constexpr (std::is_same_v<T, std::string>)
+            return "text";
+          else if constexpr (std::is_same_v<T, bool>)
+            return "bool";
+          else if constexpr (std::is_same_v<T, float>)
+            return "number";
+          else if constexpr (std::is_same_v<T, std::size_t>)
+            return "count";
+          else if constexpr (std::is_same_v<T, std::optional<double>>)
+            return "optional number";
+          else if constexpr (std::is_same_v<T, std::optional<std::size_t>>)
+            return "optional count";
+          else if constexpr (std::is_same_v<T, std::optional<ValueRange>>)
+            return "range";
+          else
+            return "colour";
         },
         d.field);
     rows.push_back({{"key", d.key}, {"section", d.section}, {"type", type}, {"help", d.help}});
   }
   nlohmann::json colormaps = nlohmann::json::array();
-  for (const std::string_view name : colormapNames()) colormaps.push_back(std::string(name));
+  for (const std::string_view name : colormapNames())
+    colormaps.push_back(std::string(name));
   nlohmann::json labels = nlohmann::json::array();
   for (int l = 0; l <= kMaxPointLabel; ++l)
     labels.push_back({l, pointLabelName(static_cast<PointLabel>(l))});
@@ -341,13 +350,13 @@ nlohmann::json inspectionJson(const ViewerModel& m) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& [what, verdict] : g.verdicts)
       rows.push_back({what, verdict});
-    j["grasp"] = {{"row", g.index},
-                  {"score", g.grasp.score},
-                  {"width", g.grasp.width},
-                  {"depth", g.grasp.depth},
-                  {"center",
-                   {g.grasp.translation.x(), g.grasp.translation.y(), g.grasp.translation.z()}},
-                  {"verdicts", rows}};
+    j["grasp"] = {
+        {"row", g.index},
+        {"score", g.grasp.score},
+        {"width", g.grasp.width},
+        {"depth", g.grasp.depth},
+        {"center", {g.grasp.translation.x(), g.grasp.translation.y(), g.grasp.translation.z()}},
+        {"verdicts", rows}};
     if (m.annotation.current)
       j["grasp"]["annotation"] = {{"verdict", graspVerdictKey(m.annotation.current->verdict)},
                                   {"reason", badReasonKey(m.annotation.current->reason)},

@@ -77,7 +77,8 @@ std::optional<fs::path> ServedFolder::resolve(std::string_view relative, std::st
     why = "no such file in the dataset";
     return std::nullopt;
   }
-  const auto [rootEnd, realAt] = std::mismatch(root_.begin(), root_.end(), real.begin(), real.end());
+  const auto [rootEnd, realAt] =
+      std::mismatch(root_.begin(), root_.end(), real.begin(), real.end());
   if (rootEnd != root_.end()) {
     why = "the path leads out of the dataset (a symlink?)";
     return std::nullopt;

@@ -21,7 +21,8 @@ ApiReply errorReply(int status, const std::string& message, bool close = false) 
 
 std::string keyOf(const std::vector<std::uint8_t>& bytes) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (const std::uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
+  for (const std::uint8_t b : bytes)
+    h = (h ^ b) * 1099511628211ull;
   char text[40];
   std::snprintf(text, sizeof text, "%016llx-%zu", static_cast<unsigned long long>(h), bytes.size());
   return text;
@@ -32,9 +33,12 @@ nlohmann::json legendJson(const std::optional<LegendSpec>& l) {
   nlohmann::json swatches = nlohmann::json::array();
   for (const auto& [name, colour] : l->swatches)
     swatches.push_back({name, colour.x(), colour.y(), colour.z()});
-  return {l->title,        static_cast<int>(l->colormap), l->range.min, l->range.max,
-          l->categories,   l->clippedLow,  l->clippedHigh, swatches,    l->categoryNames,
-          l->muted,        l->unit};
+  return {l->title,         static_cast<int>(l->colormap),
+          l->range.min,     l->range.max,
+          l->categories,    l->clippedLow,
+          l->clippedHigh,   swatches,
+          l->categoryNames, l->muted,
+          l->unit};
 }
 
 // Everything a picture's legends depend on: their specs, whether grasps are drawn, the
@@ -111,8 +115,8 @@ void applyTabState(ViewerContext& c, const nlohmann::json& state) {
     const ViewSpec v = io::viewSpecFromJson(state["view"].dump(), "the page's camera");
     if (v.width < 16 || v.height < 16 || v.width > 8192 || v.height > 8192)
       throw Error("the page's camera: width and height must be between 16 and 8192 pixels");
-    if (!v.eye.allFinite() || !v.target.allFinite() || !v.up.allFinite() ||
-        !(v.zNear > 0) || !(v.zFar > v.zNear))
+    if (!v.eye.allFinite() || !v.target.allFinite() || !v.up.allFinite() || !(v.zNear > 0) ||
+        !(v.zFar > v.zNear))
       throw Error("the page's camera: eye, target and up must be finite, 0 < near < far");
     controller.setView(v);
   }
@@ -129,7 +133,8 @@ nlohmann::json ViewerApi::pictureOf(ViewerContext& c) {
     std::lock_guard lock(cacheMutex_);
     if (!visibility_.count(key)) {
       if (visibility_.size() >= 8) visibility_.erase(visibility_.begin());
-      visibility_[key] = std::make_shared<const std::string>(p.visibility.begin(), p.visibility.end());
+      visibility_[key] =
+          std::make_shared<const std::string>(p.visibility.begin(), p.visibility.end());
     }
   }
   const std::uint64_t generation = controller.session().generation();
@@ -150,9 +155,8 @@ nlohmann::json ViewerApi::pictureOf(ViewerContext& c) {
   const std::string legendKey = legendsKey(p, view);
   if (legendKey != legendsKey_) {
     uploadPicture(c.renderer, p, c.options.gripper);
-    const ImageRgba8 legends = c.renderer.renderLegends(&p.points, p.style, view,
-                                                        p.grasps ? &*p.grasps : nullptr,
-                                                        p.overlayStyle());
+    const ImageRgba8 legends = c.renderer.renderLegends(
+        &p.points, p.style, view, p.grasps ? &*p.grasps : nullptr, p.overlayStyle());
     legends_ = legendsJson(legends, c.renderer.legendRects());
     legendsKey_ = legendKey;
   }
@@ -229,17 +233,19 @@ ApiReply ViewerApi::annotate(const std::string& body) {
       // A grasp's verdict conflicts only with another verdict on the same grasp: two tabs
       // judging different grasps of one frame both go through.
       if (!r.contains("seen"))
-        throw Error("annotate: \"seen\" must say this grasp's annotation as the page knows it "
-                    "(null for none)");
-      const nlohmann::json now = graspAnnotationJson(session->document(), r.at("grasp").get<std::size_t>());
+        throw Error(
+            "annotate: \"seen\" must say this grasp's annotation as the page knows it "
+            "(null for none)");
+      const nlohmann::json now =
+          graspAnnotationJson(session->document(), r.at("grasp").get<std::size_t>());
       if (now != r["seen"])
-        throw Refusal{409,
-                      {{"error",
-                        "grasp " + r["grasp"].dump() +
-                            " was annotated in another tab or window since this page read it: "
-                            "nothing was written; its annotation is shown as it is now"},
-                       {"annotation", now},
-                       {"revision", session->revision()}}};
+        throw Refusal{
+            409,
+            {{"error", "grasp " + r["grasp"].dump() +
+                           " was annotated in another tab or window since this page read it: "
+                           "nothing was written; its annotation is shown as it is now"},
+             {"annotation", now},
+             {"revision", session->revision()}}};
     } else if (session->revision() != seen) {
       // Strokes, undo and redo act on the frame as a whole: any change since is a conflict.
       throw Refusal{409,
@@ -300,10 +306,10 @@ ApiReply ViewerApi::annotate(const std::string& body) {
     nlohmann::json j = inspectionJson(controller.model());
     const std::uint64_t now = controller.annotations() ? controller.annotations()->revision() : 0;
     j["status"] = !controller.model().status.empty() ? controller.model().status
-                  : now == seen                       ? "nothing to change"
-                  : r.value("undo", false)            ? "undid the last edit (saved)"
-                  : r.value("redo", false)            ? "redid the edit (saved)"
-                                                      : "saved";
+                  : now == seen                      ? "nothing to change"
+                  : r.value("undo", false)           ? "undid the last edit (saved)"
+                  : r.value("redo", false)           ? "redid the edit (saved)"
+                                                     : "saved";
     j["picture"] = pictureOf(c);
     return j;
   });
@@ -317,7 +323,8 @@ ApiReply ViewerApi::saveView(const std::string& body) {
   });
   if (reply.status != 200) return reply;
   // The file's own text, byte for byte what the window writes.
-  reply.body = std::make_shared<const std::string>(nlohmann::json::parse(*reply.body).get<std::string>());
+  reply.body =
+      std::make_shared<const std::string>(nlohmann::json::parse(*reply.body).get<std::string>());
   return reply;
 }
 

@@ -45,8 +45,9 @@ class ViewerApi {
 
  private:
   /// Parses a request body (400 when it is no JSON object) and runs `job` with it applied.
-  ApiReply withState(const std::string& body,
-                     const std::function<nlohmann::json(ViewerContext&, const nlohmann::json&)>& job);
+  ApiReply withState(
+      const std::string& body,
+      const std::function<nlohmann::json(ViewerContext&, const nlohmann::json&)>& job);
   nlohmann::json pictureOf(ViewerContext& context);
 
   ViewerService service_;

@@ -145,8 +145,8 @@ std::optional<Eigen::Vector2d> projectToPixel(const ViewSpec& view, const Eigen:
 ViewSpec fitView(const ViewSpec& view, int width, int height) {
   if (!view.intrinsics) return resizeView(view, width, height);
   ViewSpec v = view;
-  const double s = std::min(static_cast<double>(width) / view.width,
-                            static_cast<double>(height) / view.height);
+  const double s =
+      std::min(static_cast<double>(width) / view.width, static_cast<double>(height) / view.height);
   PinholeIntrinsics& k = *v.intrinsics;
   k.fx *= s;
   k.fy *= s;

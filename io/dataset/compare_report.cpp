@@ -233,15 +233,16 @@ std::string compareReportHtml(const RunComparison& c, const std::vector<CompareR
          std::to_string(t.addedCount()) + " only in B.</p>\n" + transitionTable(t);
   }
   h += "<h2>The frames that changed most</h2>\n" + legend() +
-       servedViewerHelp(viewer, "graspscope serve " + c.dataset + " --scene S --camera " + c.camera +
-                                    " --grasps " + c.dumpA + " --compare " + c.dumpB);
+       servedViewerHelp(viewer, "graspscope serve " + c.dataset + " --scene S --camera " +
+                                    c.camera + " --grasps " + c.dumpA + " --compare " + c.dumpB);
   for (const CompareReportFrame& f : frames) {
     const std::string title =
         "scene " + std::to_string(f.score.scene) + ", frame " + std::to_string(f.score.frame);
     const std::string link = servedViewerLink(viewer, f.score.scene, f.score.frame, c.camera);
     h += "<div class=frame><h3>" +
-         (link.empty() ? title : "<a href=\"" + htmlEscape(link) + "\">" + title + "</a>") + ": AP " + num(100 * f.score.apA, "%.2f") + " &rarr; " +
-         num(100 * f.score.apB, "%.2f") + " (" + num(100 * f.score.delta) + ")</h3>\n";
+         (link.empty() ? title : "<a href=\"" + htmlEscape(link) + "\">" + title + "</a>") +
+         ": AP " + num(100 * f.score.apA, "%.2f") + " &rarr; " + num(100 * f.score.apB, "%.2f") +
+         " (" + num(100 * f.score.delta) + ")</h3>\n";
     h += "<div class=pair><figure><img src=\"" + htmlEscape(f.pictureA) +
          "\" alt=\"run A\"><figcaption>A</figcaption></figure><figure><img src=\"" +
          htmlEscape(f.pictureB) + "\" alt=\"run B\"><figcaption>B</figcaption></figure></div>\n";

@@ -113,8 +113,8 @@ std::string causeText(LossCause cause) {
 std::string servedViewerLink(const std::string& viewer, int scene, int frame,
                              const std::string& camera, long row) {
   if (viewer.empty()) return "";
-  std::string link = viewer + "#scene=" + std::to_string(scene) + "&frame=" +
-                     std::to_string(frame) + "&camera=" + camera;
+  std::string link = viewer + "#scene=" + std::to_string(scene) +
+                     "&frame=" + std::to_string(frame) + "&camera=" + camera;
   if (row >= 0) link += "&grasp=" + std::to_string(row);
   return link;
 }
@@ -124,7 +124,8 @@ std::string servedViewerHelp(const std::string& viewer, const std::string& serve
   return "<p>The frame titles and grasp rows link to the viewer in a browser (<code>" +
          htmlEscape(viewer) + "</code>): on the machine with the dataset run <code>" +
          htmlEscape(serveCommand) +
-         "</code> (S: the frame's scene), reach it with <code>ssh -L 8765:localhost:8765 "
+         "</code> (S: the frame's scene; REPORT: this page's folder), reach it with <code>ssh -L "
+         "8765:localhost:8765 "
          "HOST</code> and open the URL it prints once; then the links open their frame and "
          "grasp.</p>\n";
 }
@@ -198,10 +199,11 @@ std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frame
   }
   h += ". Grippers: the dump's grasps that the verdict filter <code>" + escape(pictures.show) +
        "</code> selects. Points: " + escape(pointCaption(pictures)) + ".</p>\n<h2>Frames</h2>\n" +
-       servedViewerHelp(pictures.viewer,
-                        "graspscope serve " + run.dataset + " --scene S --camera " + run.camera +
-                            " --grasps " + run.dump +
-                            (pictures.verdicts.empty() ? "" : " --verdicts " + pictures.verdicts));
+       servedViewerHelp(
+           pictures.viewer,
+           "graspscope serve " + run.dataset + " --scene S --camera " + run.camera + " --grasps " +
+               run.dump +
+               (pictures.verdicts.empty() ? "" : " --verdicts REPORT/" + pictures.verdicts));
   const std::string& viewer = pictures.viewer;
   for (const ReportFrame& f : frames) {
     const FrameScore& s = f.score;
@@ -249,12 +251,12 @@ std::string reportHtml(const EvalRun& run, const std::vector<ReportFrame>& frame
         std::snprintf(lost, sizeof lost, "%.2f", 100 * p.lost);
         const std::string rowLink =
             servedViewerLink(viewer, f.scene, s.frame, run.camera, static_cast<long>(p.row));
-        const std::string rowText =
-            rowLink.empty() ? std::to_string(p.row)
-                            : "<a href=\"" + escape(rowLink) + "\">" + std::to_string(p.row) + "</a>";
-        h += "<tr><td>" + std::to_string(p.rank + 1) + "</td><td>" + rowText +
-             "</td><td>" + std::to_string(p.modelId) + "</td><td class=l>" + causeText(p.cause) +
-             "</td><td>" + lost + "</td><td>" + closes + "</td>" +
+        const std::string rowText = rowLink.empty() ? std::to_string(p.row)
+                                                    : "<a href=\"" + escape(rowLink) + "\">" +
+                                                          std::to_string(p.row) + "</a>";
+        h += "<tr><td>" + std::to_string(p.rank + 1) + "</td><td>" + rowText + "</td><td>" +
+             std::to_string(p.modelId) + "</td><td class=l>" + causeText(p.cause) + "</td><td>" +
+             lost + "</td><td>" + closes + "</td>" +
              (pictures ? "<td class=l>" +
                              (closeup.empty()
                                   ? std::string()

@@ -54,7 +54,8 @@ struct ReportPictures {
   std::string show = "evaluated";  ///< the verdict filter of the grippers
   /// The served viewer (graspscope serve) the frames and grasps link to; empty: no links.
   std::string viewer = std::string(kDefaultViewerUrl);
-  std::string verdicts;  ///< the verdicts folder the served viewer reads (the report's own)
+  /// The verdicts folder the served viewer reads, relative to the page ("verdicts"); empty: none.
+  std::string verdicts;
 };
 
 /// The page: overall and split APs, per-scene APs, then per frame the picture, AP, AP0.8,

@@ -113,8 +113,8 @@ void Renderer::setGrasps(const GraspGroup& grasps, const std::vector<bool>& flag
   const std::vector<float> vertices = gripperTemplateVertices(gripper);
   gripperTemplateVertices_ = vertices.size() / kGripperTemplateFloats;
   gripperTemplate_ = backend_.createBuffer(vertices.data(), vertices.size() * sizeof(float));
-  const std::vector<float> instances = gripperInstanceData(
-      grasps, flagged, values, graspInspected_ ? inspected : std::nullopt);
+  const std::vector<float> instances =
+      gripperInstanceData(grasps, flagged, values, graspInspected_ ? inspected : std::nullopt);
   gripperInstances_ = backend_.createBuffer(instances.data(), instances.size() * sizeof(float));
   if (graspInspected_) {
     // The inspected gripper once more, drawn bolder (fingers and palm thicker, outwards only),

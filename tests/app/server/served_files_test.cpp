@@ -37,9 +37,9 @@ TEST(WebAsset, ThePageAndItsModulesAreEmbedded) {
 class ServedFolderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = test::freshOutputDir("served_folder_" + std::string(::testing::UnitTest::GetInstance()
-                                                                    ->current_test_info()
-                                                                    ->name()));
+    dir_ = test::freshOutputDir(
+        "served_folder_" +
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     root_ = dir_ / "dataset";
     fs::create_directories(root_ / "scenes" / "scene_0000");
     std::ofstream(root_ / "scenes" / "scene_0000" / "a.txt") << "inside";

@@ -77,8 +77,8 @@ nlohmann::json openingState() {
 TEST(ViewerServer, EveryRequestNeedsTheToken) {
   ServedDataset s("serve_token");
   httplib::Client bare = s.fresh();
-  for (const char* path : {"/", "/static/viewer.js", "/shaders/points.vert.glsl", "/api/cloud?generation=0",
-                           "/files/splits.json"}) {
+  for (const char* path : {"/", "/static/viewer.js", "/shaders/points.vert.glsl",
+                           "/api/cloud?generation=0", "/files/splits.json"}) {
     const auto r = bare.Get(path);
     ASSERT_TRUE(r) << path;
     EXPECT_EQ(r->status, 403) << path;
@@ -132,20 +132,24 @@ TEST(ViewerServer, ServesOnlyTheDatasetsFiles) {
 
 TEST(ViewerServer, MalformedRequestsAreRefusedAndTheServerGoesOn) {
   ServedDataset s("serve_malformed");
-  for (const std::string& body : {std::string("{not json"), std::string("[1, 2]"),
-                                  std::string(R"({"view": 3})"), std::string(R"({"display": {"colour": "rgb"}})"),
-                                  std::string(R"({"size": [1, 1]})"), std::string(R"({"frame": {"frame": 99}})"),
-                                  std::string(R"({"view": {"width": 640, "height": 360, "eye": [0,0,0], "target": [0,0,0]}})")}) {
+  for (const std::string& body :
+       {std::string("{not json"), std::string("[1, 2]"), std::string(R"({"view": 3})"),
+        std::string(R"({"display": {"colour": "rgb"}})"), std::string(R"({"size": [1, 1]})"),
+        std::string(R"({"frame": {"frame": 99}})"),
+        std::string(
+            R"({"view": {"width": 640, "height": 360, "eye": [0,0,0], "target": [0,0,0]}})")}) {
     const auto r = s.client().Post("/api/picture", body, "application/json");
     ASSERT_TRUE(r) << body;
     EXPECT_EQ(r->status, 400) << body << " -> " << r->body;
     EXPECT_TRUE(nlohmann::json::parse(r->body).contains("error")) << r->body;
   }
   // The unknown key is named, with the known ones.
-  const auto r = s.client().Post("/api/picture", R"({"display": {"colour": "rgb"}})", "application/json");
+  const auto r =
+      s.client().Post("/api/picture", R"({"display": {"colour": "rgb"}})", "application/json");
   EXPECT_NE(r->body.find("colour"), std::string::npos) << r->body;
   // A body over the limit (64 KiB here) is refused before it is read.
-  const auto big = s.client().Post("/api/picture", std::string(100 * 1024, ' '), "application/json");
+  const auto big =
+      s.client().Post("/api/picture", std::string(100 * 1024, ' '), "application/json");
   ASSERT_TRUE(big);
   EXPECT_EQ(big->status, 413);
   EXPECT_EQ(s.client().Get("/api/cloud?generation=x")->status, 400);
@@ -174,7 +178,8 @@ TEST(ViewerServer, ThePictureIsWhatTheRendererDraws) {
   EXPECT_EQ(p["model"]["frame_count"], 2);
 
   // The cloud: every point, quantised to 16 bits over the bounds, with its colours.
-  const auto cloud = s.client().Get(("/api/cloud?generation=" + std::to_string(p["generation"].get<std::uint64_t>())).c_str());
+  const auto cloud = s.client().Get(
+      ("/api/cloud?generation=" + std::to_string(p["generation"].get<std::uint64_t>())).c_str());
   ASSERT_TRUE(cloud);
   ASSERT_EQ(cloud->status, 200);
   const std::size_t n = p["points"];
@@ -188,7 +193,10 @@ TEST(ViewerServer, ThePictureIsWhatTheRendererDraws) {
   const nlohmann::json g = s.post("/api/picture", state);
   EXPECT_EQ(g["point_style"]["mode"], 1);
   EXPECT_EQ(g["point_style"]["field"], "graspness");
-  const auto field = s.client().Get(("/api/field?generation=" + std::to_string(g["generation"].get<std::uint64_t>()) + "&name=graspness").c_str());
+  const auto field = s.client().Get(
+      ("/api/field?generation=" + std::to_string(g["generation"].get<std::uint64_t>()) +
+       "&name=graspness")
+          .c_str());
   ASSERT_TRUE(field);
   ASSERT_EQ(field->status, 200);
   // (Ground truth replaces the cloud by the one it was computed on: a new generation.)
@@ -201,7 +209,12 @@ TEST(ViewerServer, ThePictureIsWhatTheRendererDraws) {
   const nlohmann::json f1 = s.post("/api/picture", next);
   EXPECT_EQ(f1["model"]["frame"], 1);
   EXPECT_NE(f1["generation"], p["generation"]);
-  EXPECT_EQ(s.client().Get(("/api/cloud?generation=" + std::to_string(p["generation"].get<std::uint64_t>())).c_str())->status, 409);
+  EXPECT_EQ(
+      s.client()
+          .Get(("/api/cloud?generation=" + std::to_string(p["generation"].get<std::uint64_t>()))
+                   .c_str())
+          ->status,
+      409);
 }
 
 TEST(ViewerServer, InspectsAPointAndAGrasp) {
@@ -347,7 +360,8 @@ TEST(ViewerServer, SaveViewGivesTheWindowsViewJson) {
   const fs::path view = fs::path(s.root()).parent_path() / "view.json";
   std::ofstream(view) << r->body;
   const fs::path png = fs::path(s.root()).parent_path() / "view.png";
-  const test::CliResult out = test::runCli({"-q", "render", s.root(), "--view", view.string(), "-o", png.string()});
+  const test::CliResult out =
+      test::runCli({"-q", "render", s.root(), "--view", view.string(), "-o", png.string()});
   EXPECT_EQ(out.exitCode, 0) << out.output;
 }
 
