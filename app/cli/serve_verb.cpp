@@ -61,7 +61,7 @@ void runServe(ServeRequest o, const CLI::App& verb) {
     throw;
   }
   stopWatcher();
-  Log::info("graspscope serve: stopped");
+  Log::info("serve: stopped (annotations saved)");
 }
 
 }  // namespace

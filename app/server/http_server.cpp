@@ -259,6 +259,12 @@ ViewerServer::ViewerServer(const ServeRequest& o) {
   state_ = std::make_unique<State>(o, viewerOptions(o));
   State& s = *state_;
   s.routes();
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second server on the
+  // same port would start and silently share the connections with the first.
+  s.http.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   s.http.set_payload_max_length(o.maxBodyBytes);
   s.http.set_read_timeout(10, 0);
   s.http.set_write_timeout(30, 0);

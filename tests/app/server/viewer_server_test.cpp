@@ -365,6 +365,20 @@ TEST(ViewerServer, SaveViewGivesTheWindowsViewJson) {
   EXPECT_EQ(out.exitCode, 0) << out.output;
 }
 
+TEST(ViewerServer, APortInUseIsRefusedNotShared) {
+  ServeRequest o;
+  o.input.input = "builtin:tabletop";
+  o.port = 0;
+  ViewerServer first(o);
+  o.port = first.port();
+  try {
+    ViewerServer second(o);
+    FAIL() << "a second server listened on port " << o.port;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot listen"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ViewerServer, RefusesBadOptionsBeforeServing) {
   ServeRequest o;
   o.input.input = "builtin:tabletop";
