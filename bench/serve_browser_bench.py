@@ -65,10 +65,11 @@ requestAnimationFrame(step);
 """
 
 AT_REST = """
-const done = arguments[arguments.length - 1], t = window.graspscope;
+const done = arguments[arguments.length - 1], t = window.graspscope, release = arguments[0];
 let cam = t.camera;
 for (let i = 0; i < 5; ++i) { cam = cam.rotate([600, 300], [620, 302]); t.moveCamera(cam); }
 t.drawnExact = false;
+if (release) t.release();  // what the end of a drag does; a wheel waits for the rest delay
 const stopped = performance.now();
 let exact = null;
 const pixel = new Uint8Array(4);
@@ -114,7 +115,8 @@ def moving_figures(server):
         full = d.execute_script(FRAME_TIMES, 20, False)
         lod_fps = d.execute_async_script(RAF_FPS, 120, True)
         full_fps = d.execute_async_script(RAF_FPS, 60, False)
-        rests = [d.execute_async_script(AT_REST) for _ in range(RUNS)]
+        rests = [d.execute_async_script(AT_REST, False) for _ in range(RUNS)]
+        releases = [d.execute_async_script(AT_REST, True) for _ in range(RUNS)]
         count = d.execute_script("return window.graspscope.cloud.count")
         subset = d.execute_script("const l = window.graspscope.scene.lod; return l ? l.count : null")
         renderer = d.execute_script(
@@ -122,7 +124,7 @@ def moving_figures(server):
             "return x ? gl.getParameter(x.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER)")
     finally:
         d.quit()
-    return {"lod": lod, "full": full, "lod_fps": lod_fps, "full_fps": full_fps, "rest": rests, "points": count, "subset": subset, "gl": renderer}
+    return {"lod": lod, "full": full, "lod_fps": lod_fps, "full_fps": full_fps, "rest": rests, "release": releases, "points": count, "subset": subset, "gl": renderer}
 
 
 def small_cloud():
@@ -168,8 +170,10 @@ def main():
     print(f"  orbiting with every point: {m['full_fps']:.0f} fps; one frame median {m['full'][0]:.1f} ms")
     exact = [r[0] for r in m["rest"]]
     settled = [r[1] for r in m["rest"]]
-    print(f"  camera stopped -> exact picture {median(exact):.0f} ms, -> the server's picture for "
-          f"the new view {median(settled):.0f} ms (medians of {RUNS})")
+    print(f"  wheel stopped -> exact picture on the canvas {median(exact):.0f} ms, -> the server's "
+          f"picture for the new view {median(settled):.0f} ms (medians of {RUNS})")
+    print(f"  drag released -> exact picture on the canvas {median([r[0] for r in m['release']]):.0f} ms, "
+          f"-> the server's picture {median([r[1] for r in m['release']]):.0f} ms")
     cloud, grasps = small_cloud()
     with Server(cloud, "--grasps", grasps, "--allow-far-grasps") as s:
         m = moving_figures(s)

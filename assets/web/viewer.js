@@ -222,6 +222,11 @@ function redraw() {
 }
 
 tab.moveCamera = (camera) => moveCamera(camera);
+/** The camera stopped (a drag ended): the exact picture now, not after the rest delay. */
+tab.release = () => {
+  tab.lastMove = 0;
+  redraw();
+};
 function moveCamera(camera) {
   tab.moves++;
   tab.camera = camera;
@@ -394,12 +399,7 @@ function wireInput() {
       edit({ paint: { label, radius, pixels: p.stroke } }).catch(fail);
       return;
     }
-    if (p.dragged) {
-      // The drag ended: the exact picture now, not after the rest delay.
-      tab.lastMove = 0;
-      redraw();
-      return;
-    }
+    if (p.dragged) return tab.release();
     if (e.button !== 0) return;
     const now = performance.now();
     if (now - lastClick.at < 400 && Math.hypot(p.at[0] - lastClick.pixel[0], p.at[1] - lastClick.pixel[1]) < 8) {
