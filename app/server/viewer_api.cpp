@@ -1,6 +1,7 @@
 // graspscope: app/server/viewer_api.cpp
 #include "app/server/viewer_api.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "app/server/scene_payload.h"
@@ -218,6 +219,17 @@ ApiReply ViewerApi::inspect(const std::string& body) {
         !c.controller.model().grasp)
       throw Error(c.controller.model().status);
     nlohmann::json j = inspectionJson(c.controller.model());
+    if (model.seed) {
+      // The point's own values, as the window's hover shows them: every field of the cloud.
+      nlohmann::json fields = nlohmann::json::object();
+      const PointCloud& cloud = c.controller.session().cloud();
+      for (const ScalarField& f : cloud.fields())
+        if (model.seed->point < f.values.size()) {
+          const float v = f.values[model.seed->point];
+          fields[f.name] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+        }
+      j["seed"]["fields"] = fields;
+    }
     j["picture"] = pictureOf(c);
     return j;
   });

@@ -83,6 +83,13 @@ export function showSeed(root, seed, camera, table, onChoose) {
   root.replaceChildren();
   const p = seed.position.map((v) => v.toFixed(3)).join(", ");
   root.append(el("div", {}, el("b", {}, `point ${seed.point}`), ` at (${p}) m`));
+  const fields = Object.entries(seed.fields || {});
+  if (fields.length) {
+    const table = el("table", { class: "grid", id: "point-fields" });
+    for (const [name, v] of fields)
+      table.append(el("tr", {}, el("th", {}, name), el("td", {}, v === null ? "NaN" : Number(v).toPrecision(4))));
+    root.append(table);
+  }
   for (const [sphere, note] of [[seed.ground_truth, seed.ground_truth_note], [seed.predicted, seed.predicted_note]]) {
     if (sphere) {
       root.append(el("h2", {}, `${sphere.title}: best view ${sphere.best}`));

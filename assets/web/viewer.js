@@ -10,10 +10,11 @@ import { buildSettings } from "/static/settings_panel.js";
 
 const $ = (id) => document.getElementById(id);
 const canvas = $("scene");
-// While the camera moves at most this many points are drawn (software WebGL draws about 2.5
-// million points a second on two cores: 40,000 keep an orbit above 30 frames a second); the
-// exact picture follows when a drag ends, or once the wheel has rested this long.
-const kMovingPoints = 40000, kRestMs = 60;
+// While the camera moves at most this many points are drawn (software WebGL draws about 4.5
+// million points a second on two cores: 40,000 keep an orbit near 40 frames a second); the
+// exact picture follows when a drag ends, or once the wheel has rested about two frames (the
+// window: the first frame without a move).
+const kMovingPoints = 40000, kRestMs = 30;
 
 const tab = {
   scene: null, picture: null, view: null, camera: null, opening: null,

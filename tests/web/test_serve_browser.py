@@ -91,6 +91,9 @@ def test_clicking_a_point_shows_its_views_and_a_gripper_its_verdicts(page):
     wait(page, "return !document.getElementById('seed-view').hidden", what="the seed inspector")
     seed = page.find_element("id", "seed-view").text
     assert f"point {hit['point']}" in seed
+    # The point's values, as the window's hover shows them (every field of the cloud).
+    fields = page.find_element("id", "point-fields").text
+    assert "label" in fields and "height" in fields, fields
     assert "view" in seed
     # The landscape is there when a label point is within reach, else the note says why.
     assert page.find_elements("css selector", "#seed-view canvas.landscape") or "label point" in seed or "no" in seed

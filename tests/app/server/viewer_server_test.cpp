@@ -237,6 +237,9 @@ TEST(ViewerServer, InspectsAPointAndAGrasp) {
   const nlohmann::json seed = s.post("/api/inspect", point);
   ASSERT_TRUE(seed.contains("seed"));
   EXPECT_EQ(seed["seed"]["point"], 0);
+  // Its own values, every field of the cloud (the window's hover): here the label and height.
+  EXPECT_TRUE(seed["seed"]["fields"].contains("label")) << seed["seed"]["fields"].dump();
+  EXPECT_TRUE(seed["seed"]["fields"].contains("height")) << seed["seed"]["fields"].dump();
   EXPECT_FALSE(seed["seed"]["ground_truth_note"].get<std::string>().empty());
   point["point"] = 1u << 30;
   const auto bad = s.client().Post("/api/inspect", point.dump(), "application/json");
