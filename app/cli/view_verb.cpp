@@ -10,7 +10,7 @@
 #include "app/session/picture_flags.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
-#include "io/formats/view_spec_json.h"
+#include "io/formats/replay_script.h"
 #include "viewer/render/glfw_context.h"
 #include "viewer/window/viewer_window.h"
 
@@ -41,16 +41,8 @@ void runView(const ViewOptions& o, const CLI::App& verb) {
         "picture headless with `graspscope render INPUT -o OUT.png` (EGL, no X; --view FILE.json "
         "replays a "
         "view saved from the window), or run the window under xvfb-run");
-  ViewerOptions vo;
-  if (!o.view.empty()) vo.view = io::readViewState(o.view);
-  const GivenFlags given = givenFlags(verb);
-  vo.settings = o.picture.settings(vo.view);
-  // The settings now hold the view's display under the flags; the controller, which applies a
-  // view's display over its settings, must not undo the flags with it.
-  if (vo.view) vo.view->display = {};
-  vo.session = o.picture.session(o.input, given, vo.view, vo.settings);
-  for (const std::string& f : {o.view, o.replay})
-    if (!f.empty()) vo.session.otherInputs.push_back(f);
+  ViewerOptions vo = viewerOptionsFor(o.input, o.picture, o.view, givenFlags(verb), o.zUp);
+  if (!o.replay.empty()) vo.session.otherInputs.push_back(o.replay);
   vo.width = o.width;
   vo.height = o.height;
   if (vo.view && !verb.count("--width") && !verb.count("--height")) {
@@ -59,8 +51,6 @@ void runView(const ViewOptions& o, const CLI::App& verb) {
   }
   if (vo.width < 64 || vo.height < 64 || vo.width > 8192 || vo.height > 8192)
     throw Error("--width and --height must be between 64 and 8192");
-  vo.gripper = o.picture.grasps.gripper();
-  vo.zUp = o.zUp;
   if (!o.replay.empty()) vo.replay = io::readReplayScript(o.replay);
   ViewerController controller(vo);
   WindowOptions wo;

@@ -296,6 +296,21 @@ void ViewerController::zoom(double steps, const Eigen::Vector2d& pixel) {
   if (std::abs(allowed) > 1e-9) camera_ = camera_.zoomToCursor(allowed, pixel);
 }
 
+ViewerOptions viewerOptionsFor(const InputFlags& input, const PictureFlags& picture,
+                               const std::string& viewFile, const GivenFlags& given, bool zUp) {
+  ViewerOptions vo;
+  if (!viewFile.empty()) vo.view = io::readViewState(viewFile);
+  vo.settings = picture.settings(vo.view);
+  // The settings now hold the view's display under the flags; the controller, which applies a
+  // view's display over its settings, must not undo the flags with it.
+  if (vo.view) vo.view->display = {};
+  vo.session = picture.session(input, given, vo.view, vo.settings);
+  if (!viewFile.empty()) vo.session.otherInputs.push_back(viewFile);
+  vo.gripper = picture.grasps.gripper();
+  vo.zUp = zUp;
+  return vo;
+}
+
 void ViewerController::setView(const ViewSpec& view) {
   CameraController c = CameraController::fromViewSpec(view, worldUp());
   c.sceneRadius = 0;  // the client chose the depth range: keep it as given

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app/session/picture_composer.h"
+#include "app/session/picture_flags.h"
 #include "app/session/scene_session.h"
 #include "engine/interaction/camera_controller.h"
 #include "engine/scene/view_state.h"
@@ -43,6 +44,12 @@ struct ViewerOptions {
   bool zUp = false;
   std::vector<io::ReplayAction> replay;
 };
+
+/// What a window-like caller (view, serve) starts from: the --view file's camera and display
+/// (under the caller's flags, which win), the session with the view file among its inputs, the
+/// gripper and the turntable axis. Throws graspscope::Error for a bad view file.
+ViewerOptions viewerOptionsFor(const InputFlags& input, const PictureFlags& picture,
+                               const std::string& viewFile, const GivenFlags& given, bool zUp);
 
 class ViewerController final : public ViewerClient {
  public:

@@ -12,7 +12,6 @@
 #include "app/server/viewer_api.h"
 #include "engine/core/error.h"
 #include "engine/core/log.h"
-#include "io/formats/view_spec_json.h"
 
 // Last: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen headers included after it.
 #include <httplib.h>
@@ -81,15 +80,8 @@ std::uint64_t numberParam(const httplib::Request& r, const char* name) {
 }
 
 ViewerOptions viewerOptions(const ServeRequest& o) {
-  ViewerOptions vo;
-  if (!o.view.empty()) vo.view = io::readViewState(o.view);
-  vo.settings = o.picture.settings(vo.view);
-  if (vo.view) vo.view->display = {};
-  vo.session = o.picture.session(o.input, o.given, vo.view, vo.settings);
+  ViewerOptions vo = viewerOptionsFor(o.input, o.picture, o.view, o.given, o.zUp);
   vo.session.editsAnnotations = true;
-  if (!o.view.empty()) vo.session.otherInputs.push_back(o.view);
-  vo.gripper = o.picture.grasps.gripper();
-  vo.zUp = o.zUp;
   // The browser draws the picture itself: the controller composes, it never draws.
   vo.interactivePointBudget = 0;
   return vo;

@@ -123,11 +123,7 @@ nlohmann::json overlayJson(const Picture& p) {
       positions.push_back(points->positions[i][k]);
     values.push_back(points->values[i]);
   }
-  if (p.landscape)
-    for (const auto& t : p.landscape->arrow.triangles)
-      for (int k = 0; k < 3; ++k)
-        for (int c = 0; c < 3; ++c)
-          triangles.push_back(p.landscape->arrow.vertices[static_cast<std::size_t>(t[k])][c]);
+  if (p.landscape) triangles = render::triangleList(p.landscape->arrow);
   return {{"positions", positions},
           {"values", values},
           {"colormap", colormapJson(style->colormap)},

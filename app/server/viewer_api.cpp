@@ -88,7 +88,6 @@ void applyTabState(ViewerContext& c, const nlohmann::json& state) {
     if (frame != session.frame() || camera != session.camera()) {
       controller.model().requests.frame = frame;
       controller.model().requests.camera = camera;
-      const std::string before = controller.model().status;
       controller.update();
       if (session.frame() != frame || session.camera() != camera)
         throw Error("frame " + std::to_string(frame) + " (" + camera +

@@ -3,9 +3,6 @@
 
 namespace graspscope::render {
 
-namespace {
-
-/// A mesh as the plain triangle list drawMesh reads.
 std::vector<float> triangleList(const Mesh& mesh) {
   std::vector<float> tris;
   tris.reserve(mesh.triangles.size() * 9);
@@ -15,8 +12,6 @@ std::vector<float> triangleList(const Mesh& mesh) {
         tris.push_back(mesh.vertices[static_cast<std::size_t>(t[k])][c]);
   return tris;
 }
-
-}  // namespace
 
 std::vector<float> gripperTemplateVertices(const DrawingGripper& gripper) {
   const GripperTemplate t = gripperTemplate(gripper);

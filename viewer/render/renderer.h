@@ -31,6 +31,8 @@ std::vector<float> gripperTemplateVertices(const DrawingGripper& gripper);
 std::vector<float> gripperInstanceData(const GraspGroup& grasps, const std::vector<bool>& flagged,
                                        const std::vector<float>* values,
                                        std::optional<std::size_t> inspected);
+/// A mesh as the plain triangle list drawMesh reads (3 floats per vertex, 3 vertices a face).
+std::vector<float> triangleList(const Mesh& mesh);
 /// The inspected grasp's bolder gripper (drawn once more over its faded copy).
 DrawingGripper inspectedGripper(const DrawingGripper& gripper);
 
