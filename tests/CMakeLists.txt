@@ -95,6 +95,12 @@ add_test(NAME ServeInABrowser
 set_tests_properties(ServeInABrowser PROPERTIES LABELS app TIMEOUT 900 ENVIRONMENT
   "PYTHONDONTWRITEBYTECODE=1;GRASPSCOPE_CLI=$<TARGET_FILE:graspscope>;GRASPSCOPE_SHARED_DIR=${GRASPSCOPE_SHARED_DIR};GRASPSCOPE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output")
 
+add_test(NAME ServeMovingInABrowser
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/web/test_serve_moving.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/web)
+set_tests_properties(ServeMovingInABrowser PROPERTIES LABELS app TIMEOUT 600 ENVIRONMENT
+  "PYTHONDONTWRITEBYTECODE=1;GRASPSCOPE_CLI=$<TARGET_FILE:graspscope>;GRASPSCOPE_SHARED_DIR=${GRASPSCOPE_SHARED_DIR};GRASPSCOPE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output")
+
 # ... and under load: 20 browser-like clients on loopback for 8 s each (bench/serve_load.py,
 # the benchmark's own checks: no failed request, no lost annotation, the server stops cleanly).
 add_test(NAME ServeUnderLoad COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/serve_load.py 20 8)

@@ -3,20 +3,12 @@
 // matches `render --view` of the view saved from here.
 
 import { viewProjection } from "/static/camera.js";
+import { kPageBudgetLimits, permuted, progressiveOrder } from "/static/level_of_detail.js";
 
 async function fetchText(url) {
   const r = await fetch(url, { credentials: "same-origin" });
   if (!r.ok) throw new Error(`${url}: ${r.status}`);
   return r.text();
-}
-
-function compile(gl, type, source, name) {
-  const s = gl.createShader(type);
-  gl.shaderSource(s, source);
-  gl.compileShader(s);
-  if (!gl.getShaderParameter(s, gl.COMPILE_STATUS))
-    throw new Error(`shaders/${name} does not compile: ${gl.getShaderInfoLog(s)}`);
-  return s;
 }
 
 // One program per value of a mode uniform: software WebGL (SwiftShader) runs every branch of a
@@ -32,13 +24,28 @@ async function sources(vertex, fragment) {
   return Promise.all([fetchText(`/shaders/${vertex}`), fetchText(`/shaders/${fragment}`)]);
 }
 
-function program(gl, [vs, fs], vertex, fragment) {
-  const p = gl.createProgram();
-  gl.attachShader(p, compile(gl, gl.VERTEX_SHADER, vs, vertex));
-  gl.attachShader(p, compile(gl, gl.FRAGMENT_SHADER, fs, fragment));
+// Compiling is asked for without waiting: the GPU process compiles while the page does other
+// work (fetching the picture), and finishProgram waits only when the program is first drawn.
+function startProgram(gl, [vs, fs], vertex, fragment) {
+  const shader = (type, source) => {
+    const sh = gl.createShader(type);
+    gl.shaderSource(sh, source);
+    gl.compileShader(sh);
+    return sh;
+  };
+  const p = gl.createProgram(), shaders = [shader(gl.VERTEX_SHADER, vs), shader(gl.FRAGMENT_SHADER, fs)];
+  shaders.forEach((sh) => gl.attachShader(p, sh));
   gl.linkProgram(p);
+  return { p, shaders, names: [vertex, fragment] };
+}
+
+function finishProgram(gl, { p, shaders, names }) {
+  shaders.forEach((sh, i) => {
+    if (!gl.getShaderParameter(sh, gl.COMPILE_STATUS))
+      throw new Error(`shaders/${names[i]} does not compile: ${gl.getShaderInfoLog(sh)}`);
+  });
   if (!gl.getProgramParameter(p, gl.LINK_STATUS))
-    throw new Error(`${vertex} + ${fragment} do not link: ${gl.getProgramInfoLog(p)}`);
+    throw new Error(`${names[0]} + ${names[1]} do not link: ${gl.getProgramInfoLog(p)}`);
   const uniforms = {};
   const n = gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS);
   for (let i = 0; i < n; ++i) {
@@ -79,13 +86,17 @@ export function decodeField(buffer) {
   return new Float32Array(buffer.slice(8, 8 + 4 * n));
 }
 
-// Every k-th element of an array of `width`-wide records: the level of detail's subset.
-function everyKth(array, width, k) {
-  if (!array) return null;
-  const n = Math.ceil(array.length / width / k);
-  const out = new array.constructor(n * width);
-  for (let i = 0, j = 0; i < n; ++i, j += k * width)
-    for (let c = 0; c < width; ++c) out[i * width + c] = array[j + c];
+// The instanced grippers as one plain vertex list: every template vertex followed by its
+// instance's 16 values. SwiftShader runs an instanced draw as one draw per instance (50 grippers
+// cost about five times as much as their 7,200 vertices drawn at once); the shader is unchanged,
+// its instance attributes simply advance per vertex instead of per instance.
+function expandInstances(template, instances, count) {
+  const vertices = template.length / 9, out = new Float32Array(count * vertices * 25);
+  for (let i = 0, o = 0; i < count; ++i)
+    for (let v = 0; v < vertices; ++v, o += 25) {
+      out.set(template.subarray(9 * v, 9 * v + 9), o);
+      out.set(instances.subarray(16 * i, 16 * i + 16), o + 9);
+    }
   return out;
 }
 
@@ -101,16 +112,45 @@ export class GlScene {
       sources("points.vert.glsl", "points.frag.glsl"), sources("grippers.vert.glsl", "shaded.frag.glsl"),
       sources("mesh.vert.glsl", "shaded.frag.glsl")]);
     // Colour modes 0 rgb, 1 scalar, 2 uniform, 3 categorical; grippers: scores or palette ids.
-    s.pointPrograms = [0, 1, 2, 3].map((m) =>
-      program(gl, [specialised(points[0], "u_color_mode", m), points[1]], "points.vert.glsl", "points.frag.glsl"));
-    s.gripperPrograms = [0, 1].map((c) =>
-      program(gl, [specialised(grippers[0], "u_categorical", c), grippers[1]], "grippers.vert.glsl", "shaded.frag.glsl"));
-    s.mesh = program(gl, mesh, "mesh.vert.glsl", "shaded.frag.glsl");
+    // Software WebGL compiles one program at a time (about 0.15 s each) and the first picture
+    // needs two or three of the seven: the likeliest start now, any other when first drawn,
+    // and warmUp compiles the rest later.
+    s.programs = new Map();
+    s.started = new Map();
+    s.sources = {
+      points: (m) => [[specialised(points[0], "u_color_mode", m), points[1]], "points.vert.glsl", "points.frag.glsl"],
+      grippers: (c) => [[specialised(grippers[0], "u_categorical", c), grippers[1]], "grippers.vert.glsl", "shaded.frag.glsl"],
+      mesh: () => [mesh, "mesh.vert.glsl", "shaded.frag.glsl"],
+    };
+    s.start("points", 0);  // the cloud's own colours: the default colouring
+    s.start("grippers", 0);
     s.vao = gl.createVertexArray();
     s.textures = new Map();
-    s.full = null; s.lod = null; s.stride = 1;
+    s.full = null; s.progressive = null; s.pending = null;
     s.picture = null;
     return s;
+  }
+
+  /** The program `kind` (points, grippers, mesh) for `variant`, compiled on first use. */
+  program(kind, variant = 0) {
+    const key = this.start(kind, variant);
+    if (!this.programs.has(key)) this.programs.set(key, finishProgram(this.gl, this.started.get(key)));
+    return this.programs.get(key);
+  }
+
+  start(kind, variant) {
+    const key = `${kind}:${variant}`;
+    if (!this.started.has(key)) this.started.set(key, startProgram(this.gl, ...this.sources[kind](variant)));
+    return key;
+  }
+
+  /** Compiles the programs not drawn yet, one per call (so that no call blocks for long);
+   *  returns false once all are. */
+  warmUp() {
+    for (const [kind, variants] of [["points", [0, 1, 2, 3]], ["grippers", [0, 1]], ["mesh", [0]]])
+      for (const v of variants)
+        if (!this.programs.has(`${kind}:${v}`)) { this.program(kind, v); return true; }
+    return false;
   }
 
   buffer(data) {
@@ -120,11 +160,11 @@ export class GlScene {
     return b;
   }
 
-  // A set of point buffers (all points, or the level of detail's subset).
-  pointSet(cloud, scalars, visibility, k) {
+  // A set of point buffers: the cloud's, or the same records in `order`.
+  pointSet(cloud, scalars, visibility, order) {
     const gl = this.gl;
-    const pick = (a, w) => (k === 1 ? a : everyKth(a, w, k));
-    const set = { count: Math.ceil(cloud.count / k), positions: this.buffer(pick(cloud.positions, 3)) };
+    const pick = (a, w) => (order ? permuted(a, w, order) : a);
+    const set = { count: cloud.count, positions: this.buffer(pick(cloud.positions, 3)) };
     set.colors = cloud.colors ? this.buffer(pick(cloud.colors, 3)) : null;
     set.scalars = scalars ? this.buffer(pick(scalars, 1)) : null;
     set.visibility = visibility ? this.buffer(pick(visibility, 1)) : null;
@@ -133,13 +173,24 @@ export class GlScene {
     return set;
   }
 
-  /** Uploads the cloud with the picture's field and visibility; `lodBudget` points while moving. */
-  setPoints(cloud, scalars, visibility, lodBudget) {
+  /** Uploads the cloud with the picture's field and visibility. The moving subsets (the same
+   *  points in progressive order) follow in prepareSubsets, so the first picture waits only
+   *  for the points it draws. */
+  setPoints(cloud, scalars, visibility) {
     if (this.full) this.full.release();
-    if (this.lod) this.lod.release();
-    this.full = this.pointSet(cloud, scalars, visibility, 1);
-    const k = Math.max(1, Math.ceil(cloud.count / lodBudget));
-    this.lod = k > 1 ? this.pointSet(cloud, scalars, visibility, k) : null;
+    if (this.progressive) this.progressive.release();
+    this.full = this.pointSet(cloud, scalars, visibility, null);
+    this.progressive = null;
+    this.pending = cloud.count > kPageBudgetLimits.min ? { cloud, scalars, visibility } : null;
+  }
+
+  /** Builds the moving subsets of the last setPoints (at once if a moving frame needs them). */
+  prepareSubsets() {
+    const p = this.pending;
+    if (!p) return;
+    this.pending = null;
+    if (!this.order || this.order.length !== p.cloud.count) this.order = progressiveOrder(p.cloud.count);
+    this.progressive = this.pointSet(p.cloud, p.scalars, p.visibility, this.order);
   }
 
   colormapTexture(map) {
@@ -171,12 +222,11 @@ export class GlScene {
     this.gripperBuffers = null;
     this.gripperStyle = g;
     if (!g) return;
-    const template = this.buffer(new Float32Array(g.template));
-    const instances = this.buffer(new Float32Array(g.instances));
-    this.gripperBuffers = [template, instances];
+    const instances = new Float32Array(g.instances);
+    this.gripperBuffers = [this.buffer(expandInstances(new Float32Array(g.template), instances, g.count))];
     if (g.inspected !== null) {
-      this.gripperBuffers.push(this.buffer(new Float32Array(g.inspected_template)));
-      this.gripperBuffers.push(this.buffer(new Float32Array(g.instances.slice(16 * g.inspected, 16 * g.inspected + 16))));
+      const one = instances.subarray(16 * g.inspected, 16 * g.inspected + 16);
+      this.gripperBuffers.push(this.buffer(expandInstances(new Float32Array(g.inspected_template), one, 1)));
     }
   }
 
@@ -196,7 +246,7 @@ export class GlScene {
   }
 
   drawMesh(vp, eye, buffer, vertices, color) {
-    const gl = this.gl, p = this.mesh;
+    const gl = this.gl, p = this.program("mesh");
     gl.useProgram(p.id);
     gl.bindVertexArray(this.vao);
     gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
@@ -210,21 +260,15 @@ export class GlScene {
     gl.disableVertexAttribArray(0);
   }
 
-  drawGrippers(vp, eye, background, template, instances, vertices, count, dim, overSameDepth) {
-    const gl = this.gl, g = this.gripperStyle, p = this.gripperPrograms[g.colormap.categorical ? 1 : 0];
+  /** Draws `vertices` of expandInstances' records from `buffer`. */
+  drawGrippers(vp, eye, background, buffer, vertices, dim, overSameDepth) {
+    const gl = this.gl, g = this.gripperStyle, p = this.program("grippers", g.colormap.categorical ? 1 : 0);
     gl.useProgram(p.id);
     gl.bindVertexArray(this.vao);
-    gl.bindBuffer(gl.ARRAY_BUFFER, template);
-    for (let a = 0; a < 3; ++a) {
+    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    for (let a = 0; a < 8; ++a) {
       gl.enableVertexAttribArray(a);
-      gl.vertexAttribPointer(a, 3, gl.FLOAT, false, 36, a * 12);
-      gl.vertexAttribDivisor(a, 0);
-    }
-    gl.bindBuffer(gl.ARRAY_BUFFER, instances);
-    for (let a = 3; a < 8; ++a) {
-      gl.enableVertexAttribArray(a);
-      gl.vertexAttribPointer(a, a === 7 ? 4 : 3, gl.FLOAT, false, 64, (a - 3) * 12);
-      gl.vertexAttribDivisor(a, 1);
+      gl.vertexAttribPointer(a, a === 7 ? 4 : 3, gl.FLOAT, false, 100, a * 12);
     }
     gl.uniformMatrix4fv(p.u.u_view_proj, false, vp);
     gl.uniform2f(p.u.u_range, g.range[0], g.range[1]);
@@ -239,14 +283,14 @@ export class GlScene {
     gl.cullFace(gl.BACK);
     gl.frontFace(gl.CCW);
     if (overSameDepth) gl.depthFunc(gl.LEQUAL);
-    gl.drawArraysInstanced(gl.TRIANGLES, 0, vertices, count);
+    gl.drawArrays(gl.TRIANGLES, 0, vertices);
     gl.disable(gl.CULL_FACE);
     gl.depthFunc(gl.LESS);
-    for (let a = 0; a < 8; ++a) { gl.vertexAttribDivisor(a, 0); gl.disableVertexAttribArray(a); }
+    for (let a = 0; a < 8; ++a) gl.disableVertexAttribArray(a);
   }
 
   drawPoints(set, style, vp) {
-    const gl = this.gl, p = this.pointPrograms[style.mode];
+    const gl = this.gl, p = this.program("points", style.mode);
     gl.useProgram(p.id);
     gl.bindVertexArray(this.vao);
     gl.bindBuffer(gl.ARRAY_BUFFER, set.positions);
@@ -284,8 +328,10 @@ export class GlScene {
     for (let a = 0; a < 4; ++a) gl.disableVertexAttribArray(a);
   }
 
-  /** Draws `picture` (its style, grippers) from `view`; `moving` draws the subset. */
-  draw(picture, view, moving) {
+  /** Draws `picture` (its style, grippers) from `view`: every point, or while the camera
+   *  moves `budget` of them (an even subset; null or at least the cloud: every point). Returns
+   *  how many points it drew. */
+  draw(picture, view, budget = null) {
     const gl = this.gl;
     gl.viewport(0, 0, view.width, view.height);
     gl.disable(gl.BLEND);
@@ -309,12 +355,18 @@ export class GlScene {
     if (o && o.meshVertices) this.drawMesh(vp, view.eye, o.mesh, o.meshVertices, o.style.mesh_color);
     const g = this.gripperStyle;
     if (g && this.gripperBuffers) {
-      const [template, instances, bold, one] = this.gripperBuffers;
-      const vertices = g.template.length / 9;
-      this.drawGrippers(vp, view.eye, bg, template, instances, vertices, g.count, g.dim, false);
-      if (bold) this.drawGrippers(vp, view.eye, bg, bold, one, g.inspected_template.length / 9, 1, g.dim, true);
+      const [all, bold] = this.gripperBuffers;
+      this.drawGrippers(vp, view.eye, bg, all, g.count * g.template.length / 9, g.dim, false);
+      if (bold) this.drawGrippers(vp, view.eye, bg, bold, g.inspected_template.length / 9, g.dim, true);
     }
-    const set = moving && this.lod ? this.lod : this.full;
-    if (set) this.drawPoints(set, picture.point_style, vp);
+    const full = this.full;
+    if (!full) return 0;
+    if (budget !== null && budget < full.count) this.prepareSubsets();
+    if (budget !== null && budget < full.count && this.progressive) {
+      this.drawPoints({ ...this.progressive, count: budget }, picture.point_style, vp);
+      return budget;
+    }
+    this.drawPoints(full, picture.point_style, vp);
+    return full.count;
   }
 }
