@@ -3,7 +3,7 @@
 // matches `render --view` of the view saved from here.
 
 import { viewProjection } from "/static/camera.js";
-import { kPageBudgetLimits, permuted, progressiveOrder } from "/static/level_of_detail.js";
+import { kPageBudgetLimits, movingPointSize, permuted, progressiveOrder } from "/static/level_of_detail.js";
 
 async function fetchText(url) {
   const r = await fetch(url, { credentials: "same-origin" });
@@ -174,7 +174,7 @@ export class GlScene {
   }
 
   /** Uploads the cloud with the picture's field and visibility. The moving subsets (the same
-   *  points in progressive order) follow in prepareSubsets, so the first picture waits only
+   *  points in shuffled order) follow in prepareSubsets, so the first picture waits only
    *  for the points it draws. */
   setPoints(cloud, scalars, visibility) {
     if (this.full) this.full.release();
@@ -363,7 +363,9 @@ export class GlScene {
     if (!full) return 0;
     if (budget !== null && budget < full.count) this.prepareSubsets();
     if (budget !== null && budget < full.count && this.progressive) {
-      this.drawPoints({ ...this.progressive, count: budget }, picture.point_style, vp);
+      const style = picture.point_style;
+      this.drawPoints({ ...this.progressive, count: budget },
+                      { ...style, point_size: movingPointSize(style.point_size, full.count / budget) }, vp);
       return budget;
     }
     this.drawPoints(full, picture.point_style, vp);

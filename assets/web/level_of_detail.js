@@ -1,6 +1,6 @@
 // graspscope serve: how many points the page draws while the camera moves. The budget follows
 // the measured frame time as the window's does (engine/scene/level_of_detail.cpp, the same
-// steps and band), and the subset is a prefix of one progressive order of the cloud, so any
+// steps and band), and the subset is a prefix of one shuffled order of the cloud, so any
 // budget is drawn from one buffer without rebuilding it.
 
 /** The limits of the moving budget: the window's, with the page's own frame target. */
@@ -22,17 +22,30 @@ export function nextPointBudget(budget, points, frameMs, limits) {
   return clampBudget(budget * factor);
 }
 
-/** A permutation of 0..n-1 whose every prefix is spread evenly over the cloud's order: the
- *  indices in bit-reversed order (van der Corput), those past n skipped. A Kinect cloud is
- *  stored row by row, so a prefix thins the image evenly instead of dropping its bottom. */
+/** engine movingPointSize: a subset of one point in `thinning` drawn √thinning times larger
+ *  (at most kMaxMovingGrowth times), so it still covers the surfaces it samples. */
+export const kMaxMovingGrowth = 3;
+export function movingPointSize(size, thinning) {
+  if (!(thinning > 1)) return size;
+  return size * Math.min(Math.sqrt(thinning), kMaxMovingGrowth);
+}
+
+/** A permutation of 0..n-1 whose every prefix is a uniform sample of the cloud: a shuffle
+ *  with a fixed seed (the same order in every tab). A regular pattern (every k-th point, or
+ *  bit-reversed indices) beats against a sensor cloud's rows and draws stripes while moving. */
 export function progressiveOrder(n) {
   const order = new Uint32Array(n);
-  let bits = 0;
-  while ((1 << bits) < n) ++bits;
-  for (let i = 0, k = 0; k < n; ++i) {
-    let r = 0;
-    for (let b = 0, v = i; b < bits; ++b, v >>= 1) r = (r << 1) | (v & 1);
-    if (r < n) order[k++] = r;
+  for (let i = 0; i < n; ++i) order[i] = i;
+  let state = 0x9e3779b9;
+  const next = () => {  // mulberry32
+    state = (state + 0x6d2b79f5) | 0;
+    let t = Math.imul(state ^ (state >>> 15), 1 | state);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+  for (let i = n - 1; i > 0; --i) {
+    const j = Math.floor(next() * (i + 1));
+    const v = order[i]; order[i] = order[j]; order[j] = v;
   }
   return order;
 }

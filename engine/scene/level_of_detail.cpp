@@ -29,4 +29,9 @@ std::size_t pointStrideFor(std::size_t points, std::size_t budget) {
   return (points + budget - 1) / budget;
 }
 
+float movingPointSize(float size, double thinning) {
+  if (!(thinning > 1.0)) return size;
+  return size * static_cast<float>(std::min<double>(std::sqrt(thinning), kMaxMovingGrowth));
+}
+
 }  // namespace graspscope

@@ -25,4 +25,12 @@ std::size_t nextPointBudget(std::size_t budget, std::size_t points, double frame
 /// Every k-th point drawn for a cloud of `points` under `budget` (1: every point).
 std::size_t pointStrideFor(std::size_t points, std::size_t budget);
 
+/// The point size, in pixels, of a moving subset of one point in `thinning` (the stride) whose
+/// points are `size` at rest: larger by √thinning, so the subset still covers the surfaces it
+/// samples instead of a sprinkle of dots, and at most kMaxMovingGrowth times (fragments cost too).
+float movingPointSize(float size, double thinning);
+
+/// The most movingPointSize enlarges a point.
+inline constexpr float kMaxMovingGrowth = 3.0f;
+
 }  // namespace graspscope

@@ -1,6 +1,8 @@
 // graspscope: viewer/render/renderer.cpp
 #include "viewer/render/renderer.h"
 
+#include "engine/scene/level_of_detail.h"
+
 namespace graspscope::render {
 
 std::vector<float> triangleList(const Mesh& mesh) {
@@ -240,7 +242,7 @@ void Renderer::draw(const ResolvedPointStyle* style, const ViewSpec& view,
   d.count = cloud_->size();
   d.stride = pointStride_;
 
-  d.pointSize = s.pointSize;
+  d.pointSize = movingPointSize(s.pointSize, double(pointStride_));
   d.colormap = s.colormap;
   d.range = resolved.range;
   d.muted = s.muted;

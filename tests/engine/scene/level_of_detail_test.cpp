@@ -49,5 +49,14 @@ TEST(PointBudget, StrideDrawsAtMostTheBudget) {
   EXPECT_EQ(pointStrideFor(20000, 12000), 2u);
 }
 
+TEST(PointBudget, MovingPointsGrowWithTheThinningUpToThreeTimes) {
+  EXPECT_FLOAT_EQ(movingPointSize(2.0f, 1.0), 2.0f);  // every point: as at rest
+  EXPECT_FLOAT_EQ(movingPointSize(2.0f, 0.0), 2.0f);  // no subset known
+  EXPECT_FLOAT_EQ(movingPointSize(1.0f, 4.0), 2.0f);  // a quarter of the points, twice as wide
+  EXPECT_FLOAT_EQ(movingPointSize(1.0f, 2.25), 1.5f);
+  EXPECT_FLOAT_EQ(movingPointSize(1.0f, 13.0), kMaxMovingGrowth);  // 1/13: capped
+  EXPECT_FLOAT_EQ(movingPointSize(4.0f, 100.0), 12.0f);
+}
+
 }  // namespace
 }  // namespace graspscope
