@@ -6,24 +6,16 @@ import { Camera, effectiveIntrinsics, worldToCamera } from "/static/camera.js";
 import { GlScene, decodeCloud, decodeField } from "/static/glscene.js";
 import { showSeed, showGrasp } from "/static/inspector.js";
 import { pickGrasp, pickPoint } from "/static/picking.js";
-import { kPageBudgetLimits, nextPointBudget } from "/static/level_of_detail.js";
+import { FrameLoop } from "/static/frame_loop.js";
 import { buildSettings } from "/static/settings_panel.js";
 
 const $ = (id) => document.getElementById(id);
 const canvas = $("scene");
-// While the camera moves the page draws a subset whose size follows the measured frame time,
-// as the window's does (level_of_detail.js), starting from 40,000 points (software WebGL draws
-// about 3 million points a second on two cores). The exact picture follows when a drag ends,
-// or once the wheel has rested about two frames (the window: the first frame without a move).
-const kFirstMovingBudget = 40000, kRestMs = 30, kMeasureEvery = 6, kSubsetsAfterMs = 400;
 
 const tab = {
   scene: null, picture: null, view: null, camera: null, opening: null,
   display: null, frame: null, cloud: null, generation: null, field: null, visibility: null,
-  lastMove: 0, moves: 0, dirty: false, busy: 0, inspection: null,
-  // the camera's motion: moves counted and drawn, the moving budget and its timings
-  movesDrawn: 0, stopped: false, restTimer: null, wasMoving: false, movingFrames: 0,
-  movingBudget: kFirstMovingBudget, recentMs: [], warming: false,
+  moves: 0, busy: 0, inspection: null,  // the camera's motion and frames: frame_loop.js
   stats: { firstPictureMs: null, frames: [] },
 };
 window.graspscope = tab;  // for tests and the curious: the state of this tab
@@ -203,100 +195,18 @@ function showPanels(p) {
   history.replaceState(null, "", "/" + (where.toString() ? "#" + where.toString() : ""));
 }
 
-const onePixel = new Uint8Array(4);
-// A frame is a moving one when the camera moved since the last frame and no drag ended: a
-// slow frame (a loaded machine, the exact picture's tail) never counts as a rest by itself.
-function redraw() {
-  if (tab.dirty) return;
-  tab.dirty = true;
-  requestAnimationFrame(() => {
-    if (tab.dirty) drawFrame();
-  });
-}
-
-// The exact picture at once, not at the next animation frame: the software GPU starts on it up
-// to a frame sooner (the canvas shows it at the next frame either way).
-function drawExactNow() {
-  tab.dirty = true;
-  drawFrame();
-}
-
-function drawFrame() {
-  tab.dirty = false;
-  if (!tab.picture) return;
-  const moving = tab.moves !== tab.movesDrawn && !tab.stopped;
-  tab.movesDrawn = tab.moves;
-  const n = tab.cloud.count, gl = tab.scene.gl;
-  // What a moving frame costs the GPU, as the window measures its frames: reading one pixel
-  // back waits for the drawing; the read before it waits out earlier work (the last frame,
-  // the exact picture's tail), so only this frame's drawing is timed. Each read stalls the
-  // browser's pipeline, so one moving frame in kMeasureEvery is timed.
-  tab.movingFrames = moving && tab.wasMoving ? tab.movingFrames + 1 : 0;
-  const timed = moving && tab.movingFrames % kMeasureEvery === 1;
-  if (timed) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, onePixel);
-  const t0 = performance.now();
-  const drawn = tab.scene.draw(tab.picture, tab.view, moving ? tab.movingBudget : null);
-  tab.drawnExact = !moving;
-  let ms = null;
-  if (timed) {
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, onePixel);
-    ms = performance.now() - t0;
-    // The browser's compositor shares the (software) GPU and lands in some of these timings:
-    // the least of the last three is the drawing's own cost.
-    tab.recentMs = [...tab.recentMs.slice(-2), ms];
-    tab.movingBudget = nextPointBudget(tab.movingBudget, n, Math.min(...tab.recentMs),
-                                       { ...kPageBudgetLimits, max: n });
-  }
-  if (!moving) {
-    tab.recentMs = [];
-    // The moving subsets once the exact picture is on the screen (building them competes with
-    // a software GPU for the CPU), before a drag needs them (or it builds them at once).
-    if (tab.scene.pending) setTimeout(() => tab.scene.prepareSubsets(), kSubsetsAfterMs);
-    if (!tab.warming) {
-      tab.warming = true;  // then the programs the first picture did not need, one per task
-      const next = () => { if (tab.scene.warmUp()) setTimeout(next, 20); };
-      setTimeout(next, kSubsetsAfterMs);
-    }
-  }
-  if (moving) restLater();
-  tab.wasMoving = moving;
-  tab.stats.frames.push({ at: t0, ms, moving, points: drawn });
-  if (tab.stats.frames.length > 600) tab.stats.frames.shift();
-  // Only a changed text touches the page: any change repaints the panel, which software
-  // compositing pays for in every following frame.
-  const text = drawn < n ? `${drawn.toLocaleString()} of ${n.toLocaleString()} points (moving)`
-                         : `${n.toLocaleString()} points`;
-  if ($("stats").textContent !== text) $("stats").textContent = text;
-  if (!moving && tab.picture && JSON.stringify(tab.view) !== JSON.stringify(tab.picture.view) && !tab.busy) {
-    // At rest in a new place: the server resolves what depends on the view (the automatic
-    // point size, the landscape's discs), as the window's composer does every frame.
+// The frames: moving subsets while the camera moves, the exact picture at rest (frame_loop.js);
+// at rest in a new place the server resolves what depends on the view (the automatic point
+// size, the landscape's discs), as the window's composer does every frame.
+const loop = new FrameLoop(tab, $("stats"), () => {
+  if (tab.picture && JSON.stringify(tab.view) !== JSON.stringify(tab.picture.view) && !tab.busy)
     refresh().catch(fail);
-  }
-}
-
-// The exact picture once the camera has not moved for kRestMs (the wheel has no release).
-function restLater() {
-  clearTimeout(tab.restTimer);
-  const wait = kRestMs - (performance.now() - tab.lastMove);
-  tab.restTimer = setTimeout(() => (performance.now() - tab.lastMove >= kRestMs ? drawExactNow() : restLater()),
-                             Math.max(1, wait));
-}
-
-tab.moveCamera = (camera) => moveCamera(camera);
+});
+const redraw = () => loop.redraw();
+const moveCamera = (camera) => loop.moveCamera(camera);
+tab.moveCamera = moveCamera;
 /** The camera stopped (a drag ended): the exact picture now, not after the rest delay. */
-tab.release = () => {
-  tab.stopped = true;
-  clearTimeout(tab.restTimer);
-  drawExactNow();
-};
-function moveCamera(camera) {
-  tab.moves++;
-  tab.stopped = false;
-  tab.camera = camera;
-  tab.view = camera.toView();
-  tab.lastMove = performance.now();
-  redraw();
-}
+tab.release = () => loop.release();
 
 function fail(e) {
   console.error(e);
