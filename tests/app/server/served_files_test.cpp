@@ -26,9 +26,9 @@ TEST(WebGlShader, IsTheDesktopShaderWithAnEsHeader) {
 }
 
 TEST(WebAsset, ThePageAndItsModulesAreEmbedded) {
-  for (const char* name : {"index.html", "viewer.js", "camera.js", "glscene.js", "picking.js",
-                           "frame_loop.js", "level_of_detail.js", "inspector.js", "settings_panel.js",
-                           "viewer.css"})
+  for (const char* name :
+       {"index.html", "viewer.js", "camera.js", "glscene.js", "picking.js", "frame_loop.js",
+        "level_of_detail.js", "inspector.js", "settings_panel.js", "viewer.css"})
     EXPECT_TRUE(webAsset(name)) << name;
   EXPECT_FALSE(webAsset("../CMakeLists.txt"));
   EXPECT_EQ(contentTypeFor("viewer.js"), "text/javascript; charset=utf-8");
