@@ -24,14 +24,6 @@ def served(dataset):
         yield s
 
 
-@pytest.fixture
-def page(served):
-    d = browser()
-    open_page(d, served)
-    yield d
-    d.quit()
-
-
 def click_canvas(driver, pixel):
     canvas = driver.find_element("id", "scene")
     size = canvas.size

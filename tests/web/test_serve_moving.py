@@ -4,7 +4,7 @@ are even, a slow moving frame is still a moving one (no exact picture, no server
 the middle of a drag), and the drag's end draws every point at once."""
 import pytest
 
-from serve_browser import Server, browser, open_page, synthetic_dataset, wait
+from serve_browser import Server, synthetic_dataset, wait
 
 # engine/scene/level_of_detail_test.cpp's cases: (budget, points, frame ms, limits) -> budget.
 ENGINE_CASES = [
@@ -50,14 +50,6 @@ def served():
     ds, grasps = synthetic_dataset("serve_moving")
     with Server(ds, "--grasps", grasps) as s:
         yield s
-
-
-@pytest.fixture
-def page(served):
-    d = browser()
-    open_page(d, served)
-    yield d
-    d.quit()
 
 
 def test_the_moving_budget_is_the_windows(page):
